@@ -1,0 +1,228 @@
+#include "app/bench_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "app/scene_files.h"
+#include "app/stats_json.h"
+#include "tracer/error.h"
+#include "tracer/octree_bvh.h"
+#include "tracer/renderer.h"
+#include "tracer/stage_table.h"
+
+namespace tracelab {
+namespace {
+
+struct Timing {
+  int runs = 0;
+  double best_ms = 0.0;
+  double median_ms = 0.0;
+};
+
+Timing summarise(std::vector<double> samples) {
+  std::sort(samples.begin(), samples.end());
+  Timing t;
+  t.runs = int(samples.size());
+  t.best_ms = samples.front();
+  t.median_ms = samples[samples.size() / 2];
+  return t;
+}
+
+double now_ms() {
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+struct StageRow {
+  const tracer::StagePreset* stage;
+  int threads;
+  Timing timing;
+  tracer::FrameStats frame;
+  long differing_pixels;
+};
+
+}  // namespace
+
+CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
+  CLI::App* sub = app.add_subcommand(
+      "bench", "Time every stage (k-best) and the octree build, checking images first");
+  // The report's frame: 1024x768. Sequential takes minutes there, so a
+  // smaller default; the table prints the size it used.
+  command.options.settings.width = 256;
+  command.options.settings.height = 192;
+  add_render_options(*sub, command.options, OptionSet::bench);
+  sub->add_option("--k", command.k, "Timed runs per stage; the best is reported")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  sub->add_option("--budget", command.budget_seconds,
+                  "Seconds per stage after which no further runs start (at least one runs)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  sub->add_option("--stages", command.stages, "Stages to time (default: all)")->delimiter(',');
+  sub->add_option("--tables", command.tables, "Tables to print: ladder, build")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"ladder", "build"}))
+      ->capture_default_str();
+  sub->add_option("--csv", command.csv_path, "Also write the rows as CSV");
+  return sub;
+}
+
+int run_bench_command(const BenchCommand& command) {
+  tracer::RenderSettings base = resolve_settings(command.options);
+  std::vector<const tracer::StagePreset*> stages;
+  if (command.stages.empty()) {
+    for (const tracer::StagePreset& stage : tracer::stage_presets()) stages.push_back(&stage);
+  } else {
+    for (const std::string& name : command.stages) {
+      const tracer::StagePreset* stage = tracer::find_stage(name);
+      if (!stage)
+        throw tracer::InputError("--stages: unknown stage '" + name +
+                                 "' (known: " + tracer::stage_names() + ")");
+      stages.push_back(stage);
+    }
+  }
+  const auto has_table = [&](const char* name) {
+    return std::find(command.tables.begin(), command.tables.end(), name) != command.tables.end();
+  };
+  const auto scene = load_scene(command.options.scene);
+  const int threads = base.resolved_threads();
+  std::ostringstream csv;
+  csv << "table,stage,acceleration,scheduler,threads,width,height,runs,best_ms,median_ms,"
+         "speedup,mrays_per_s,rays,differing_pixels,report_ms,report_speedup\n";
+  std::printf("# tracelab bench: %s (%zu triangles), %dx%d, %d thread%s, k = %d, %u cores\n\n",
+              scene->source.c_str(), scene->triangle_count(), base.width, base.height, threads,
+              threads == 1 ? "" : "s", command.k, std::thread::hardware_concurrency());
+
+  bool all_match = true;
+  if (has_table("ladder")) {
+    // The reference image: the sequential stage, rendered once untimed
+    // unless it is among the stages timed anyway.
+    tracer::Image reference;
+    {
+      tracer::RenderSettings s = base;
+      s.acceleration = "nested";
+      s.scheduler = "sequential";
+      std::fprintf(stderr, "bench: reference image (sequential)...\n");
+      tracer::Renderer renderer(scene);
+      renderer.render(s, reference);
+    }
+    std::vector<StageRow> rows;
+    for (const tracer::StagePreset* stage : stages) {
+      tracer::RenderSettings s = base;
+      s.acceleration = stage->acceleration;
+      s.scheduler = stage->scheduler;
+      tracer::Renderer renderer(scene);
+      renderer.prepare(s);
+      tracer::Image image;
+      StageRow row{stage, 0, {}, {}, 0};
+      // Warm-up run, and the check before any time is reported.
+      row.frame = renderer.render(s, image);
+      row.threads = row.frame.threads;
+      row.differing_pixels = tracer::count_differing_pixels(image, reference);
+      all_match = all_match && row.differing_pixels == 0;
+      std::vector<double> samples;
+      const double start = now_ms();
+      for (int run = 0; run < command.k; ++run) {
+        std::fprintf(stderr, "\rbench: %-12s run %d/%d", stage->name, run + 1, command.k);
+        std::fflush(stderr);
+        samples.push_back(renderer.render(s, image).render_ms);
+        if (now_ms() - start > command.budget_seconds * 1e3) break;
+      }
+      std::fprintf(stderr, "\rbench: %-12s %d runs, best %.1f ms\n", stage->name,
+                   int(samples.size()), *std::min_element(samples.begin(), samples.end()));
+      row.timing = summarise(samples);
+      rows.push_back(row);
+    }
+    const StageRow* sequential = nullptr;
+    for (const StageRow& row : rows)
+      if (std::string(row.stage->name) == "sequential") sequential = &row;
+    const double report_sequential = tracer::find_stage("sequential")->report_ms;
+
+    std::printf("## Table 3.1: stages (k-best of %d, %dx%d)\n\n", command.k, base.width,
+                base.height);
+    std::printf("| stage | structure + scheduler | threads | runs | best ms | median ms | "
+                "speed-up | Mrays/s | image vs sequential | report ms | report speed-up |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---|---:|---:|\n");
+    for (const StageRow& row : rows) {
+      const double speedup = sequential ? sequential->timing.best_ms / row.timing.best_ms : 0.0;
+      const double mrays = double(row.frame.rays.total()) / (row.timing.best_ms * 1e3);
+      const std::string check = row.differing_pixels == 0
+                                    ? "identical"
+                                    : std::to_string(row.differing_pixels) + " pixels differ";
+      char speedup_text[32] = "-";
+      if (sequential) std::snprintf(speedup_text, sizeof speedup_text, "%.2fx", speedup);
+      std::printf("| %s | %s + %s | %d | %d | %.1f | %.1f | %s | %.2f | %s | %.0f | %.2fx |\n",
+                  row.stage->name, row.stage->acceleration, row.stage->scheduler, row.threads,
+                  row.timing.runs, row.timing.best_ms, row.timing.median_ms, speedup_text, mrays,
+                  check.c_str(), row.stage->report_ms, report_sequential / row.stage->report_ms);
+      csv << "stages," << row.stage->name << "," << row.stage->acceleration << ","
+          << row.stage->scheduler << "," << row.threads << "," << base.width << "," << base.height
+          << "," << row.timing.runs << "," << row.timing.best_ms << "," << row.timing.median_ms
+          << "," << (sequential ? speedup : 0.0) << "," << mrays << "," << row.frame.rays.total()
+          << "," << row.differing_pixels << "," << row.stage->report_ms << ","
+          << report_sequential / row.stage->report_ms << "\n";
+    }
+    if (!rows.empty()) {
+      const tracer::RayCounts& r = rows.front().frame.rays;
+      std::printf("\nRays per frame: %llu primary, %llu shadow, %llu secondary.\n",
+                  static_cast<unsigned long long>(r.primary),
+                  static_cast<unsigned long long>(r.shadow),
+                  static_cast<unsigned long long>(r.secondary));
+    }
+    std::printf("\n");
+  }
+
+  if (has_table("build")) {
+    std::printf("## Table 3.2: octree build (k-best of %d)\n\n", command.k);
+    std::printf("| build | threads | runs | best ms | median ms | depth limit | nodes | leaves | "
+                "bytes/triangle | same tree as sequential |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+    tracer::OctreeSettings octree;
+    octree.max_depth = base.bvh_depth;
+    octree.max_leaf_triangles = base.leaf_size;
+    const tracer::OctreeBvh sequential_tree(*scene, octree);
+    for (tracer::BuildMode mode : {tracer::BuildMode::sequential, tracer::BuildMode::parallel}) {
+      octree.build = mode;
+      std::vector<double> samples;
+      bool same = true;
+      tracer::AccelerationStats stats;
+      const double start = now_ms();
+      for (int run = 0; run < command.k; ++run) {
+        std::fprintf(stderr, "\rbench: %s build run %d/%d", tracer::build_mode_name(mode), run + 1,
+                     command.k);
+        const double t0 = now_ms();
+        const tracer::OctreeBvh tree(*scene, octree);
+        samples.push_back(now_ms() - t0);
+        same = same && tree.same_tree(sequential_tree);
+        stats = tree.stats();
+        if (now_ms() - start > command.budget_seconds * 1e3) break;
+      }
+      std::fprintf(stderr, "\n");
+      all_match = all_match && same;
+      const Timing t = summarise(samples);
+      const double per_triangle =
+          double(stats.bytes) / double(std::max<size_t>(scene->triangle_count(), 1));
+      std::printf("| %s | %s | %d | %.2f | %.2f | %d | %zu | %zu | %.1f | %s |\n",
+                  tracer::build_mode_name(mode), mode == tracer::BuildMode::parallel ? "async" : "1",
+                  t.runs, t.best_ms, t.median_ms, stats.depth_limit, stats.nodes, stats.leaves,
+                  per_triangle, same ? "yes" : "NO");
+      csv << "build," << tracer::build_mode_name(mode) << ",octree,,"
+          << (mode == tracer::BuildMode::parallel ? "async" : "1") << ",,," << t.runs << "," << t.best_ms << "," << t.median_ms
+          << ",,,,," << (same ? 0 : 1) << ",,\n";
+    }
+    std::printf("\nThe report: 22 ms sequential; its parallel build lost a box.\n");
+  }
+  if (!command.csv_path.empty()) write_text_file(command.csv_path, csv.str());
+  if (!all_match) {
+    std::fprintf(stderr, "bench: some stage did not reproduce the sequential image or tree\n");
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace tracelab

@@ -1,0 +1,27 @@
+#pragma once
+// `tracelab bench`: the report's Table 3.1 (every stage, k-best ms and
+// speed-up against `sequential`) and Table 3.2 (octree build, sequential and
+// parallel) on this machine. Each stage's image is checked against
+// `sequential` before its time is printed.
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "app/cli_options.h"
+
+namespace tracelab {
+
+struct BenchCommand {
+  RenderOptions options;
+  int k = 8;                       // k-best: the report's k
+  double budget_seconds = 120.0;   // stop repeating a stage after this long (at least one run)
+  std::vector<std::string> stages; // empty: every preset
+  std::vector<std::string> tables{"ladder", "build"};
+  std::string csv_path;
+};
+
+CLI::App* add_bench_command(CLI::App& app, BenchCommand& command);
+int run_bench_command(const BenchCommand& command);
+
+}  // namespace tracelab

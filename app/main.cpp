@@ -1,0 +1,42 @@
+// tracelab: a lab for the optimisation ladder of a CPU ray tracer.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "app/bench_command.h"
+#include "app/render_command.h"
+#include "tracer/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tracelab: what each optimisation of a ray tracer buys, in speed and correctness"};
+  app.require_subcommand(1);
+  tracelab::RenderCommand render;
+  tracelab::BenchCommand bench;
+  CLI::App* render_app = tracelab::add_render_command(app, render);
+  CLI::App* bench_app = tracelab::add_bench_command(app, bench);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "tracelab: error: %s\n", e.what());
+    return 2;
+  }
+  try {
+    if (render_app->parsed()) return tracelab::run_render_command(render);
+    if (bench_app->parsed()) return tracelab::run_bench_command(bench);
+  } catch (const tracer::InputError& e) {
+    std::fprintf(stderr, "tracelab: error: %s\n", e.what());
+    return 2;
+  } catch (const tracer::RenderError& e) {
+    std::fprintf(stderr, "tracelab: render failed: %s\n", e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "tracelab: error: out of memory (try a smaller --width/--height or --bvh-depth)\n");
+    return 1;
+  }
+  return 0;
+}

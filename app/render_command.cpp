@@ -1,0 +1,60 @@
+#include "app/render_command.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli_options.h"
+#include "app/scene_files.h"
+#include "app/stats_json.h"
+#include "tracer/renderer.h"
+#include "tracer/stage_table.h"
+
+namespace tracelab {
+
+CLI::App* add_render_command(CLI::App& app, RenderCommand& command) {
+  CLI::App* sub = app.add_subcommand("render", "Render one frame to a PNG and print its stats");
+  add_render_options(*sub, command.options, OptionSet::render);
+  sub->add_option("-o,--output", command.output, "PNG to write")->capture_default_str();
+  sub->add_option("--stats", command.stats_path, "Write the frame's stats as JSON here");
+  return sub;
+}
+
+int run_render_command(const RenderCommand& command) {
+  const tracer::RenderSettings settings = resolve_settings(command.options);
+  const auto scene = load_scene(command.options.scene);
+  tracer::Renderer renderer(scene);
+  const double build_ms = renderer.prepare(settings);
+  tracer::Image image;
+  const tracer::FrameStats frame = renderer.render(settings, image);
+  tracer::write_png(image, command.output);
+
+  const tracer::StagePreset* stage = tracer::stage_of(settings);
+  const tracer::AccelerationStats& a = frame.acceleration;
+  const double n = double(std::max<size_t>(scene->triangle_count(), 1));
+  std::printf("scene      %s: %zu triangles, %zu shapes, %zu materials, %.1f bytes/triangle\n",
+              scene->source.c_str(), scene->triangle_count(), scene->shapes.size(),
+              scene->materials.size(), double(scene->memory_bytes()) / n);
+  std::printf("stage      %s (%s + %s), %d thread%s\n", stage ? stage->name : "custom",
+              settings.acceleration.c_str(), settings.scheduler.c_str(), frame.threads,
+              frame.threads == 1 ? "" : "s");
+  if (a.nodes > 0)
+    std::printf("bvh        depth limit %d%s (deepest leaf %d), %zu nodes, %zu leaves, "
+                "<= %zu triangles/leaf, %.1f bytes/triangle, %s build %.2f ms\n",
+                a.depth_limit, settings.bvh_depth < 0 ? " (auto)" : "", a.depth, a.nodes,
+                a.leaves, a.max_leaf_triangles, double(a.bytes) / n,
+                tracer::build_mode_name(settings.build), build_ms);
+  std::printf("frame      %dx%d in %.1f ms, %.2f Mrays/s\n", settings.width, settings.height,
+              frame.render_ms, frame.mrays_per_second());
+  std::printf("rays       %llu primary, %llu shadow, %llu secondary\n",
+              static_cast<unsigned long long>(frame.rays.primary),
+              static_cast<unsigned long long>(frame.rays.shadow),
+              static_cast<unsigned long long>(frame.rays.secondary));
+  std::printf("wrote      %s\n", command.output.c_str());
+  if (!command.stats_path.empty()) {
+    write_text_file(command.stats_path, frame_stats_json(*scene, settings, frame, build_ms));
+    std::printf("wrote      %s\n", command.stats_path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace tracelab

@@ -1,0 +1,20 @@
+#pragma once
+// `tracelab render`: one frame to a PNG, with its stats.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "app/cli_options.h"
+
+namespace tracelab {
+
+struct RenderCommand {
+  RenderOptions options;
+  std::string output = "tracelab.png";
+  std::string stats_path;  // empty: no JSON
+};
+
+CLI::App* add_render_command(CLI::App& app, RenderCommand& command);
+int run_render_command(const RenderCommand& command);
+
+}  // namespace tracelab

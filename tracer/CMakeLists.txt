@@ -1,0 +1,23 @@
+# The tracer library: geometry, acceleration structures, schedulers, shading.
+# It links no GL, GLFW or ImGui: the viewer in app/ depends on it, never back.
+add_library(tracer STATIC
+  camera.cpp
+  flat_triangles.cpp
+  image.cpp
+  nested_shapes.cpp
+  obj_loader.cpp
+  octree_bvh.cpp
+  queue_scheduler.cpp
+  render_settings.cpp
+  renderer.cpp
+  row_thread_scheduler.cpp
+  scene.cpp
+  sequential_scheduler.cpp
+  stage_table.cpp
+  thread_pool.cpp
+  triangle_box_overlap.cpp
+  whitted_shader.cpp
+)
+target_include_directories(tracer PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tracer PUBLIC glm::glm Threads::Threads
+  PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB)

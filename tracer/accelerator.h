@@ -1,0 +1,32 @@
+#pragma once
+// What every acceleration structure offers the shader: the closest hit and a
+// yes/no occlusion test. Each structure is one file and one row of the table
+// in stage_table.cpp.
+#include <cstddef>
+#include <cstdint>
+
+#include "tracer/ray.h"
+
+namespace tracer {
+
+struct AccelerationStats {
+  size_t nodes = 0;                 // 0 for the brute-force structures
+  size_t leaves = 0;
+  size_t max_leaf_triangles = 0;
+  size_t triangle_references = 0;   // a triangle in several leaves counts each time
+  int depth = 0;                    // deepest leaf (root = 0)
+  int depth_limit = 0;              // the limit the build used
+  size_t bytes = 0;                 // nodes, index lists and the triangle layout
+};
+
+class Accelerator {
+ public:
+  virtual ~Accelerator() = default;
+  // The hit with the smallest (t, triangle id) for t > ray.t_min; ray.t_max is ignored.
+  virtual Hit closest_hit(const Ray& ray, TraversalCounters& counters) const = 0;
+  // True when some triangle is hit with ray.t_min < t < ray.t_max.
+  virtual bool occluded(const Ray& ray, TraversalCounters& counters) const = 0;
+  virtual AccelerationStats stats() const = 0;
+};
+
+}  // namespace tracer

@@ -1,0 +1,41 @@
+#include "tracer/flat_triangles.h"
+
+namespace tracer {
+
+FlatTriangleArrays::FlatTriangleArrays(const Scene& scene) {
+  const size_t n = scene.triangle_count();
+  v0.resize(n);
+  e1.resize(n);
+  e2.resize(n);
+  for (uint32_t id = 0; id < n; ++id) {
+    v0[id] = scene.vertex(id, 0);
+    e1[id] = scene.vertex(id, 1) - v0[id];
+    e2[id] = scene.vertex(id, 2) - v0[id];
+  }
+}
+
+Hit FlatTriangles::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+  Hit best;
+  const uint32_t n = uint32_t(triangles_.size());
+  counters.triangles_tested += n;
+  for (uint32_t id = 0; id < n; ++id) triangles_.test_closest(ray, id, best);
+  return best;
+}
+
+bool FlatTriangles::occluded(const Ray& ray, TraversalCounters& counters) const {
+  const uint32_t n = uint32_t(triangles_.size());
+  for (uint32_t id = 0; id < n; ++id) {
+    ++counters.triangles_tested;
+    if (triangles_.test_occluded(ray, id)) return true;
+  }
+  return false;
+}
+
+AccelerationStats FlatTriangles::stats() const {
+  AccelerationStats s;
+  s.bytes = triangles_.bytes();
+  s.triangle_references = triangles_.size();
+  return s;
+}
+
+}  // namespace tracer

@@ -1,0 +1,47 @@
+#pragma once
+// Stage 4's layout: every triangle in one array indexed by id, stored as
+// structure of arrays (v0, e1 = v1 - v0, e2 = v2 - v0) so the edges are formed
+// once, not per ray. The trees use it as their triangle store too.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "tracer/accelerator.h"
+#include "tracer/scene.h"
+#include "tracer/triangle_intersect.h"
+
+namespace tracer {
+
+struct FlatTriangleArrays {
+  std::vector<glm::vec3> v0;
+  std::vector<glm::vec3> e1;
+  std::vector<glm::vec3> e2;
+
+  explicit FlatTriangleArrays(const Scene& scene);
+  size_t size() const { return v0.size(); }
+  size_t bytes() const { return 3 * v0.size() * sizeof(glm::vec3); }
+  // The closest-hit step every structure shares: test one triangle, keep it if nearer.
+  void test_closest(const Ray& ray, uint32_t id, Hit& best) const {
+    TriangleHit h;
+    if (intersect_triangle(ray, v0[id], e1[id], e2[id], h) && is_closer(h.t, id, best))
+      best = {h.t, id, h.u, h.v};
+  }
+  bool test_occluded(const Ray& ray, uint32_t id) const {
+    TriangleHit h;
+    return intersect_triangle(ray, v0[id], e1[id], e2[id], h) && h.t < ray.t_max;
+  }
+};
+
+class FlatTriangles final : public Accelerator {
+ public:
+  explicit FlatTriangles(const Scene& scene) : triangles_(scene) {}
+  Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
+  bool occluded(const Ray& ray, TraversalCounters& counters) const override;
+  AccelerationStats stats() const override;
+
+ private:
+  FlatTriangleArrays triangles_;
+};
+
+}  // namespace tracer

@@ -1,0 +1,37 @@
+#include "tracer/image.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include <stb/stb_image_write.h>
+
+#include "tracer/error.h"
+
+namespace tracer {
+
+void write_png(const Image& image, const std::string& path) {
+  const std::string temporary = path + ".partial";
+  if (!stbi_write_png(temporary.c_str(), image.width, image.height, 4, image.rgba.data(),
+                      image.width * 4)) {
+    std::remove(temporary.c_str());
+    throw InputError(path + ": cannot write PNG");
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::remove(temporary.c_str());
+    throw InputError(path + ": cannot write PNG: " + error.message());
+  }
+}
+
+long count_differing_pixels(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height) return -1;
+  long differing = 0;
+  for (size_t i = 0; i < a.rgba.size(); i += 4)
+    if (a.rgba[i] != b.rgba[i] || a.rgba[i + 1] != b.rgba[i + 1] || a.rgba[i + 2] != b.rgba[i + 2] ||
+        a.rgba[i + 3] != b.rgba[i + 3])
+      ++differing;
+  return differing;
+}
+
+}  // namespace tracer

@@ -1,0 +1,30 @@
+#pragma once
+// The few material kinds the OBJ/MTL files we load actually use.
+#include <string>
+
+#include <glm/vec3.hpp>
+
+namespace tracer {
+
+enum class MaterialKind {
+  diffuse,     // illum 0-2 and anything unknown: Lambert with Kd
+  mirror,      // illum 3 and 5: perfect reflection weighted by Ks
+  dielectric,  // illum 4, 6 and 7: Fresnel-weighted reflection and refraction (Ni)
+};
+
+struct Material {
+  std::string name = "default";
+  MaterialKind kind = MaterialKind::diffuse;
+  glm::vec3 diffuse{0.5f};         // Kd
+  glm::vec3 specular{0.0f};        // Ks: the mirror's reflectance
+  glm::vec3 emission{0.0f};        // Ke: shown as emitted colour
+  float index_of_refraction = 1.5f;  // Ni, for dielectrics
+
+  bool is_emissive() const { return emission.x > 0.0f || emission.y > 0.0f || emission.z > 0.0f; }
+  bool casts_secondary_rays() const { return kind != MaterialKind::diffuse; }
+};
+
+// What a mesh viewer shows when the MTL is missing or names no such material.
+inline Material default_material() { return Material{}; }
+
+}  // namespace tracer

@@ -1,0 +1,55 @@
+#include "tracer/nested_shapes.h"
+
+#include "tracer/triangle_intersect.h"
+
+namespace tracer {
+
+NestedShapes::NestedShapes(const Scene& scene) {
+  shapes_.reserve(scene.shapes.size());
+  for (const Shape& shape : scene.shapes) {
+    ShapeTriangles& out = shapes_.emplace_back();
+    out.triangles.reserve(shape.triangles.size());
+    for (uint32_t id : shape.triangles)
+      out.triangles.push_back({scene.vertex(id, 0), scene.vertex(id, 1), scene.vertex(id, 2), id});
+  }
+}
+
+Hit NestedShapes::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+  Hit best;
+  for (const ShapeTriangles& shape : shapes_) {
+    counters.triangles_tested += shape.triangles.size();
+    for (const Triangle& tri : shape.triangles) {
+      // The edges are formed here, as the report did, with the same float
+      // subtraction the flat layout does once at build time.
+      TriangleHit h;
+      if (intersect_triangle(ray, tri.v0, tri.v1 - tri.v0, tri.v2 - tri.v0, h) &&
+          is_closer(h.t, tri.id, best))
+        best = {h.t, tri.id, h.u, h.v};
+    }
+  }
+  return best;
+}
+
+bool NestedShapes::occluded(const Ray& ray, TraversalCounters& counters) const {
+  for (const ShapeTriangles& shape : shapes_) {
+    for (const Triangle& tri : shape.triangles) {
+      ++counters.triangles_tested;
+      TriangleHit h;
+      if (intersect_triangle(ray, tri.v0, tri.v1 - tri.v0, tri.v2 - tri.v0, h) && h.t < ray.t_max)
+        return true;
+    }
+  }
+  return false;
+}
+
+AccelerationStats NestedShapes::stats() const {
+  AccelerationStats s;
+  s.bytes = shapes_.size() * sizeof(ShapeTriangles);
+  for (const ShapeTriangles& shape : shapes_) {
+    s.bytes += shape.triangles.size() * sizeof(Triangle);
+    s.triangle_references += shape.triangles.size();
+  }
+  return s;
+}
+
+}  // namespace tracer

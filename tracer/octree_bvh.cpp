@@ -1,0 +1,240 @@
+#include "tracer/octree_bvh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <future>
+#include <memory>
+#include <system_error>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "tracer/triangle_box_overlap.h"
+
+namespace tracer {
+
+int auto_octree_depth(size_t triangles, int max_leaf_triangles) {
+  const double per_leaf = double(std::max(max_leaf_triangles, 1));
+  if (double(triangles) <= per_leaf) return 0;
+  const int depth = int(std::ceil(std::log(double(triangles) / per_leaf) / std::log(4.0))) + 1;
+  return std::clamp(depth, 1, kMaxOctreeDepth);
+}
+
+namespace {
+
+// The tree as the recursion makes it, before it is laid out breadth-first.
+// Each subtree depends only on its box and its parent's triangle list, so the
+// parallel build cannot change it: the tasks share nothing they write.
+struct BuildNode {
+  Aabb box;  // unpadded
+  std::vector<uint32_t> triangles;
+  std::vector<std::unique_ptr<BuildNode>> children;  // octant order, empty ones dropped
+};
+
+struct BuildContext {
+  const Scene& scene;
+  const OctreeSettings& settings;
+  int depth_limit;
+  float min_box_edge;
+  float margin;  // padding for the overlap test and the stored boxes
+};
+
+Aabb octant(const Aabb& box, int index) {
+  const glm::vec3 c = box.center();
+  Aabb child;
+  child.lo = {index & 1 ? c.x : box.lo.x, index & 2 ? c.y : box.lo.y, index & 4 ? c.z : box.lo.z};
+  child.hi = {index & 1 ? box.hi.x : c.x, index & 2 ? box.hi.y : c.y, index & 4 ? box.hi.z : c.z};
+  return child;
+}
+
+bool is_leaf(const BuildContext& ctx, const BuildNode& node, int depth) {
+  const glm::vec3 e = node.box.extent();
+  return depth >= ctx.depth_limit ||
+         node.triangles.size() <= size_t(std::max(ctx.settings.max_leaf_triangles, 0)) ||
+         std::max({e.x, e.y, e.z}) < ctx.min_box_edge;
+}
+
+std::unique_ptr<BuildNode> build_child(const BuildContext& ctx, const BuildNode& parent,
+                                       int octant_index, int depth);
+
+void subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
+  if (is_leaf(ctx, node, depth)) return;
+  std::unique_ptr<BuildNode> children[8];
+  const bool parallel =
+      ctx.settings.build == BuildMode::parallel && depth < ctx.settings.parallel_task_depth;
+  if (parallel) {
+    std::future<std::unique_ptr<BuildNode>> tasks[8];
+    for (int i = 0; i < 8; ++i) {
+      try {
+        tasks[i] = std::async(std::launch::async, build_child, std::cref(ctx), std::cref(node), i,
+                              depth + 1);
+      } catch (const std::system_error&) {
+        // The system refused a thread: build this child here instead.
+        tasks[i] = std::async(std::launch::deferred, build_child, std::cref(ctx), std::cref(node),
+                              i, depth + 1);
+      }
+    }
+    for (int i = 0; i < 8; ++i) children[i] = tasks[i].get();
+  } else {
+    for (int i = 0; i < 8; ++i) children[i] = build_child(ctx, node, i, depth + 1);
+  }
+  for (auto& child : children)
+    if (child) node.children.push_back(std::move(child));
+  // An inner node keeps no triangles: they all live in the leaves below.
+  node.triangles.clear();
+  node.triangles.shrink_to_fit();
+}
+
+std::unique_ptr<BuildNode> build_child(const BuildContext& ctx, const BuildNode& parent,
+                                       int octant_index, int depth) {
+  auto child = std::make_unique<BuildNode>();
+  child->box = octant(parent.box, octant_index);
+  const Aabb test_box = child->box.padded(ctx.margin);
+  for (uint32_t id : parent.triangles)
+    if (triangle_overlaps_box(ctx.scene.vertex(id, 0), ctx.scene.vertex(id, 1),
+                              ctx.scene.vertex(id, 2), test_box))
+      child->triangles.push_back(id);
+  if (child->triangles.empty()) return nullptr;
+  subdivide(ctx, *child, depth);
+  return child;
+}
+
+}  // namespace
+
+OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) : triangles_(scene) {
+  depth_limit_ = settings.max_depth < 0
+                     ? auto_octree_depth(scene.triangle_count(), settings.max_leaf_triangles)
+                     : std::min(settings.max_depth, kMaxOctreeDepth);
+  const Aabb bounds = scene.bounds();
+  BuildNode root;
+  if (!bounds.empty()) {
+    root.box = bounds;
+    const glm::vec3 e = bounds.extent();
+    const glm::vec3 magnitude = glm::max(glm::abs(bounds.lo), glm::abs(bounds.hi));
+    // Relative to both the size and the distance from the origin, so the
+    // padding survives float rounding for scenes far from the origin.
+    const float margin =
+        1e-5f * (glm::length(e) + std::max({magnitude.x, magnitude.y, magnitude.z})) + 1e-30f;
+    const BuildContext ctx{scene, settings, depth_limit_,
+                           std::max({e.x, e.y, e.z}) * settings.min_box_fraction, margin};
+    root.triangles.resize(scene.triangle_count());
+    for (uint32_t id = 0; id < root.triangles.size(); ++id) root.triangles[id] = id;
+    subdivide(ctx, root, 0);
+
+    // Breadth-first layout: the children of a node are contiguous.
+    struct Pending {
+      const BuildNode* node;
+      uint32_t depth;
+    };
+    std::vector<Pending> order{{&root, 0}};
+    for (size_t i = 0; i < order.size(); ++i) {
+      const auto [build, depth] = order[i];
+      Node node;
+      node.box = build->box.padded(margin);
+      node.depth = depth;
+      if (build->children.empty()) {
+        node.is_leaf = 1;
+        node.first = uint32_t(leaf_triangles_.size());
+        node.count = uint32_t(build->triangles.size());
+        leaf_triangles_.insert(leaf_triangles_.end(), build->triangles.begin(),
+                               build->triangles.end());
+        depth_ = std::max(depth_, int(depth));
+      } else {
+        node.first = uint32_t(order.size());
+        node.count = uint32_t(build->children.size());
+        for (const auto& child : build->children) order.push_back({child.get(), depth + 1});
+      }
+      nodes_.push_back(node);
+    }
+  }
+}
+
+namespace {
+struct StackEntry {
+  uint32_t node;
+  float t_entry;
+};
+constexpr int kStackSize = 8 * kMaxOctreeDepth + 8;
+}  // namespace
+
+Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+  Hit best;
+  if (nodes_.empty()) return best;
+  const RayBoxQuery query(ray);
+  float t_root;
+  ++counters.boxes_tested;
+  if (!intersect_box(nodes_[0].box, query, ray.t_min, kInfinity, t_root)) return best;
+  StackEntry stack[kStackSize];
+  int top = 0;
+  stack[top++] = {0, t_root};
+  while (top > 0) {
+    const StackEntry entry = stack[--top];
+    // Prune only boxes that start beyond the best hit: a box entered exactly
+    // at best.t may still hold a lower-id triangle at the same distance.
+    if (entry.t_entry > best.t) continue;
+    const Node& node = nodes_[entry.node];
+    if (node.is_leaf) {
+      counters.triangles_tested += node.count;
+      for (uint32_t i = node.first; i < node.first + node.count; ++i)
+        triangles_.test_closest(ray, leaf_triangles_[i], best);
+      continue;
+    }
+    // Children near to far: push them far first.
+    StackEntry hits[8];
+    int hit_count = 0;
+    counters.boxes_tested += node.count;
+    for (uint32_t c = node.first; c < node.first + node.count; ++c) {
+      float t;
+      if (!intersect_box(nodes_[c].box, query, ray.t_min, best.t, t)) continue;
+      int slot = hit_count++;
+      while (slot > 0 && hits[slot - 1].t_entry < t) {  // keep sorted far to near
+        hits[slot] = hits[slot - 1];
+        --slot;
+      }
+      hits[slot] = {c, t};
+    }
+    for (int i = 0; i < hit_count; ++i) stack[top++] = hits[i];
+  }
+  return best;
+}
+
+bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
+  if (nodes_.empty()) return false;
+  const RayBoxQuery query(ray);
+  uint32_t stack[kStackSize];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    float t;
+    ++counters.boxes_tested;
+    if (!intersect_box(node.box, query, ray.t_min, ray.t_max, t)) continue;
+    if (node.is_leaf) {
+      for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+        ++counters.triangles_tested;
+        if (triangles_.test_occluded(ray, leaf_triangles_[i])) return true;
+      }
+      continue;
+    }
+    for (uint32_t c = node.first; c < node.first + node.count; ++c) stack[top++] = c;
+  }
+  return false;
+}
+
+AccelerationStats OctreeBvh::stats() const {
+  AccelerationStats s;
+  s.nodes = nodes_.size();
+  for (const Node& node : nodes_) {
+    if (!node.is_leaf) continue;
+    ++s.leaves;
+    s.max_leaf_triangles = std::max<size_t>(s.max_leaf_triangles, node.count);
+  }
+  s.triangle_references = leaf_triangles_.size();
+  s.depth = depth_;
+  s.depth_limit = depth_limit_;
+  s.bytes = nodes_.size() * sizeof(Node) + leaf_triangles_.size() * sizeof(uint32_t) +
+            triangles_.bytes();
+  return s;
+}
+
+}  // namespace tracer

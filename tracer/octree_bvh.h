@@ -1,0 +1,62 @@
+#pragma once
+// The report's BVH (stage 5): an octree of axis-aligned boxes. Each box splits
+// into 8 equal children; a triangle goes to every child it really overlaps;
+// empty children are dropped. Subdivision stops at the depth limit, at
+// max_leaf_triangles or fewer, or when a box gets too small.
+#include <cstdint>
+#include <vector>
+
+#include "tracer/aabb.h"
+#include "tracer/accelerator.h"
+#include "tracer/build_mode.h"
+#include "tracer/flat_triangles.h"
+#include "tracer/scene.h"
+
+namespace tracer {
+
+struct OctreeSettings {
+  int max_depth = -1;           // -1: auto_octree_depth(); 0: the root is the only leaf
+  int max_leaf_triangles = 8;   // a box with this many or fewer triangles is a leaf
+  float min_box_fraction = 1.0f / 4096.0f;  // stop below this share of the root's largest edge
+  BuildMode build = BuildMode::sequential;
+  int parallel_task_depth = 2;  // std::async tasks for the nodes above this depth
+};
+
+inline constexpr int kMaxOctreeDepth = 16;
+
+// No deeper than the scene needs: surfaces (what meshes are) fill about 4^d
+// cells at depth d, so d = log4(triangles / leaf size), rounded up, plus one.
+int auto_octree_depth(size_t triangles, int max_leaf_triangles);
+
+class OctreeBvh final : public Accelerator {
+ public:
+  struct Node {
+    Aabb box;            // padded, so that traversal is conservative
+    uint32_t first = 0;  // first child (inner node) or first entry of leaf_triangles_ (leaf)
+    uint32_t count : 26 = 0;  // children or triangles
+    uint32_t is_leaf : 1 = 0;
+    uint32_t depth : 5 = 0;   // root = 0
+    bool operator==(const Node&) const = default;
+  };
+
+  OctreeBvh(const Scene& scene, const OctreeSettings& settings);
+  Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
+  bool occluded(const Ray& ray, TraversalCounters& counters) const override;
+  AccelerationStats stats() const override;
+
+  // Breadth-first: a node's children are contiguous; the root is node 0.
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<uint32_t>& leaf_triangles() const { return leaf_triangles_; }
+  bool same_tree(const OctreeBvh& other) const {
+    return nodes_ == other.nodes_ && leaf_triangles_ == other.leaf_triangles_;
+  }
+
+ private:
+  FlatTriangleArrays triangles_;
+  std::vector<Node> nodes_;
+  std::vector<uint32_t> leaf_triangles_;
+  int depth_limit_ = 0;
+  int depth_ = 0;
+};
+
+}  // namespace tracer

@@ -1,0 +1,160 @@
+#include "tracer/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "tracer/camera.h"
+#include "tracer/error.h"
+#include "tracer/octree_bvh.h"
+#include "tracer/stage_table.h"
+
+namespace tracer {
+namespace {
+
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw InputError(message);
+}
+
+bool finite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+}  // namespace
+
+inline constexpr int kMaxImageEdge = 16384;
+inline constexpr int kMaxThreads = 1024;
+
+void validate_settings(const RenderSettings& s) {
+  const auto range = [](int lo, int hi, int got) {
+    return " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " +
+           std::to_string(got) + ")";
+  };
+  require(s.width >= 1 && s.width <= kMaxImageEdge, "--width" + range(1, kMaxImageEdge, s.width));
+  require(s.height >= 1 && s.height <= kMaxImageEdge,
+          "--height" + range(1, kMaxImageEdge, s.height));
+  require(s.threads >= 0 && s.threads <= kMaxThreads, "--threads" + range(1, kMaxThreads, s.threads));
+  require(s.bvh_depth >= -1 && s.bvh_depth <= kMaxOctreeDepth,
+          "--bvh-depth" + range(0, kMaxOctreeDepth, s.bvh_depth));
+  require(s.leaf_size >= 1 && s.leaf_size <= 1 << 20, "--leaf-size" + range(1, 1 << 20, s.leaf_size));
+  require(s.max_depth >= 0 && s.max_depth <= 64, "--max-depth" + range(0, 64, s.max_depth));
+  require(find_acceleration(s.acceleration) != nullptr,
+          "--accel: unknown structure '" + s.acceleration + "' (known: " + acceleration_names() + ")");
+  require(find_scheduler(s.scheduler) != nullptr,
+          "--scheduler: unknown scheduler '" + s.scheduler + "' (known: " + scheduler_names() + ")");
+  require(std::isfinite(s.vertical_fov_degrees) && s.vertical_fov_degrees > 0.0f &&
+              s.vertical_fov_degrees < 180.0f,
+          "--fov must be between 0 and 180 degrees");
+  if (s.camera) {
+    require(finite(s.camera->eye) && finite(s.camera->target) && finite(s.camera->up),
+            "--eye/--target/--up must be finite numbers");
+    require(s.camera->vertical_fov_degrees > 0.0f && s.camera->vertical_fov_degrees < 180.0f,
+            "--fov must be between 0 and 180 degrees");
+  }
+  for (const PointLight& light : s.lights)
+    require(finite(light.position) && std::isfinite(light.intensity) && light.intensity >= 0.0f,
+            "--light must be finite x,y,z with a non-negative intensity");
+}
+
+uint8_t encode_channel(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);  // NaN-free: the shader never makes NaN
+  return uint8_t(std::pow(c, 1.0f / 2.2f) * 255.0f + 0.5f);
+}
+
+Renderer::Renderer(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)) {}
+Renderer::~Renderer() = default;
+
+double Renderer::prepare(const RenderSettings& s) {
+  validate_settings(s);
+  const AccelerationKind& accel = *find_acceleration(s.acceleration);
+  std::string accel_key = s.acceleration;
+  if (accel.uses_tree_settings)
+    accel_key += "/" + std::to_string(s.bvh_depth) + "/" + std::to_string(s.leaf_size) + "/" +
+                 build_mode_name(s.build);
+  double build_ms = 0.0;
+  if (!accel_ || accel_key != accel_key_) {
+    accel_.reset();  // free the old structure before building the new one
+    const auto start = std::chrono::steady_clock::now();
+    accel_ = accel.build(*scene_, s);
+    build_ms = milliseconds_since(start);
+    accel_key_ = accel_key;
+  }
+  const SchedulerKind& scheduler = *find_scheduler(s.scheduler);
+  std::string scheduler_key = s.scheduler;
+  if (scheduler.uses_threads) scheduler_key += "/" + std::to_string(s.resolved_threads());
+  if (!scheduler_ || scheduler_key != scheduler_key_) {
+    scheduler_.reset();  // join the old pool first
+    scheduler_key_.clear();
+    scheduler_ = scheduler.make(s.resolved_threads());
+    scheduler_key_ = scheduler_key;
+  }
+  last_build_ms_ = build_ms;
+  return build_ms;
+}
+
+CameraSettings Renderer::camera_for(const RenderSettings& s) const {
+  if (s.camera) return *s.camera;
+  return frame_bounds(scene_->bounds(), s.vertical_fov_degrees, float(s.width) / float(s.height));
+}
+
+ShadingSettings Renderer::shading_for(const RenderSettings& s) const {
+  ShadingSettings shading;
+  shading.lights = s.lights.empty() ? std::vector<PointLight>{scene_->default_light()} : s.lights;
+  shading.ambient = s.ambient;
+  shading.max_depth = s.max_depth;
+  const Aabb bounds = scene_->bounds();
+  if (!bounds.empty()) {
+    const glm::vec3 magnitude = glm::max(glm::abs(bounds.lo), glm::abs(bounds.hi));
+    shading.ray_offset =
+        1e-4f * std::max(glm::length(bounds.extent()), std::max({magnitude.x, magnitude.y, magnitude.z}));
+  }
+  return shading;
+}
+
+FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl* control) {
+  FrameStats stats;
+  stats.build_ms = prepare(s);
+  const Camera camera(camera_for(s), s.width, s.height);
+  const WhittedShader shader(*scene_, *accel_, shading_for(s));
+  if (image.width != s.width || image.height != s.height) image = Image(s.width, s.height);
+
+  std::mutex totals_mutex;
+  const auto start = std::chrono::steady_clock::now();
+  const RectJob job = [&](const PixelRect& rect) {
+    RayCounts rays;
+    TraversalCounters traversal;
+    for (int y = rect.y0; y < rect.y1; ++y) {
+      if (control && control->cancel.load(std::memory_order_relaxed)) break;
+      for (int x = rect.x0; x < rect.x1; ++x) {
+        const glm::vec3 colour = shader.trace_primary(camera.primary_ray(x, y), rays, traversal);
+        uint8_t* out = image.pixel(x, y);
+        out[0] = encode_channel(colour.r);
+        out[1] = encode_channel(colour.g);
+        out[2] = encode_channel(colour.b);
+        out[3] = 255;
+      }
+      if (control && rect.x1 - rect.x0 == s.width) control->rows_done.fetch_add(1);
+    }
+    std::lock_guard lock(totals_mutex);
+    stats.rays += rays;
+    stats.traversal.boxes_tested += traversal.boxes_tested;
+    stats.traversal.triangles_tested += traversal.triangles_tested;
+  };
+  scheduler_->run(s.width, s.height, job);
+  stats.render_ms = milliseconds_since(start);
+  stats.complete = !(control && control->cancel.load());
+  stats.acceleration = accel_->stats();
+  stats.threads = scheduler_->threads() > 0 ? scheduler_->threads() : s.height;
+  return stats;
+}
+
+}  // namespace tracer

@@ -1,0 +1,71 @@
+#pragma once
+// Renders frames of one scene. Keeps the acceleration structure and the
+// scheduler (with its thread pool) alive between frames and rebuilds each only
+// when a setting it depends on changes.
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "tracer/accelerator.h"
+#include "tracer/image.h"
+#include "tracer/render_settings.h"
+#include "tracer/scene.h"
+#include "tracer/scheduler.h"
+#include "tracer/whitted_shader.h"
+
+namespace tracer {
+
+// Shared with whoever watches a frame (the viewer's UI thread).
+struct RenderControl {
+  std::atomic<bool> cancel{false};  // set to stop the frame; rows not started stay untouched
+  std::atomic<int> rows_done{0};
+};
+
+struct FrameStats {
+  double build_ms = 0.0;   // time to build the acceleration structure; 0 if it was reused
+  double render_ms = 0.0;
+  bool complete = true;    // false when cancelled
+  RayCounts rays;
+  TraversalCounters traversal;
+  AccelerationStats acceleration;
+  int threads = 1;         // workers the scheduler used (row-threads: one per row)
+
+  double mrays_per_second() const {
+    return render_ms > 0.0 ? double(rays.total()) / (render_ms * 1e3) : 0.0;
+  }
+};
+
+class Renderer {
+ public:
+  explicit Renderer(std::shared_ptr<const Scene> scene);
+  ~Renderer();
+
+  // Builds what the settings need; returns the build time in ms (0 if reused).
+  // Throws InputError for unknown names or impossible numbers.
+  double prepare(const RenderSettings& settings);
+  // Renders into image (resized to the settings). Throws RenderError when the
+  // scheduler cannot run (e.g. the system refuses a thread).
+  FrameStats render(const RenderSettings& settings, Image& image, RenderControl* control = nullptr);
+
+  const Scene& scene() const { return *scene_; }
+  const Accelerator& accelerator() const { return *accel_; }
+  // The camera and shading a frame with these settings uses.
+  CameraSettings camera_for(const RenderSettings& settings) const;
+  ShadingSettings shading_for(const RenderSettings& settings) const;
+
+ private:
+  std::shared_ptr<const Scene> scene_;
+  std::unique_ptr<Accelerator> accel_;
+  std::string accel_key_;
+  std::unique_ptr<Scheduler> scheduler_;
+  std::string scheduler_key_;
+  double last_build_ms_ = 0.0;
+};
+
+// Checks every number and name; throws InputError naming the offending field.
+void validate_settings(const RenderSettings& settings);
+
+// Linear radiance to an 8-bit sRGB-like value (clamp, then gamma 1/2.2).
+uint8_t encode_channel(float linear);
+
+}  // namespace tracer

@@ -1,0 +1,92 @@
+#include "tracer/stage_table.h"
+
+#include "tracer/flat_triangles.h"
+#include "tracer/nested_shapes.h"
+#include "tracer/octree_bvh.h"
+#include "tracer/queue_scheduler.h"
+#include "tracer/row_thread_scheduler.h"
+#include "tracer/sequential_scheduler.h"
+
+namespace tracer {
+namespace {
+
+std::unique_ptr<Accelerator> build_octree(const Scene& scene, const RenderSettings& s) {
+  OctreeSettings octree;
+  octree.max_depth = s.bvh_depth;
+  octree.max_leaf_triangles = s.leaf_size;
+  octree.build = s.build;
+  return std::make_unique<OctreeBvh>(scene, octree);
+}
+
+constexpr AccelerationKind kAccelerations[] = {
+    {"nested", "the report's list of shapes, each a list of triangles; every ray tests all",
+     false, [](const Scene& scene, const RenderSettings&) -> std::unique_ptr<Accelerator> {
+       return std::make_unique<NestedShapes>(scene);
+     }},
+    {"flat", "one flat triangle array (structure of arrays); every ray tests all", false,
+     [](const Scene& scene, const RenderSettings&) -> std::unique_ptr<Accelerator> {
+       return std::make_unique<FlatTriangles>(scene);
+     }},
+    {"octree", "the report's BVH: octree of boxes, exact triangle-box overlap", true,
+     build_octree},
+};
+
+constexpr SchedulerKind kSchedulers[] = {
+    {"sequential", "the calling thread, row by row", false,
+     [](int) -> std::unique_ptr<Scheduler> { return std::make_unique<SequentialScheduler>(); }},
+    {"row-threads", "one std::thread per image row, as the report", false,
+     [](int) -> std::unique_ptr<Scheduler> { return std::make_unique<RowThreadScheduler>(); }},
+    {"queue", "N persistent workers pulling row ranges from a locked queue", true,
+     [](int threads) -> std::unique_ptr<Scheduler> {
+       return std::make_unique<QueueScheduler>(threads);
+     }},
+};
+
+constexpr StagePreset kStages[] = {
+    {"sequential", "nested", "sequential", "1. sequential, scene as a list of shapes", 99933},
+    {"row-threads", "nested", "row-threads", "2. one std::thread per image row", 46130},
+    {"queue", "nested", "queue", "3. N workers pulling row ranges from a locked queue", 45207},
+    {"flat", "flat", "queue", "4. scene flattened into one triangle list", 43063},
+    {"octree", "octree", "queue", "5. BVH: octree of AABBs", 343},
+};
+
+template <typename Row>
+const Row* find_row(std::span<const Row> rows, const std::string& name) {
+  for (const Row& row : rows)
+    if (name == row.name) return &row;
+  return nullptr;
+}
+
+template <typename Row>
+std::string join_names(std::span<const Row> rows) {
+  std::string names;
+  for (const Row& row : rows) names += (names.empty() ? "" : ", ") + std::string(row.name);
+  return names;
+}
+
+}  // namespace
+
+std::span<const AccelerationKind> acceleration_kinds() { return kAccelerations; }
+std::span<const SchedulerKind> scheduler_kinds() { return kSchedulers; }
+std::span<const StagePreset> stage_presets() { return kStages; }
+
+const AccelerationKind* find_acceleration(const std::string& name) {
+  return find_row(acceleration_kinds(), name);
+}
+const SchedulerKind* find_scheduler(const std::string& name) {
+  return find_row(scheduler_kinds(), name);
+}
+const StagePreset* find_stage(const std::string& name) { return find_row(stage_presets(), name); }
+
+const StagePreset* stage_of(const RenderSettings& settings) {
+  for (const StagePreset& stage : stage_presets())
+    if (settings.acceleration == stage.acceleration && settings.scheduler == stage.scheduler)
+      return &stage;
+  return nullptr;
+}
+
+std::string acceleration_names() { return join_names(acceleration_kinds()); }
+std::string scheduler_names() { return join_names(scheduler_kinds()); }
+std::string stage_names() { return join_names(stage_presets()); }
+
+}  // namespace tracer

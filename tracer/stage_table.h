@@ -1,0 +1,53 @@
+#pragma once
+// The name tables the CLI, the bench and the viewer all read. A stage is a
+// pair (acceleration structure, scheduler); the report's stages are presets.
+// A new structure or scheduler is one new file and one new row here.
+#include <memory>
+#include <span>
+#include <string>
+
+#include "tracer/accelerator.h"
+#include "tracer/render_settings.h"
+#include "tracer/scene.h"
+#include "tracer/scheduler.h"
+
+namespace tracer {
+
+struct AccelerationKind {
+  const char* name;
+  const char* summary;
+  bool uses_tree_settings;  // reads bvh_depth, leaf_size and build
+  std::unique_ptr<Accelerator> (*build)(const Scene&, const RenderSettings&);
+};
+
+struct SchedulerKind {
+  const char* name;
+  const char* summary;
+  bool uses_threads;  // reads RenderSettings::threads
+  std::unique_ptr<Scheduler> (*make)(int threads);
+};
+
+struct StagePreset {
+  const char* name;
+  const char* acceleration;
+  const char* scheduler;
+  const char* summary;
+  double report_ms;  // the Minho report's time (1024x768, CornellBox-Water); 0: not in the report
+};
+
+std::span<const AccelerationKind> acceleration_kinds();
+std::span<const SchedulerKind> scheduler_kinds();
+std::span<const StagePreset> stage_presets();
+
+// nullptr when the name is unknown.
+const AccelerationKind* find_acceleration(const std::string& name);
+const SchedulerKind* find_scheduler(const std::string& name);
+const StagePreset* find_stage(const std::string& name);
+// The preset matching the settings' pair, or nullptr for a custom pair.
+const StagePreset* stage_of(const RenderSettings& settings);
+// "a, b, c": for error messages and help text.
+std::string acceleration_names();
+std::string scheduler_names();
+std::string stage_names();
+
+}  // namespace tracer

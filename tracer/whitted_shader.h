@@ -1,0 +1,59 @@
+#pragma once
+// The per-pixel shading, written once for every stage (Whitted 1980):
+//   colour = Ke + Kd * (ambient + sum over lights of I * max(0, N.L) * visible)
+//          + Ks * reflected                     (mirror: illum 3, 5)
+//          + F * reflected + (1 - F) * refracted (dielectric: illum 4, 6, 7)
+// with one shadow ray per light, no distance fall-off, and Fresnel F from Ni.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "tracer/accelerator.h"
+#include "tracer/scene.h"
+
+namespace tracer {
+
+struct RayCounts {
+  uint64_t primary = 0;
+  uint64_t shadow = 0;
+  uint64_t secondary = 0;  // reflection and refraction
+  uint64_t total() const { return primary + shadow + secondary; }
+  RayCounts& operator+=(const RayCounts& o) {
+    primary += o.primary;
+    shadow += o.shadow;
+    secondary += o.secondary;
+    return *this;
+  }
+};
+
+struct ShadingSettings {
+  std::vector<PointLight> lights;
+  float ambient = 0.1f;
+  int max_depth = 5;
+  // Secondary rays start this far off the surface along the geometric normal,
+  // against self-intersection ("shadow acne"). Scaled to the scene's size.
+  float ray_offset = 1e-4f;
+};
+
+class WhittedShader {
+ public:
+  WhittedShader(const Scene& scene, const Accelerator& accel, const ShadingSettings& settings);
+  // Linear radiance along a primary ray.
+  glm::vec3 trace_primary(const Ray& ray, RayCounts& rays, TraversalCounters& traversal) const;
+
+ private:
+  glm::vec3 trace(const Ray& ray, int depth, RayCounts& rays, TraversalCounters& traversal) const;
+  glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, RayCounts& rays,
+                  TraversalCounters& traversal) const;
+  glm::vec3 direct_light(const glm::vec3& point, const glm::vec3& normal,
+                         const glm::vec3& shadow_origin, RayCounts& rays,
+                         TraversalCounters& traversal) const;
+
+  const Scene& scene_;
+  const Accelerator& accel_;
+  ShadingSettings settings_;
+  bool secondary_rays_;  // false for scenes without mirror or glass
+};
+
+}  // namespace tracer

@@ -2,7 +2,9 @@ cmake_minimum_required(VERSION 3.22)
 project(tracelab VERSION 0.1.0 LANGUAGES CXX)
 
 # All build-time settings in one place.
-option(TRACELAB_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+# x86-64-v3 = AVX2 + FMA: what the SIMD paths are written for, and (unlike
+# -march=native on an AVX-512 machine) what valgrind can still run.
+set(TRACELAB_ARCH "x86-64-v3" CACHE STRING "Target for -march ('' for the compiler's default)")
 option(TRACELAB_TESTS "Build the GoogleTest suite" ON)
 option(TRACELAB_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(TRACELAB_APP "Build the tracelab command-line program" ON)
@@ -19,8 +21,15 @@ endif()
 # Determinism: every stage must give a bitwise-identical image, so the compiler
 # must never fuse a*b+c into one FMA in one code path and not in another.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
-if(TRACELAB_NATIVE)
-  add_compile_options(-march=native)
+if(TRACELAB_ARCH STREQUAL "x86-64-v3" AND EXISTS /proc/cpuinfo)
+  file(READ /proc/cpuinfo _cpuinfo)
+  if(NOT _cpuinfo MATCHES "avx2")
+    message(STATUS "tracelab: this CPU has no AVX2; building for the default target")
+    set(TRACELAB_ARCH "")
+  endif()
+endif()
+if(TRACELAB_ARCH)
+  add_compile_options(-march=${TRACELAB_ARCH})
 endif()
 if(TRACELAB_SANITIZE)
   add_compile_options(-fsanitize=${TRACELAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)

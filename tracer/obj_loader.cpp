@@ -141,6 +141,48 @@ Material convert_material(const tinyobj::material_t& m) {
   return material;
 }
 
+std::string between(const std::string& text, const std::string& open, const std::string& close) {
+  const size_t start = text.find(open);
+  if (start == std::string::npos) return {};
+  const size_t begin = start + open.size();
+  const size_t end = text.find(close, begin);
+  return end == std::string::npos ? std::string() : text.substr(begin, end - begin);
+}
+
+// tinyobjloader's warnings, reworded as one line per problem. A missing MTL
+// makes every `usemtl` unknown too: that is one problem, so one warning.
+void report_warnings(const std::string& path, const std::string& warnings, const WarningSink& warn) {
+  std::set<std::string> seen;
+  std::vector<std::string> lines;
+  std::istringstream stream(warnings);
+  for (std::string text; std::getline(stream, text);)
+    if (!text.empty() && seen.insert(text).second) lines.push_back(text);
+  bool missing_library = false;
+  for (const std::string& text : lines) {
+    const std::string library = between(text, "Material file [ ", " ]");
+    if (library.empty()) continue;
+    missing_library = true;
+    warn(path + ": material library '" + library +
+         "' not found; using the default grey diffuse material");
+  }
+  for (const std::string& text : lines) {
+    if (text.find("Material file [") != std::string::npos ||
+        text.find("Failed to load material file") != std::string::npos)
+      continue;
+    // tracelab reads neither dissolve nor transparency, so which wins is moot.
+    if (text.find("Both `d` and `Tr`") != std::string::npos) continue;
+    std::string material = between(text, "material [ '", "' ]");
+    if (material.empty()) material = between(text, "material [ ", " ]");
+    if (!material.empty()) {
+      if (!missing_library)
+        warn(path + ": unknown material '" + material +
+             "'; using the default grey diffuse material");
+      continue;
+    }
+    warn(path + ": " + text);
+  }
+}
+
 }  // namespace
 
 Scene load_obj(const std::string& path, const WarningSink& warn) {
@@ -157,12 +199,7 @@ Scene load_obj(const std::string& path, const WarningSink& warn) {
     while (!message.empty() && message.back() == '\n') message.pop_back();
     throw InputError(path + ": " + (message.empty() ? "cannot parse file" : message));
   }
-  // One line per distinct problem: sibenik.obj would otherwise repeat its
-  // missing-material warning for every group.
-  std::set<std::string> seen;
-  std::istringstream warnings(reader.Warning());
-  for (std::string text; std::getline(warnings, text);)
-    if (!text.empty() && seen.insert(text).second) warn(path + ": " + text);
+  report_warnings(path, reader.Warning(), warn);
 
   Scene scene;
   scene.source = path;

@@ -26,7 +26,8 @@ namespace {
 // Each subtree depends only on its box and its parent's triangle list, so the
 // parallel build cannot change it: the tasks share nothing they write.
 struct BuildNode {
-  Aabb box;  // unpadded
+  Aabb box;     // the octree cell, unpadded
+  Aabb bounds;  // what of the cell the triangles below can reach: see tighten()
   std::vector<uint32_t> triangles;
   std::vector<std::unique_ptr<BuildNode>> children;  // octant order, empty ones dropped
 };
@@ -57,8 +58,29 @@ bool is_leaf(const BuildContext& ctx, const BuildNode& node, int depth) {
 std::unique_ptr<BuildNode> build_child(const BuildContext& ctx, const BuildNode& parent,
                                        int octant_index, int depth);
 
+// The cell clipped to the bounds of its triangles. Every point of a triangle
+// inside the cell lies in both, so traversal may skip whatever else the cell
+// holds: empty space in a wall's leaves, say. The octree itself (cells,
+// triangle lists) is the report's; only the boxes the rays test are tighter.
+void tighten(const BuildContext& ctx, BuildNode& node) {
+  Aabb reach;
+  if (node.children.empty()) {
+    for (uint32_t id : node.triangles)
+      for (int corner = 0; corner < 3; ++corner) reach.extend(ctx.scene.vertex(id, corner));
+  } else {
+    for (const auto& child : node.children) reach.extend(child->bounds);
+  }
+  const Aabb cell = node.box.padded(ctx.margin);
+  node.bounds.lo = glm::max(reach.lo, cell.lo);
+  node.bounds.hi = glm::min(reach.hi, cell.hi);
+  // A triangle that only grazes the padded cell can leave an axis inverted.
+  const glm::vec3 lo = glm::min(node.bounds.lo, node.bounds.hi);
+  node.bounds.hi = glm::max(node.bounds.lo, node.bounds.hi);
+  node.bounds.lo = lo;
+}
+
 void subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
-  if (is_leaf(ctx, node, depth)) return;
+  if (is_leaf(ctx, node, depth)) return tighten(ctx, node);
   std::unique_ptr<BuildNode> children[8];
   const bool parallel =
       ctx.settings.build == BuildMode::parallel && depth < ctx.settings.parallel_task_depth;
@@ -80,6 +102,7 @@ void subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
   }
   for (auto& child : children)
     if (child) node.children.push_back(std::move(child));
+  tighten(ctx, node);
   // An inner node keeps no triangles: they all live in the leaves below.
   node.triangles.clear();
   node.triangles.shrink_to_fit();
@@ -130,7 +153,7 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) : trian
     for (size_t i = 0; i < order.size(); ++i) {
       const auto [build, depth] = order[i];
       Node node;
-      node.box = build->box.padded(margin);
+      node.box = build->bounds.padded(margin);
       node.depth = depth;
       if (build->children.empty()) {
         node.is_leaf = 1;
@@ -142,7 +165,12 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) : trian
       } else {
         node.first = uint32_t(order.size());
         node.count = uint32_t(build->children.size());
-        for (const auto& child : build->children) order.push_back({child.get(), depth + 1});
+        node.child_boxes = uint32_t(child_boxes_.size());
+        ChildBoxes& boxes = child_boxes_.emplace_back();
+        for (int lane = 0; const auto& child : build->children) {
+          boxes.set(lane++, child->bounds.padded(margin));
+          order.push_back({child.get(), depth + 1});
+        }
       }
       nodes_.push_back(node);
     }
@@ -180,18 +208,21 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
       continue;
     }
     // Children near to far: push them far first.
-    StackEntry hits[8];
-    int hit_count = 0;
+    float t_entry[ChildBoxes::kWidth];
+    uint32_t mask =
+        intersect_child_boxes(child_boxes_[node.child_boxes], query, ray.t_min, best.t, t_entry);
     counters.boxes_tested += node.count;
-    for (uint32_t c = node.first; c < node.first + node.count; ++c) {
-      float t;
-      if (!intersect_box(nodes_[c].box, query, ray.t_min, best.t, t)) continue;
+    StackEntry hits[ChildBoxes::kWidth];
+    int hit_count = 0;
+    for (; mask != 0; mask &= mask - 1) {
+      const int lane = __builtin_ctz(mask);
+      const float t = t_entry[lane];
       int slot = hit_count++;
       while (slot > 0 && hits[slot - 1].t_entry < t) {  // keep sorted far to near
         hits[slot] = hits[slot - 1];
         --slot;
       }
-      hits[slot] = {c, t};
+      hits[slot] = {node.first + uint32_t(lane), t};
     }
     for (int i = 0; i < hit_count; ++i) stack[top++] = hits[i];
   }
@@ -201,22 +232,26 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
 bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
   if (nodes_.empty()) return false;
   const RayBoxQuery query(ray);
+  float t_root;
+  ++counters.boxes_tested;
+  if (!intersect_box(nodes_[0].box, query, ray.t_min, ray.t_max, t_root)) return false;
   uint32_t stack[kStackSize];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
-    float t;
-    ++counters.boxes_tested;
-    if (!intersect_box(node.box, query, ray.t_min, ray.t_max, t)) continue;
     if (node.is_leaf) {
-      for (uint32_t i = node.first; i < node.first + node.count; ++i) {
-        ++counters.triangles_tested;
+      counters.triangles_tested += node.count;
+      for (uint32_t i = node.first; i < node.first + node.count; ++i)
         if (triangles_.test_occluded(ray, leaf_triangles_[i])) return true;
-      }
       continue;
     }
-    for (uint32_t c = node.first; c < node.first + node.count; ++c) stack[top++] = c;
+    // Any order will do for a yes/no answer: push every child the ray enters.
+    float t_entry[ChildBoxes::kWidth];
+    uint32_t mask =
+        intersect_child_boxes(child_boxes_[node.child_boxes], query, ray.t_min, ray.t_max, t_entry);
+    counters.boxes_tested += node.count;
+    for (; mask != 0; mask &= mask - 1) stack[top++] = node.first + uint32_t(__builtin_ctz(mask));
   }
   return false;
 }
@@ -232,8 +267,8 @@ AccelerationStats OctreeBvh::stats() const {
   s.triangle_references = leaf_triangles_.size();
   s.depth = depth_;
   s.depth_limit = depth_limit_;
-  s.bytes = nodes_.size() * sizeof(Node) + leaf_triangles_.size() * sizeof(uint32_t) +
-            triangles_.bytes();
+  s.bytes = nodes_.size() * sizeof(Node) + child_boxes_.size() * sizeof(ChildBoxes) +
+            leaf_triangles_.size() * sizeof(uint32_t) + triangles_.bytes();
   return s;
 }
 

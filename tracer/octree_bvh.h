@@ -9,6 +9,7 @@
 #include "tracer/aabb.h"
 #include "tracer/accelerator.h"
 #include "tracer/build_mode.h"
+#include "tracer/child_boxes.h"
 #include "tracer/flat_triangles.h"
 #include "tracer/scene.h"
 
@@ -33,6 +34,7 @@ class OctreeBvh final : public Accelerator {
   struct Node {
     Aabb box;            // padded, so that traversal is conservative
     uint32_t first = 0;  // first child (inner node) or first entry of leaf_triangles_ (leaf)
+    uint32_t child_boxes = 0;  // inner nodes: index into child_boxes_
     uint32_t count : 26 = 0;  // children or triangles
     uint32_t is_leaf : 1 = 0;
     uint32_t depth : 5 = 0;   // root = 0
@@ -55,6 +57,7 @@ class OctreeBvh final : public Accelerator {
   FlatTriangleArrays triangles_;
   std::vector<Node> nodes_;
   std::vector<uint32_t> leaf_triangles_;
+  std::vector<ChildBoxes> child_boxes_;  // traversal's copy of each inner node's child boxes
   int depth_limit_ = 0;
   int depth_ = 0;
 };

@@ -1,0 +1,56 @@
+#pragma once
+// What the tests share: where the scenes live, loading one with its warnings
+// kept, small OBJ files written on the fly, and rendering in one call.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tracer/image.h"
+#include "tracer/render_settings.h"
+#include "tracer/scene.h"
+
+namespace tracer::tests {
+
+// A file under the repository's scenes/ ("default.obj", "tests/cube.obj").
+std::string scene_path(const std::string& relative);
+// A file of the optional shared scene collection; tests GTEST_SKIP() when
+// shared_scene_exists() is false.
+std::string shared_scene_path(const std::string& name);
+bool shared_scene_exists(const std::string& name);
+
+struct LoadedScene {
+  Scene scene;
+  std::vector<std::string> warnings;  // what load_obj reported, in order
+};
+// load_obj with the warnings collected instead of printed.
+LoadedScene load_with_warnings(const std::string& path);
+// load_obj for scenes that must load cleanly: a warning fails the test.
+std::shared_ptr<const Scene> load_scene(const std::string& path);
+
+// A fresh directory under the system's temp dir, removed with everything in it
+// when the object goes. Unique per process and per object, so tests run in
+// parallel by ctest never share a file.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  // Writes text (bytes as given, no newline translation); returns the file's path.
+  std::string write(const std::string& name, const std::string& text) const;
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// One frame through tracer::Renderer, as the CLI would render it.
+Image render_image(std::shared_ptr<const Scene> scene, const RenderSettings& settings);
+
+// Pixels whose RGB is not 0 (alpha is always 255).
+long count_lit_pixels(const Image& image);
+
+}  // namespace tracer::tests

@@ -21,6 +21,10 @@ endif()
 # Determinism: every stage must give a bitwise-identical image, so the compiler
 # must never fuse a*b+c into one FMA in one code path and not in another.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# GCC 12 warns about std::string's own memcpy at -O3 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(TRACELAB_ARCH STREQUAL "x86-64-v3" AND EXISTS /proc/cpuinfo)
   file(READ /proc/cpuinfo _cpuinfo)
   if(NOT _cpuinfo MATCHES "avx2")

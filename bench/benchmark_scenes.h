@@ -13,7 +13,7 @@ namespace tracelab::bench {
 struct SceneFile {
   std::string name;  // as in benchmark names: "default", "CornellBox-Water"
   std::string path;
-  bool shared;       // from TRACELAB_SHARED_SCENES_DIR, which some machines lack
+  bool shared;  // from TRACELAB_SHARED_SCENES_DIR, which some machines lack
 };
 
 // scenes/<name>.obj in this repository.

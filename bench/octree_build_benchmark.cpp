@@ -30,7 +30,8 @@ struct BuildCase {
   tracer::AccelerationStats stats;
 };
 
-std::string check(BuildCase& c, const tracer::Scene& scene, const tracer::OctreeSettings& settings) {
+std::string check(BuildCase& c, const tracer::Scene& scene,
+                  const tracer::OctreeSettings& settings) {
   const tracer::OctreeBvh tree(scene, settings);
   c.stats = tree.stats();
   if (c.mode == tracer::BuildMode::sequential) return {};

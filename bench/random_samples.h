@@ -15,9 +15,7 @@ class RandomSamples {
   explicit RandomSamples(uint32_t seed) : engine_(seed) {}
 
   // Uniform in [lo, hi): the top 24 bits, exactly representable as a float.
-  float uniform(float lo, float hi) {
-    return lo + (hi - lo) * (float(engine_() >> 8) * 0x1p-24f);
-  }
+  float uniform(float lo, float hi) { return lo + (hi - lo) * (float(engine_() >> 8) * 0x1p-24f); }
   // Uniform in the box [lo, hi). One statement per axis: the order in which
   // function arguments are evaluated is unspecified.
   glm::vec3 uniform(const glm::vec3& lo, const glm::vec3& hi) {

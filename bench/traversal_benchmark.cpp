@@ -43,8 +43,8 @@ std::vector<TraversalScene> traversal_scenes() {
 // Brute-force structures (stats().nodes == 0) test every triangle for every
 // ray, so they get a coarser grid. Both grids are 4:3 and see the same view.
 struct RayGrid {
-  int width;
-  int height;
+  int width = 0;
+  int height = 0;
 };
 constexpr RayGrid kBruteForceGrid{64, 48};
 constexpr RayGrid kTreeGrid{256, 192};
@@ -94,7 +94,9 @@ const Reference& flat_reference(const SceneFile& file, const tracer::Scene& scen
   return entry->second;
 }
 
-bool same_bits(float a, float b) { return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b); }
+bool same_bits(float a, float b) {
+  return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b);
+}
 
 bool same_hit(const tracer::Hit& a, const tracer::Hit& b) {
   return a.triangle == b.triangle && same_bits(a.t, b.t) && same_bits(a.u, b.u) &&

@@ -1,9 +1,12 @@
 #pragma once
 // The boxes of up to 8 sibling nodes in structure-of-arrays form, so one pass
-// of 8-wide arithmetic tests a ray against all of them (the compiler turns the
-// loop below into AVX on this machine). Unused lanes hold an inverted box
-// (lo = +inf, hi = -inf), which every ray misses.
+// of 8-wide arithmetic tests a ray against all of them. Unused lanes hold an
+// inverted box (lo = +inf, hi = -inf), which every ray misses.
 #include <cstdint>
+
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 
 #include "tracer/aabb.h"
 
@@ -11,50 +14,64 @@ namespace tracer {
 
 struct alignas(32) ChildBoxes {
   static constexpr int kWidth = 8;
-  float lo[3][kWidth];
-  float hi[3][kWidth];
+  float planes[2][3][kWidth];  // [0: lo, 1: hi][axis][lane]
 
   ChildBoxes() {
     for (int axis = 0; axis < 3; ++axis)
       for (int i = 0; i < kWidth; ++i) {
-        lo[axis][i] = kInfinity;
-        hi[axis][i] = -kInfinity;
+        planes[0][axis][i] = kInfinity;
+        planes[1][axis][i] = -kInfinity;
       }
   }
   void set(int lane, const Aabb& box) {
     for (int axis = 0; axis < 3; ++axis) {
-      lo[axis][lane] = box.lo[axis];
-      hi[axis][lane] = box.hi[axis];
+      planes[0][axis][lane] = box.lo[axis];
+      planes[1][axis][lane] = box.hi[axis];
     }
   }
 };
 
-// The same slab test as intersect_box(), lane by lane: same operations, same
-// NaN behaviour. Returns a bit mask of the lanes hit; t_entry[i] is valid for them.
+// The slab test of intersect_box(), lane by lane, with the same operations and
+// the same NaN rule (a NaN distance never narrows the interval: max/min keep
+// their second operand when either is NaN, as `a > b ? a : b` does). Returns a
+// bit mask of the lanes hit; t_entry[i] is valid for those lanes.
 inline uint32_t intersect_child_boxes(const ChildBoxes& boxes, const RayBoxQuery& q, float t_min,
                                       float t_max, float (&t_entry)[ChildBoxes::kWidth]) {
-  const float* near_plane[3];
-  const float* far_plane[3];
+#if defined(__AVX__)
+  __m256 lo = _mm256_set1_ps(t_min);
+  __m256 hi = _mm256_set1_ps(t_max);
   for (int axis = 0; axis < 3; ++axis) {
-    near_plane[axis] = q.negative[axis] ? boxes.hi[axis] : boxes.lo[axis];
-    far_plane[axis] = q.negative[axis] ? boxes.lo[axis] : boxes.hi[axis];
+    const int near_side = q.negative[axis] ? 1 : 0;
+    const __m256 origin = _mm256_set1_ps(q.origin[axis]);
+    const __m256 inv = _mm256_set1_ps(q.inv_direction[axis]);
+    const __m256 near_plane = _mm256_load_ps(boxes.planes[near_side][axis]);
+    const __m256 far_plane = _mm256_load_ps(boxes.planes[1 - near_side][axis]);
+    const __m256 t_near = _mm256_mul_ps(_mm256_sub_ps(near_plane, origin), inv);
+    const __m256 t_far = _mm256_mul_ps(_mm256_sub_ps(far_plane, origin), inv);
+    lo = _mm256_max_ps(t_near, lo);
+    hi = _mm256_min_ps(t_far, hi);
   }
-  float t_exit[ChildBoxes::kWidth];
+  _mm256_storeu_ps(t_entry, lo);
+  return uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(lo, hi, _CMP_LE_OQ)));
+#else
+  uint32_t mask = 0;
   for (int i = 0; i < ChildBoxes::kWidth; ++i) {
     float lo = t_min;
     float hi = t_max;
     for (int axis = 0; axis < 3; ++axis) {
-      const float t_near = (near_plane[axis][i] - q.origin[axis]) * q.inv_direction[axis];
-      const float t_far = (far_plane[axis][i] - q.origin[axis]) * q.inv_direction[axis];
+      const int near_side = q.negative[axis] ? 1 : 0;
+      const float t_near =
+          (boxes.planes[near_side][axis][i] - q.origin[axis]) * q.inv_direction[axis];
+      const float t_far =
+          (boxes.planes[1 - near_side][axis][i] - q.origin[axis]) * q.inv_direction[axis];
       lo = t_near > lo ? t_near : lo;
       hi = t_far < hi ? t_far : hi;
     }
     t_entry[i] = lo;
-    t_exit[i] = hi;
+    mask |= uint32_t(lo <= hi) << i;
   }
-  uint32_t mask = 0;
-  for (int i = 0; i < ChildBoxes::kWidth; ++i) mask |= uint32_t(t_entry[i] <= t_exit[i]) << i;
   return mask;
+#endif
 }
 
 }  // namespace tracer

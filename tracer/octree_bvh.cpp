@@ -9,6 +9,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "tracer/mailbox.h"
 #include "tracer/triangle_box_overlap.h"
 
 namespace tracer {
@@ -195,6 +196,7 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   StackEntry stack[kStackSize];
   int top = 0;
   stack[top++] = {0, t_root};
+  Mailbox mailbox;
   while (top > 0) {
     const StackEntry entry = stack[--top];
     // Prune only boxes that start beyond the best hit: a box entered exactly
@@ -202,9 +204,12 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
     if (entry.t_entry > best.t) continue;
     const Node& node = nodes_[entry.node];
     if (node.is_leaf) {
-      counters.triangles_tested += node.count;
-      for (uint32_t i = node.first; i < node.first + node.count; ++i)
-        triangles_.test_closest(ray, leaf_triangles_[i], best);
+      for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+        const uint32_t id = leaf_triangles_[i];
+        if (mailbox.seen(id)) continue;
+        ++counters.triangles_tested;
+        triangles_.test_closest(ray, id, best);
+      }
       continue;
     }
     // Children near to far: push them far first.
@@ -238,12 +243,16 @@ bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
   uint32_t stack[kStackSize];
   int top = 0;
   stack[top++] = 0;
+  Mailbox mailbox;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
     if (node.is_leaf) {
-      counters.triangles_tested += node.count;
-      for (uint32_t i = node.first; i < node.first + node.count; ++i)
-        if (triangles_.test_occluded(ray, leaf_triangles_[i])) return true;
+      for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+        const uint32_t id = leaf_triangles_[i];
+        if (mailbox.seen(id)) continue;
+        ++counters.triangles_tested;
+        if (triangles_.test_occluded(ray, id)) return true;
+      }
       continue;
     }
     // Any order will do for a yes/no answer: push every child the ray enters.

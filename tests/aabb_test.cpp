@@ -138,7 +138,8 @@ TEST(Aabb, RaysThroughInteriorAlwaysHit) {
   std::uniform_real_distribution<float> far(-50.0f, 50.0f);
   const Aabb box{{-0.3f, 2.0f, -7.0f}, {0.9f, 2.5f, -1.0f}};
   for (int i = 0; i < 20000; ++i) {
-    const glm::vec3 inside = box.lo + glm::vec3(unit(random), unit(random), unit(random)) * (box.hi - box.lo);
+    const glm::vec3 inside =
+        box.lo + glm::vec3(unit(random), unit(random), unit(random)) * (box.hi - box.lo);
     Ray ray;
     ray.origin = {far(random), far(random), far(random)};
     const int aligned = i % 3;  // 0: general; 1, 2: that many zero components

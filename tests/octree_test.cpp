@@ -11,11 +11,11 @@
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <gtest/gtest.h>
 
 #include "tests/test_scenes.h"
 #include "tracer/flat_triangles.h"
-#include "tracer/nested_shapes.h"
 #include "tracer/octree_bvh.h"
 #include "tracer/stage_table.h"
 #include "tracer/triangle_box_overlap.h"
@@ -44,7 +44,8 @@ Scene crowded_scene() {
   for (int i = 0; i < 32; ++i)
     for (int j = 0; j < 32; ++j) {
       const glm::vec3 p(float(i) * 0.1f, float(j) * 0.1f, 0.05f * float((i * 7 + j * 3) % 5));
-      corners.insert(corners.end(), {p, p + glm::vec3(0.08f, 0.0f, 0.0f), p + glm::vec3(0.0f, 0.08f, 0.02f)});
+      corners.insert(corners.end(),
+                     {p, p + glm::vec3(0.08f, 0.0f, 0.0f), p + glm::vec3(0.0f, 0.08f, 0.02f)});
     }
   for (int k = 0; k < 64; ++k) {
     const float a = 0.02f * float(k);
@@ -72,13 +73,13 @@ std::vector<TreeCase> tree_cases() {
 }
 
 TEST(Octree, ChildrenInsideParent) {
-  for (const TreeCase& c : tree_cases()) {
-    SCOPED_TRACE(c.name);
-    const OctreeBvh tree(*c.scene, c.settings);
+  for (const TreeCase& test_case : tree_cases()) {
+    SCOPED_TRACE(test_case.name);
+    const OctreeBvh tree(*test_case.scene, test_case.settings);
     const std::vector<Node>& nodes = tree.nodes();
     ASSERT_FALSE(nodes.empty());
     EXPECT_EQ(nodes[0].depth, 0u);
-    EXPECT_TRUE(nodes[0].box.contains(c.scene->bounds()));
+    EXPECT_TRUE(nodes[0].box.contains(test_case.scene->bounds()));
     for (size_t i = 0; i < nodes.size(); ++i) {
       const Node& parent = nodes[i];
       if (parent.is_leaf) continue;
@@ -86,48 +87,103 @@ TEST(Octree, ChildrenInsideParent) {
       ASSERT_LE(parent.count, 8u) << "node " << i;
       ASSERT_LE(parent.first + parent.count, nodes.size()) << "node " << i;
       ASSERT_GT(parent.first, i) << "node " << i << ": breadth-first order";
-      for (uint32_t c = parent.first; c < parent.first + parent.count; ++c) {
-        EXPECT_TRUE(parent.box.contains(nodes[c].box)) << "node " << c << " of parent " << i;
-        EXPECT_EQ(nodes[c].depth, parent.depth + 1) << "node " << c;
+      for (uint32_t child = parent.first; child < parent.first + parent.count; ++child) {
+        EXPECT_TRUE(parent.box.contains(nodes[child].box))
+            << "node " << child << " of parent " << i;
+        EXPECT_EQ(nodes[child].depth, parent.depth + 1) << "node " << child;
       }
     }
   }
 }
 
+// Stored boxes are the cells clipped to what their triangles reach, then
+// padded by a margin for traversal (octree_bvh.cpp). The root's box is the
+// scene's bounds padded once, so it tells the margin.
+float traversal_margin(const OctreeBvh& tree, const Scene& scene) {
+  const Aabb& root = tree.nodes().at(0).box;
+  const Aabb bounds = scene.bounds();
+  const glm::vec3 grown = glm::max(bounds.lo - root.lo, root.hi - bounds.hi);
+  return std::max({grown.x, grown.y, grown.z});
+}
+
+// The box less its traversal padding (a little more, against rounding): it
+// then lies inside the padded cell the build tested triangles against. An
+// axis that would turn inside out keeps only its middle.
+Aabb without_padding(const Aabb& box, float margin) {
+  Aabb inner = box.padded(-1.1f * margin);
+  for (int axis = 0; axis < 3; ++axis)
+    if (inner.lo[axis] > inner.hi[axis]) inner.lo[axis] = inner.hi[axis] = box.center()[axis];
+  return inner;
+}
+
+bool boxes_touch(const Aabb& a, const Aabb& b) {
+  return a.lo.x <= b.hi.x && a.hi.x >= b.lo.x && a.lo.y <= b.hi.y && a.hi.y >= b.lo.y &&
+         a.lo.z <= b.hi.z && a.hi.z >= b.lo.z;
+}
+
+bool inside(const glm::vec3& p, const Aabb& box) {
+  return glm::all(glm::lessThanEqual(box.lo, p)) && glm::all(glm::lessThanEqual(p, box.hi));
+}
+
+// Per leaf: every triangle overlapping its box (less the traversal padding,
+// per triangle_overlaps_box) is in its list, and every listed one overlaps
+// the box. Per triangle: it is in some leaf, and each sampled point of it
+// (corners, edges, inside) lies in the box of a leaf that lists it, which is
+// what traversal needs to find it there (ChildrenInsideParent does the rest).
 TEST(Octree, EveryOverlappedTriangleReachable) {
-  for (const TreeCase& c : tree_cases()) {
-    SCOPED_TRACE(c.name);
-    const Scene& scene = *c.scene;
-    const OctreeBvh tree(scene, c.settings);
+  for (const TreeCase& test_case : tree_cases()) {
+    SCOPED_TRACE(test_case.name);
+    const Scene& scene = *test_case.scene;
+    const OctreeBvh tree(scene, test_case.settings);
+    const float margin = traversal_margin(tree, scene);
     std::vector<Aabb> triangle_bounds(scene.triangle_count());
     for (uint32_t id = 0; id < scene.triangle_count(); ++id)
-      for (int corner = 0; corner < 3; ++corner) triangle_bounds[id].extend(scene.vertex(id, corner));
+      for (int corner = 0; corner < 3; ++corner)
+        triangle_bounds[id].extend(scene.vertex(id, corner));
 
-    std::vector<bool> in_some_leaf(scene.triangle_count(), false);
+    std::vector<std::vector<uint32_t>> leaves_of(scene.triangle_count());
     int missing = 0;
-    for (const Node& node : tree.nodes()) {
+    for (uint32_t n = 0; n < tree.nodes().size(); ++n) {
+      const Node& node = tree.nodes()[n];
       if (!node.is_leaf) continue;
       const auto first = tree.leaf_triangles().begin() + node.first;
       const std::set<uint32_t> listed(first, first + node.count);
-      EXPECT_EQ(listed.size(), size_t(node.count)) << "a leaf lists a triangle twice";
-      for (uint32_t id : listed) in_some_leaf.at(id) = true;
+      EXPECT_EQ(listed.size(), size_t(node.count)) << "leaf " << n << " lists a triangle twice";
+      for (uint32_t id : listed) {
+        leaves_of.at(id).push_back(n);
+        EXPECT_TRUE(triangle_overlaps_box(scene.vertex(id, 0), scene.vertex(id, 1),
+                                          scene.vertex(id, 2), node.box))
+            << "leaf " << n << " lists triangle " << id << ", which misses its box";
+      }
+      const Aabb cell_part = without_padding(node.box, margin);
       for (uint32_t id = 0; id < scene.triangle_count(); ++id) {
-        const Aabb& b = triangle_bounds[id];
-        const bool bounds_overlap = b.lo.x <= node.box.hi.x && b.hi.x >= node.box.lo.x &&
-                                    b.lo.y <= node.box.hi.y && b.hi.y >= node.box.lo.y &&
-                                    b.lo.z <= node.box.hi.z && b.hi.z >= node.box.lo.z;
-        if (!bounds_overlap || listed.count(id)) continue;
+        if (!boxes_touch(triangle_bounds[id], cell_part) || listed.count(id)) continue;
         if (!triangle_overlaps_box(scene.vertex(id, 0), scene.vertex(id, 1), scene.vertex(id, 2),
-                                   node.box))
+                                   cell_part))
           continue;
         if (++missing <= 5)
-          ADD_FAILURE() << "triangle " << id << " overlaps the leaf at depth " << node.depth
-                        << " but is not in its list";
+          ADD_FAILURE() << "triangle " << id << " overlaps leaf " << n << " (depth " << node.depth
+                        << ") but is not in its list";
       }
     }
     EXPECT_EQ(missing, 0);
-    for (uint32_t id = 0; id < scene.triangle_count(); ++id)
-      EXPECT_TRUE(in_some_leaf[id]) << "triangle " << id << " is in no leaf";
+
+    constexpr int kSteps = 6;
+    int unreachable = 0;
+    for (uint32_t id = 0; id < scene.triangle_count(); ++id) {
+      ASSERT_FALSE(leaves_of[id].empty()) << "triangle " << id << " is in no leaf";
+      const glm::vec3 a = scene.vertex(id, 0), b = scene.vertex(id, 1), c = scene.vertex(id, 2);
+      for (int i = 0; i <= kSteps; ++i)
+        for (int j = 0; i + j <= kSteps; ++j) {
+          const glm::vec3 p = a + (float(i) / kSteps) * (b - a) + (float(j) / kSteps) * (c - a);
+          bool found = false;
+          for (uint32_t n : leaves_of[id]) found = found || inside(p, tree.nodes()[n].box);
+          if (!found && ++unreachable <= 5)
+            ADD_FAILURE() << "point (" << i << "/" << kSteps << ", " << j << "/" << kSteps
+                          << ") of triangle " << id << " is in no box of a leaf listing it";
+        }
+    }
+    EXPECT_EQ(unreachable, 0);
   }
 }
 
@@ -158,25 +214,25 @@ TEST(Octree, DepthLimitRespected) {
 }
 
 TEST(Octree, LeafSizeRespected) {
-  for (const TreeCase& c : tree_cases()) {
-    SCOPED_TRACE(c.name);
-    const OctreeBvh tree(*c.scene, c.settings);
+  for (const TreeCase& test_case : tree_cases()) {
+    SCOPED_TRACE(test_case.name);
+    const OctreeBvh tree(*test_case.scene, test_case.settings);
     const std::vector<Node>& nodes = tree.nodes();
     ASSERT_FALSE(nodes.empty());
-    // Stored boxes are padded; the root's padding tells by how much.
-    const float root_edge = largest_edge(c.scene->bounds());
-    const float margin = 0.5f * (largest_edge(nodes[0].box) - root_edge);
-    const float tiny = root_edge * c.settings.min_box_fraction;
+    // Every cell at depth d has its root's edges halved d times.
+    const float root_edge = largest_edge(test_case.scene->bounds());
+    const float tiny = root_edge * test_case.settings.min_box_fraction;
     const int limit = tree.stats().depth_limit;
     for (size_t i = 0; i < nodes.size(); ++i) {
       const Node& node = nodes[i];
-      if (!node.is_leaf || node.count <= uint32_t(c.settings.max_leaf_triangles)) continue;
-      const float edge = largest_edge(node.box) - 2.0f * margin;
-      EXPECT_TRUE(int(node.depth) == limit || edge < tiny * 1.01f)
+      if (!node.is_leaf || node.count <= uint32_t(test_case.settings.max_leaf_triangles)) continue;
+      const float cell_edge = std::ldexp(root_edge, -int(node.depth));
+      EXPECT_TRUE(int(node.depth) == limit || cell_edge < tiny * 1.01f)
           << "leaf " << i << " holds " << node.count << " triangles at depth " << node.depth
-          << " (limit " << limit << ") with edge " << edge << " (tiny: " << tiny << ")";
+          << " (limit " << limit << ") in a cell of edge " << cell_edge << " (tiny: " << tiny
+          << ")";
     }
-    EXPECT_LE(tree.stats().max_leaf_triangles, c.scene->triangle_count());
+    EXPECT_LE(tree.stats().max_leaf_triangles, test_case.scene->triangle_count());
   }
 }
 
@@ -203,7 +259,7 @@ TEST(Octree, ParallelBuildEqualsSequential) {
     int max_depth;
     int parallel_task_depth;
   };
-  const Setting settings[] = {{-1, 2}, {-1, 1}, {3, 3}, {8, 2}};
+  const Setting settings[] = {{-1, 2}, {-1, 1}, {3, 3}, {7, 2}};
   for (const Setting& setting : settings) {
     OctreeSettings octree = octree_settings(setting.max_depth);
     octree.parallel_task_depth = setting.parallel_task_depth;
@@ -226,7 +282,8 @@ TEST(Octree, TriangleInSeveralLeavesStillClosest) {
   for (int i = 0; i < 16; ++i)
     for (int j = 0; j < 16; ++j) {
       const glm::vec3 p(float(i) * 0.25f - 2.0f, float(j) * 0.25f - 2.0f, -0.01f * float(i + j));
-      corners.insert(corners.end(), {p, p + glm::vec3(0.2f, 0.0f, 0.0f), p + glm::vec3(0.0f, 0.2f, 0.0f)});
+      corners.insert(corners.end(),
+                     {p, p + glm::vec3(0.2f, 0.0f, 0.0f), p + glm::vec3(0.0f, 0.2f, 0.0f)});
     }
   corners.insert(corners.end(), {glm::vec3(-20.0f, -20.0f, 0.5f), glm::vec3(20.0f, -20.0f, 0.2f),
                                  glm::vec3(0.0f, 20.0f, 0.8f)});
@@ -245,7 +302,9 @@ TEST(Octree, TriangleInSeveralLeavesStillClosest) {
     for (int y = 0; y < 41; ++y)
       for (int x = 0; x < 41; ++x) {
         const Ray ray{{float(x) * 0.1f - 2.0f, float(y) * 0.1f - 2.0f, 5.0f},
-                      {0.01f * float(x - 20), 0.013f * float(y - 20), -1.0f}, 0.0f, kInfinity};
+                      {0.01f * float(x - 20), 0.013f * float(y - 20), -1.0f},
+                      0.0f,
+                      kInfinity};
         TraversalCounters counters;
         const Hit expected = flat.closest_hit(ray, counters);
         const Hit got = tree.closest_hit(ray, counters);
@@ -258,12 +317,14 @@ TEST(Octree, TriangleInSeveralLeavesStillClosest) {
 
 TEST(Octree, TieBreaksToLowerId) {
   // Two identical triangles (ids 1 and 2) plus others, so the tree has leaves.
-  std::vector<glm::vec3> corners{{-3.0f, -3.0f, -2.0f}, {-2.5f, -3.0f, -2.0f}, {-3.0f, -2.5f, -2.0f}};
+  std::vector<glm::vec3> corners{
+      {-3.0f, -3.0f, -2.0f}, {-2.5f, -3.0f, -2.0f}, {-3.0f, -2.5f, -2.0f}};
   const glm::vec3 a(-1.0f, -1.0f, 0.0f), b(1.0f, -1.0f, 0.0f), c(0.0f, 1.0f, 0.0f);
   corners.insert(corners.end(), {a, b, c, a, b, c});
   for (int k = 0; k < 40; ++k) {
     const glm::vec3 p(float(k % 8) * 0.7f - 3.0f, float(k / 8) * 0.7f - 3.0f, -1.0f);
-    corners.insert(corners.end(), {p, p + glm::vec3(0.3f, 0.0f, 0.0f), p + glm::vec3(0.0f, 0.3f, 0.0f)});
+    corners.insert(corners.end(),
+                   {p, p + glm::vec3(0.3f, 0.0f, 0.0f), p + glm::vec3(0.0f, 0.3f, 0.0f)});
   }
   const Scene scene = make_triangle_scene(corners, "coplanar twins");
   std::vector<std::unique_ptr<Accelerator>> structures;
@@ -282,6 +343,35 @@ TEST(Octree, TieBreaksToLowerId) {
         EXPECT_EQ(structure->closest_hit(ray, counters).triangle, 1u) << "x " << x << " y " << y;
       }
     }
+}
+
+// Pathological input (STYLE.md point 6): many copies of one triangle, or
+// degenerate triangles collapsed to one point, as broken exports contain. No
+// split can separate copies, so the tree must not keep splitting them and
+// hold every copy in each of thousands of leaves. (Meshes need about 6
+// references per triangle: default.obj 5.9, CornellBox-Water 5.4.)
+TEST(Octree, DuplicateTrianglesStayBounded) {
+  struct Case {
+    const char* name;
+    glm::vec3 a, b, c;
+  };
+  const glm::vec3 point(1.0f, 2.0f, 3.0f);
+  const Case cases[] = {
+      {"256 copies of one triangle", {0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}},
+      {"256 triangles collapsed to one point", point, point, point}};
+  for (const Case& test_case : cases) {
+    SCOPED_TRACE(test_case.name);
+    std::vector<glm::vec3> corners;
+    for (int copy = 0; copy < 256; ++copy)
+      corners.insert(corners.end(), {test_case.a, test_case.b, test_case.c});
+    const Scene scene = make_triangle_scene(corners, test_case.name);
+    const OctreeBvh tree(scene, OctreeSettings{});
+    const AccelerationStats stats = tree.stats();
+    EXPECT_LE(stats.triangle_references, 16 * scene.triangle_count())
+        << stats.leaves << " leaves at depth " << stats.depth << " (limit " << stats.depth_limit
+        << ") hold " << stats.triangle_references << " references to " << scene.triangle_count()
+        << " triangles";
+  }
 }
 
 }  // namespace

@@ -62,10 +62,9 @@ std::vector<std::pair<std::string, std::string>> pairs_to_check() {
 std::string replay_command(const ParityScene& parity, const RenderSettings& s) {
   std::ostringstream out;
   const StagePreset* stage = stage_of(s);
-  out << "stage " << (stage ? stage->name : "custom") << "; replay: tracelab render "
-      << parity.path << " --width " << s.width << " --height " << s.height << " --max-depth "
-      << s.max_depth << parity.replay_flags << " --accel " << s.acceleration << " --scheduler "
-      << s.scheduler;
+  out << "stage " << (stage ? stage->name : "custom") << "; replay: tracelab render " << parity.path
+      << " --width " << s.width << " --height " << s.height << " --max-depth " << s.max_depth
+      << parity.replay_flags << " --accel " << s.acceleration << " --scheduler " << s.scheduler;
   if (find_scheduler(s.scheduler)->uses_threads) out << " --threads " << s.threads;
   if (find_acceleration(s.acceleration)->uses_tree_settings) {
     if (s.bvh_depth >= 0) out << " --bvh-depth " << s.bvh_depth;
@@ -86,8 +85,8 @@ std::string first_difference(const Image& image, const Image& reference) {
       if (std::equal(a, a + 4, b)) continue;
       std::ostringstream out;
       out << "first differing pixel (" << x << ", " << y << "): rgba " << int(a[0]) << " "
-          << int(a[1]) << " " << int(a[2]) << " " << int(a[3]) << ", reference " << int(b[0])
-          << " " << int(b[1]) << " " << int(b[2]) << " " << int(b[3]);
+          << int(a[1]) << " " << int(a[2]) << " " << int(a[3]) << ", reference " << int(b[0]) << " "
+          << int(b[1]) << " " << int(b[2]) << " " << int(b[3]);
       return out.str();
     }
   return "no differing pixel";
@@ -183,7 +182,8 @@ TEST(StageParity, CornellBoxWater) {
   parity.settings.width = 40;
   parity.settings.height = 30;
   parity.settings.max_depth = 5;
-  parity.settings.camera = CameraSettings{{0.0f, 0.8f, 2.9f}, {0.0f, 0.8f, 0.0f}, {0.0f, 1.0f, 0.0f}, 45.0f};
+  parity.settings.camera =
+      CameraSettings{{0.0f, 0.8f, 2.9f}, {0.0f, 0.8f, 0.0f}, {0.0f, 1.0f, 0.0f}, 45.0f};
   parity.settings.lights = {PointLight{{0.0f, 1.5f, 0.0f}, 1.0f}};
   parity.replay_flags = " --eye 0,0.8,2.9 --target 0,0.8,0 --up 0,1,0 --fov 45 --light 0,1.5,0";
   const Image reference = expect_every_stage_matches_reference(parity);
@@ -213,13 +213,12 @@ bool same_bits(const Hit& a, const Hit& b) {
          std::bit_cast<uint32_t>(a.v) == std::bit_cast<uint32_t>(b.v);
 }
 
-// Camera rays over the frame, rays from the centre in every direction (the six
+// Camera rays over a width x height frame, rays from the centre in every direction (the six
 // axis directions with +0.0 and -0.0 components among them), and rays that
 // start on a surface: continuing through the hit point, and towards a light.
-std::vector<Ray> rays_for(const Scene& scene, const Accelerator& reference) {
+std::vector<Ray> rays_for(const Scene& scene, const Accelerator& reference, int width, int height) {
   std::vector<Ray> rays;
   const Aabb bounds = scene.bounds();
-  const int width = 40, height = 30;
   const Camera camera(frame_bounds(bounds, 45.0f, float(width) / float(height)), width, height);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) rays.push_back(camera.primary_ray(x, y));
@@ -268,9 +267,9 @@ std::vector<NamedStructure> structures_under_test(const Scene& scene) {
       OctreeSettings settings;
       settings.max_depth = depth;
       settings.max_leaf_triangles = leaf;
-      structures.push_back({"octree depth " + std::to_string(depth) + " leaf " +
-                                std::to_string(leaf),
-                            std::make_unique<OctreeBvh>(scene, settings)});
+      structures.push_back(
+          {"octree depth " + std::to_string(depth) + " leaf " + std::to_string(leaf),
+           std::make_unique<OctreeBvh>(scene, settings)});
     }
   return structures;
 }
@@ -280,11 +279,11 @@ const char* const kBundledScenes[] = {"default.obj", "tests/cube.obj", "tests/sp
 
 // Counts the rays where a structure's closest hit differs from the flat list's
 // in any bit; prints the first few with what to replay.
-void expect_closest_hits_identical(const std::string& path) {
+void expect_closest_hits_identical(const std::string& path, int width = 40, int height = 30) {
   SCOPED_TRACE(path);
   const std::shared_ptr<const Scene> scene = tests::load_scene(path);
   const FlatTriangles flat(*scene);
-  const std::vector<Ray> rays = rays_for(*scene, flat);
+  const std::vector<Ray> rays = rays_for(*scene, flat, width, height);
   for (const NamedStructure& s : structures_under_test(*scene)) {
     int mismatches = 0;
     for (const Ray& ray : rays) {
@@ -293,8 +292,8 @@ void expect_closest_hits_identical(const std::string& path) {
       const Hit got = s.structure->closest_hit(ray, counters);
       if (same_bits(got, expected)) continue;
       if (++mismatches <= 5)
-        ADD_FAILURE() << s.name << ": " << describe(got) << ", flat: " << describe(expected)
-                      << "; " << describe(ray);
+        ADD_FAILURE() << s.name << ": " << describe(got) << ", flat: " << describe(expected) << "; "
+                      << describe(ray);
     }
     EXPECT_EQ(mismatches, 0) << s.name << " differs from flat on " << mismatches << " of "
                              << rays.size() << " rays";
@@ -303,15 +302,16 @@ void expect_closest_hits_identical(const std::string& path) {
 
 // occluded(ray) must be exactly "the closest hit is nearer than t_max", for
 // t_max before, at (exclusive), just after and far beyond the closest hit.
-void expect_occlusion_agrees(const std::string& path) {
+void expect_occlusion_agrees(const std::string& path, int width = 40, int height = 30) {
   SCOPED_TRACE(path);
   const std::shared_ptr<const Scene> scene = tests::load_scene(path);
   const FlatTriangles flat(*scene);
   std::vector<NamedStructure> structures = structures_under_test(*scene);
   structures.push_back({"flat", std::make_unique<FlatTriangles>(*scene)});
-  for (const Ray& base : rays_for(*scene, flat)) {
+  for (const Ray& base : rays_for(*scene, flat, width, height)) {
     TraversalCounters counters;
-    const Hit hit = flat.closest_hit({base.origin, base.direction, base.t_min, kInfinity}, counters);
+    const Hit hit =
+        flat.closest_hit({base.origin, base.direction, base.t_min, kInfinity}, counters);
     std::vector<float> limits{base.t_max, kInfinity, 1.0f};
     if (hit.found())
       limits.insert(limits.end(), {0.5f * hit.t, hit.t, std::nextafter(hit.t, kInfinity)});
@@ -326,7 +326,8 @@ void expect_occlusion_agrees(const std::string& path) {
 }
 
 TEST(StageParity, ClosestHitBitIdentical) {
-  for (const char* relative : kBundledScenes) expect_closest_hits_identical(tests::scene_path(relative));
+  for (const char* relative : kBundledScenes)
+    expect_closest_hits_identical(tests::scene_path(relative));
 }
 
 TEST(StageParity, OccludedAgrees) {
@@ -337,8 +338,9 @@ TEST(StageParity, CornellBoxWaterHitsAgree) {
   if (!tests::shared_scene_exists("CornellBox-Water.obj"))
     GTEST_SKIP() << tests::shared_scene_path("CornellBox-Water.obj")
                  << " not found: the shared scenes are optional";
-  expect_closest_hits_identical(tests::shared_scene_path("CornellBox-Water.obj"));
-  expect_occlusion_agrees(tests::shared_scene_path("CornellBox-Water.obj"));
+  // Fewer camera rays: 7088 triangles make the brute-force structures slow.
+  expect_closest_hits_identical(tests::shared_scene_path("CornellBox-Water.obj"), 24, 18);
+  expect_occlusion_agrees(tests::shared_scene_path("CornellBox-Water.obj"), 24, 18);
 }
 
 }  // namespace

@@ -4,9 +4,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "tracer/obj_loader.h"
 #include "tracer/renderer.h"
@@ -40,8 +39,8 @@ std::shared_ptr<const Scene> load_scene(const std::string& path) {
 
 TempDir::TempDir() {
   static std::atomic<int> counter{0};
-  const std::string name = "tracelab-test-" + std::to_string(::getpid()) + "-" +
-                           std::to_string(counter.fetch_add(1));
+  const std::string name =
+      "tracelab-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1));
   path_ = std::filesystem::temp_directory_path() / name;
   std::filesystem::remove_all(path_);
   std::filesystem::create_directories(path_);

@@ -56,9 +56,6 @@ bool is_leaf(const BuildContext& ctx, const BuildNode& node, int depth) {
          std::max({e.x, e.y, e.z}) < ctx.min_box_edge;
 }
 
-std::unique_ptr<BuildNode> build_child(const BuildContext& ctx, const BuildNode& parent,
-                                       int octant_index, int depth);
-
 // The cell clipped to the bounds of its triangles. Every point of a triangle
 // inside the cell lies in both, so traversal may skip whatever else the cell
 // holds: empty space in a wall's leaves, say. The octree itself (cells,
@@ -80,47 +77,82 @@ void tighten(const BuildContext& ctx, BuildNode& node) {
   node.bounds.lo = lo;
 }
 
-void subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
-  if (is_leaf(ctx, node, depth)) return tighten(ctx, node);
-  std::unique_ptr<BuildNode> children[8];
-  const bool parallel =
-      ctx.settings.build == BuildMode::parallel && depth < ctx.settings.parallel_task_depth;
-  if (parallel) {
-    std::future<std::unique_ptr<BuildNode>> tasks[8];
-    for (int i = 0; i < 8; ++i) {
-      try {
-        tasks[i] = std::async(std::launch::async, build_child, std::cref(ctx), std::cref(node), i,
-                              depth + 1);
-      } catch (const std::system_error&) {
-        // The system refused a thread: build this child here instead.
-        tasks[i] = std::async(std::launch::deferred, build_child, std::cref(ctx), std::cref(node),
-                              i, depth + 1);
-      }
-    }
-    for (int i = 0; i < 8; ++i) children[i] = tasks[i].get();
-  } else {
-    for (int i = 0; i < 8; ++i) children[i] = build_child(ctx, node, i, depth + 1);
+// Runs task(0..7), as std::async tasks when `parallel`. The tasks write only
+// their own slot, so the result cannot depend on how they are scheduled.
+template <typename Task>
+void for_each_octant(bool parallel, const Task& task) {
+  if (!parallel) {
+    for (int i = 0; i < 8; ++i) task(i);
+    return;
   }
-  for (auto& child : children)
-    if (child) node.children.push_back(std::move(child));
-  tighten(ctx, node);
-  // An inner node keeps no triangles: they all live in the leaves below.
-  node.triangles.clear();
-  node.triangles.shrink_to_fit();
+  std::future<void> done[8];
+  for (int i = 0; i < 8; ++i) {
+    try {
+      done[i] = std::async(std::launch::async, task, i);
+    } catch (const std::system_error&) {
+      task(i);  // the system refused a thread: do this one here
+    }
+  }
+  for (std::future<void>& f : done)
+    if (f.valid()) f.get();
 }
 
-std::unique_ptr<BuildNode> build_child(const BuildContext& ctx, const BuildNode& parent,
-                                       int octant_index, int depth) {
+// The triangles of `parent` that really overlap octant `index`; nullptr if none.
+std::unique_ptr<BuildNode> classify(const BuildContext& ctx, const BuildNode& parent, int index) {
   auto child = std::make_unique<BuildNode>();
-  child->box = octant(parent.box, octant_index);
+  child->box = octant(parent.box, index);
   const Aabb test_box = child->box.padded(ctx.margin);
   for (uint32_t id : parent.triangles)
     if (triangle_overlaps_box(ctx.scene.vertex(id, 0), ctx.scene.vertex(id, 1),
                               ctx.scene.vertex(id, 2), test_box))
       child->triangles.push_back(id);
   if (child->triangles.empty()) return nullptr;
-  subdivide(ctx, *child, depth);
   return child;
+}
+
+// True when some cell within `levels` levels below `node` holds fewer of its
+// triangles; `children` are node's classified octants.
+bool separates_within(const BuildContext& ctx, const BuildNode& node,
+                      const std::unique_ptr<BuildNode> (&children)[8], int levels) {
+  int nonempty = 0;
+  for (const auto& child : children) {
+    if (!child) continue;
+    ++nonempty;
+    if (child->triangles.size() < node.triangles.size()) return true;
+  }
+  if (nonempty < 2) return true;  // one child: the cell shrinks, which is progress
+  if (levels <= 1) return false;
+  for (const auto& child : children) {
+    if (!child) continue;
+    std::unique_ptr<BuildNode> grandchildren[8];
+    for (int i = 0; i < 8; ++i) grandchildren[i] = classify(ctx, *child, i);
+    if (separates_within(ctx, node, grandchildren, levels - 1)) return true;
+  }
+  return false;
+}
+
+void subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
+  if (is_leaf(ctx, node, depth)) return tighten(ctx, node);
+  const bool parallel =
+      ctx.settings.build == BuildMode::parallel && depth < ctx.settings.parallel_task_depth;
+  std::unique_ptr<BuildNode> children[8];
+  for_each_octant(parallel, [&](int i) { children[i] = classify(ctx, node, i); });
+
+  // Splitting that separates nothing (copies of one triangle, a point) would
+  // copy the whole list into every child, level after level. Look one level
+  // further before giving up: triangles crossing at a cell's centre (a
+  // diagonal, a fan) often part there.
+  if (!separates_within(ctx, node, children, 2)) return tighten(ctx, node);
+
+  for_each_octant(parallel, [&](int i) {
+    if (children[i]) subdivide(ctx, *children[i], depth + 1);
+  });
+  for (auto& child : children)
+    if (child) node.children.push_back(std::move(child));
+  tighten(ctx, node);
+  // An inner node keeps no triangles: they all live in the leaves below.
+  node.triangles.clear();
+  node.triangles.shrink_to_fit();
 }
 
 }  // namespace
@@ -144,6 +176,7 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) : trian
     root.triangles.resize(scene.triangle_count());
     for (uint32_t id = 0; id < root.triangles.size(); ++id) root.triangles[id] = id;
     subdivide(ctx, root, 0);
+    root_bounds_ = root.bounds.padded(margin);
 
     // Breadth-first layout: the children of a node are contiguous.
     struct Pending {
@@ -154,7 +187,7 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) : trian
     for (size_t i = 0; i < order.size(); ++i) {
       const auto [build, depth] = order[i];
       Node node;
-      node.box = build->bounds.padded(margin);
+      node.box = build->box.padded(margin);
       node.depth = depth;
       if (build->children.empty()) {
         node.is_leaf = 1;
@@ -192,7 +225,7 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   const RayBoxQuery query(ray);
   float t_root;
   ++counters.boxes_tested;
-  if (!intersect_box(nodes_[0].box, query, ray.t_min, kInfinity, t_root)) return best;
+  if (!intersect_box(root_bounds_, query, ray.t_min, kInfinity, t_root)) return best;
   StackEntry stack[kStackSize];
   int top = 0;
   stack[top++] = {0, t_root};
@@ -239,7 +272,7 @@ bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
   const RayBoxQuery query(ray);
   float t_root;
   ++counters.boxes_tested;
-  if (!intersect_box(nodes_[0].box, query, ray.t_min, ray.t_max, t_root)) return false;
+  if (!intersect_box(root_bounds_, query, ray.t_min, ray.t_max, t_root)) return false;
   uint32_t stack[kStackSize];
   int top = 0;
   stack[top++] = 0;

@@ -2,7 +2,9 @@
 // The report's BVH (stage 5): an octree of axis-aligned boxes. Each box splits
 // into 8 equal children; a triangle goes to every child it really overlaps;
 // empty children are dropped. Subdivision stops at the depth limit, at
-// max_leaf_triangles or fewer, or when a box gets too small.
+// max_leaf_triangles or fewer, when a box gets too small, or when splitting
+// two levels further would not part any of its triangles (copies of one
+// triangle would otherwise fill 8^depth cells).
 #include <cstdint>
 #include <vector>
 
@@ -32,7 +34,7 @@ int auto_octree_depth(size_t triangles, int max_leaf_triangles);
 class OctreeBvh final : public Accelerator {
  public:
   struct Node {
-    Aabb box;            // padded, so that traversal is conservative
+    Aabb box;  // the octree cell, padded (traversal tests the tighter child_boxes_)
     uint32_t first = 0;  // first child (inner node) or first entry of leaf_triangles_ (leaf)
     uint32_t child_boxes = 0;  // inner nodes: index into child_boxes_
     uint32_t count : 26 = 0;  // children or triangles
@@ -57,7 +59,10 @@ class OctreeBvh final : public Accelerator {
   FlatTriangleArrays triangles_;
   std::vector<Node> nodes_;
   std::vector<uint32_t> leaf_triangles_;
-  std::vector<ChildBoxes> child_boxes_;  // traversal's copy of each inner node's child boxes
+  // What traversal tests: each inner node's children as cells clipped to the
+  // bounds of their triangles, padded; and the same for the root.
+  std::vector<ChildBoxes> child_boxes_;
+  Aabb root_bounds_;
   int depth_limit_ = 0;
   int depth_ = 0;
 };

@@ -9,6 +9,7 @@
 namespace tracer {
 
 ThreadPool::ThreadPool(int threads) {
+  if (threads < 1) throw RenderError("thread pool: needs at least one worker");
   workers_.reserve(size_t(threads));
   try {
     for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });

@@ -1,0 +1,125 @@
+// The schedulers (scheduler.h): disjoint rectangles covering the frame, each
+// pixel exactly once, for any thread count, and errors passed back to run().
+// In tracelab_thread_tests, which CI runs under ThreadSanitizer.
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tracer/queue_scheduler.h"
+#include "tracer/row_thread_scheduler.h"
+#include "tracer/sequential_scheduler.h"
+
+namespace tracer {
+namespace {
+
+// Runs the scheduler over width x height and checks every pixel was handed to
+// exactly one job, inside the frame.
+void expect_covers_once(Scheduler& scheduler, int width, int height) {
+  SCOPED_TRACE(std::to_string(width) + "x" + std::to_string(height));
+  std::vector<std::atomic<int>> visits(size_t(width) * size_t(height));
+  std::atomic<int> bad_rects{0};
+  scheduler.run(width, height, [&](const PixelRect& r) {
+    if (r.x0 < 0 || r.y0 < 0 || r.x1 > width || r.y1 > height || r.x0 >= r.x1 || r.y0 >= r.y1) {
+      bad_rects.fetch_add(1);
+      return;
+    }
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x) visits[size_t(y) * size_t(width) + size_t(x)].fetch_add(1);
+  });
+  EXPECT_EQ(bad_rects.load(), 0);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      ASSERT_EQ(visits[size_t(y) * size_t(width) + size_t(x)].load(), 1)
+          << "pixel (" << x << ", " << y << ")";
+}
+
+TEST(QueueScheduler, CoversEveryRowOnce) {
+  for (int threads : {1, 2, 3, 64}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    QueueScheduler scheduler(threads);
+    EXPECT_EQ(scheduler.threads(), threads);
+    for (int height : {1, 7, 36, 97, 768}) expect_covers_once(scheduler, 5, height);
+  }
+}
+
+TEST(QueueScheduler, MoreThreadsThanRows) {
+  QueueScheduler scheduler(64);
+  for (int height : {1, 2, 5, 63}) expect_covers_once(scheduler, 9, height);
+}
+
+TEST(QueueScheduler, EmptyFrame) {
+  QueueScheduler scheduler(3);
+  int calls = 0;
+  scheduler.run(10, 0, [&](const PixelRect&) { ++calls; });
+  EXPECT_EQ(calls, 0);
+}
+
+TEST(RowThreadScheduler, CoversEachRowOnce) {
+  RowThreadScheduler scheduler;
+  for (int height : {1, 3, 48}) expect_covers_once(scheduler, 6, height);
+  // One job per row, each a full row.
+  std::atomic<int> jobs{0};
+  std::atomic<int> full_rows{0};
+  scheduler.run(11, 20, [&](const PixelRect& r) {
+    jobs.fetch_add(1);
+    full_rows.fetch_add(r.x0 == 0 && r.x1 == 11 && r.y1 == r.y0 + 1);
+  });
+  EXPECT_EQ(jobs.load(), 20);
+  EXPECT_EQ(full_rows.load(), 20);
+}
+
+TEST(SequentialScheduler, RowsInOrderOnCallingThread) {
+  SequentialScheduler scheduler;
+  expect_covers_once(scheduler, 4, 25);
+  std::vector<int> rows;
+  const std::thread::id caller = std::this_thread::get_id();
+  bool other_thread = false;
+  scheduler.run(8, 12, [&](const PixelRect& r) {
+    other_thread = other_thread || std::this_thread::get_id() != caller;
+    EXPECT_EQ(r.x0, 0);
+    EXPECT_EQ(r.x1, 8);
+    for (int y = r.y0; y < r.y1; ++y) rows.push_back(y);
+  });
+  EXPECT_FALSE(other_thread);
+  std::vector<int> expected(12);
+  for (int y = 0; y < 12; ++y) expected[size_t(y)] = y;
+  EXPECT_EQ(rows, expected);
+}
+
+// scheduler.h: run() "rethrows the first exception a job threw (after the rest finish)".
+TEST(Scheduler, RethrowsAfterTheRestFinish) {
+  std::vector<std::pair<std::string, std::unique_ptr<Scheduler>>> schedulers;
+  schedulers.emplace_back("sequential", std::make_unique<SequentialScheduler>());
+  schedulers.emplace_back("row-threads", std::make_unique<RowThreadScheduler>());
+  schedulers.emplace_back("queue 1", std::make_unique<QueueScheduler>(1));
+  schedulers.emplace_back("queue 3", std::make_unique<QueueScheduler>(3));
+  for (auto& [name, scheduler] : schedulers) {
+    SCOPED_TRACE(name);
+    const int height = 40;
+    std::vector<std::atomic<int>> done(height);
+    try {
+      scheduler->run(3, height, [&](const PixelRect& r) {
+        for (int y = r.y0; y < r.y1; ++y) {
+          if (y == 5) throw std::runtime_error("row 5 failed");
+          done[size_t(y)].fetch_add(1);
+        }
+      });
+      ADD_FAILURE() << "run() did not rethrow";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "row 5 failed");
+    }
+    int finished = 0;
+    for (int y = 6; y < height; ++y) finished += done[size_t(y)].load();
+    // Rows after 5 that share no job with it must all have run.
+    EXPECT_GE(finished, height - 6 - 1) << "rows after the failing one were abandoned";
+  }
+}
+
+}  // namespace
+}  // namespace tracer

@@ -1,7 +1,8 @@
 #pragma once
 // The boxes of up to 8 sibling nodes in structure-of-arrays form, so one pass
-// of 8-wide arithmetic tests a ray against all of them. Unused lanes hold an
-// inverted box (lo = +inf, hi = -inf), which every ray misses.
+// of 8-wide arithmetic tests a ray against all of them. An octree node puts
+// each child in the lane of its octant; unused lanes hold an inverted box
+// (lo = +inf, hi = -inf), which every ray misses.
 #include <cstdint>
 
 #if defined(__AVX__)
@@ -15,6 +16,7 @@ namespace tracer {
 struct alignas(32) ChildBoxes {
   static constexpr int kWidth = 8;
   float planes[2][3][kWidth];  // [0: lo, 1: hi][axis][lane]
+  uint32_t occupied = 0;       // bit per lane that holds a box
 
   ChildBoxes() {
     for (int axis = 0; axis < 3; ++axis)
@@ -24,6 +26,7 @@ struct alignas(32) ChildBoxes {
       }
   }
   void set(int lane, const Aabb& box) {
+    occupied |= 1u << lane;
     for (int axis = 0; axis < 3; ++axis) {
       planes[0][axis][lane] = box.lo[axis];
       planes[1][axis][lane] = box.hi[axis];

@@ -1,6 +1,7 @@
 #include "tracer/octree_bvh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <future>
 #include <memory>
@@ -9,7 +10,6 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "tracer/mailbox.h"
 #include "tracer/triangle_box_overlap.h"
 
 namespace tracer {
@@ -31,6 +31,7 @@ struct BuildNode {
   Aabb bounds;  // what of the cell the triangles below can reach: see tighten()
   std::vector<uint32_t> triangles;
   std::vector<std::unique_ptr<BuildNode>> children;  // octant order, empty ones dropped
+  int octant = 0;  // which octant of its parent's cell this is
 };
 
 struct BuildContext {
@@ -101,6 +102,7 @@ void for_each_octant(bool parallel, const Task& task) {
 std::unique_ptr<BuildNode> classify(const BuildContext& ctx, const BuildNode& parent, int index) {
   auto child = std::make_unique<BuildNode>();
   child->box = octant(parent.box, index);
+  child->octant = index;
   const Aabb test_box = child->box.padded(ctx.margin);
   for (uint32_t id : parent.triangles)
     if (triangle_overlaps_box(ctx.scene.vertex(id, 0), ctx.scene.vertex(id, 1),
@@ -201,8 +203,8 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) : trian
         node.count = uint32_t(build->children.size());
         node.child_boxes = uint32_t(child_boxes_.size());
         ChildBoxes& boxes = child_boxes_.emplace_back();
-        for (int lane = 0; const auto& child : build->children) {
-          boxes.set(lane++, child->bounds.padded(margin));
+        for (const auto& child : build->children) {
+          boxes.set(child->octant, child->bounds.padded(margin));
           order.push_back({child.get(), depth + 1});
         }
       }
@@ -217,6 +219,23 @@ struct StackEntry {
   float t_entry;
 };
 constexpr int kStackSize = 8 * kMaxOctreeDepth + 8;
+
+// kFrontToBack[s][mask] has bit k set when lane k ^ s is set in mask: the lanes
+// renumbered in front-to-back order for sign octant s.
+constexpr auto kFrontToBack = [] {
+  std::array<std::array<uint8_t, 256>, 8> table{};
+  for (int s = 0; s < 8; ++s)
+    for (int mask = 0; mask < 256; ++mask)
+      for (int k = 0; k < 8; ++k)
+        if (mask & (1 << (k ^ s))) table[s][mask] |= uint8_t(1 << k);
+  return table;
+}();
+
+// Children are stored compactly in octant order: the child in `lane` is
+// preceded by one child per occupied lower lane.
+inline uint32_t child_rank(uint32_t occupied, int lane) {
+  return uint32_t(__builtin_popcount(occupied & ((1u << lane) - 1)));
+}
 }  // namespace
 
 Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
@@ -226,10 +245,11 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   float t_root;
   ++counters.boxes_tested;
   if (!intersect_box(root_bounds_, query, ray.t_min, kInfinity, t_root)) return best;
+  const int sign_octant = (query.negative[0] ? 1 : 0) | (query.negative[1] ? 2 : 0) |
+                          (query.negative[2] ? 4 : 0);
   StackEntry stack[kStackSize];
   int top = 0;
   stack[top++] = {0, t_root};
-  Mailbox mailbox;
   while (top > 0) {
     const StackEntry entry = stack[--top];
     // Prune only boxes that start beyond the best hit: a box entered exactly
@@ -237,32 +257,25 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
     if (entry.t_entry > best.t) continue;
     const Node& node = nodes_[entry.node];
     if (node.is_leaf) {
-      for (uint32_t i = node.first; i < node.first + node.count; ++i) {
-        const uint32_t id = leaf_triangles_[i];
-        if (mailbox.seen(id)) continue;
-        ++counters.triangles_tested;
-        triangles_.test_closest(ray, id, best);
-      }
+      counters.triangles_tested += node.count;
+      for (uint32_t i = node.first; i < node.first + node.count; ++i)
+        triangles_.test_closest(ray, leaf_triangles_[i], best);
       continue;
     }
-    // Children near to far: push them far first.
+    // Children near to far. For a ray whose direction has sign bits s (bit i:
+    // negative along axis i), visiting octants in the order k ^ s, k = 0..7,
+    // is front to back (Revelles et al., "An efficient parametric algorithm
+    // for octree traversal", WSCG 2000). Push the farthest first.
+    const ChildBoxes& boxes = child_boxes_[node.child_boxes];
     float t_entry[ChildBoxes::kWidth];
-    uint32_t mask =
-        intersect_child_boxes(child_boxes_[node.child_boxes], query, ray.t_min, best.t, t_entry);
+    const uint32_t mask = intersect_child_boxes(boxes, query, ray.t_min, best.t, t_entry);
     counters.boxes_tested += node.count;
-    StackEntry hits[ChildBoxes::kWidth];
-    int hit_count = 0;
-    for (; mask != 0; mask &= mask - 1) {
-      const int lane = __builtin_ctz(mask);
-      const float t = t_entry[lane];
-      int slot = hit_count++;
-      while (slot > 0 && hits[slot - 1].t_entry < t) {  // keep sorted far to near
-        hits[slot] = hits[slot - 1];
-        --slot;
-      }
-      hits[slot] = {node.first + uint32_t(lane), t};
+    for (uint32_t order = kFrontToBack[sign_octant][mask]; order != 0;) {
+      const int k = 31 - __builtin_clz(order);  // the farthest left
+      order &= ~(1u << k);
+      const int lane = k ^ sign_octant;
+      stack[top++] = {node.first + child_rank(boxes.occupied, lane), t_entry[lane]};
     }
-    for (int i = 0; i < hit_count; ++i) stack[top++] = hits[i];
   }
   return best;
 }
@@ -276,16 +289,12 @@ bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
   uint32_t stack[kStackSize];
   int top = 0;
   stack[top++] = 0;
-  Mailbox mailbox;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
     if (node.is_leaf) {
-      for (uint32_t i = node.first; i < node.first + node.count; ++i) {
-        const uint32_t id = leaf_triangles_[i];
-        if (mailbox.seen(id)) continue;
-        ++counters.triangles_tested;
-        if (triangles_.test_occluded(ray, id)) return true;
-      }
+      counters.triangles_tested += node.count;
+      for (uint32_t i = node.first; i < node.first + node.count; ++i)
+        if (triangles_.test_occluded(ray, leaf_triangles_[i])) return true;
       continue;
     }
     // Any order will do for a yes/no answer: push every child the ray enters.
@@ -293,7 +302,9 @@ bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
     uint32_t mask =
         intersect_child_boxes(child_boxes_[node.child_boxes], query, ray.t_min, ray.t_max, t_entry);
     counters.boxes_tested += node.count;
-    for (; mask != 0; mask &= mask - 1) stack[top++] = node.first + uint32_t(__builtin_ctz(mask));
+    const uint32_t occupied = child_boxes_[node.child_boxes].occupied;
+    for (; mask != 0; mask &= mask - 1)
+      stack[top++] = node.first + child_rank(occupied, __builtin_ctz(mask));
   }
   return false;
 }

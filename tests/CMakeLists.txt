@@ -22,6 +22,7 @@ add_executable(tracelab_tests
   settings_test.cpp
   stage_parity_test.cpp
   triangle_box_overlap_test.cpp
+  triangle_intersect8_test.cpp
   triangle_test.cpp
 )
 target_link_libraries(tracelab_tests PRIVATE tracelab_test_scenes GTest::gtest_main)

@@ -258,8 +258,7 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
     const Node& node = nodes_[entry.node];
     if (node.is_leaf) {
       counters.triangles_tested += node.count;
-      for (uint32_t i = node.first; i < node.first + node.count; ++i)
-        triangles_.test_closest(ray, leaf_triangles_[i], best);
+      triangles_.test_closest(ray, &leaf_triangles_[node.first], node.count, best);
       continue;
     }
     // Children near to far. For a ray whose direction has sign bits s (bit i:
@@ -293,8 +292,7 @@ bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
     const Node& node = nodes_[stack[--top]];
     if (node.is_leaf) {
       counters.triangles_tested += node.count;
-      for (uint32_t i = node.first; i < node.first + node.count; ++i)
-        if (triangles_.test_occluded(ray, leaf_triangles_[i])) return true;
+      if (triangles_.test_occluded(ray, &leaf_triangles_[node.first], node.count)) return true;
       continue;
     }
     // Any order will do for a yes/no answer: push every child the ray enters.

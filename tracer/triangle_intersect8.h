@@ -1,0 +1,104 @@
+#pragma once
+// intersect_triangle() for up to 8 triangles at once (AVX2). Each lane does
+// the scalar test's floating-point operations in the scalar test's order (the
+// cross and dot products as glm writes them, no FMA), so a lane's t, u and v
+// are bit for bit what intersect_triangle() computes for that triangle.
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+#include "tracer/ray.h"
+#include "tracer/triangle_intersect.h"
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
+namespace tracer {
+
+struct TriangleHits8 {
+  alignas(32) float t[8];
+  alignas(32) float u[8];
+  alignas(32) float v[8];
+  uint32_t mask;  // lanes that hit with t > ray.t_min
+};
+
+#if defined(__AVX2__)
+inline constexpr bool kHasTriangleIntersect8 = true;
+
+// Triangles ids[0..count) (count <= 8) of the arrays v0, e1, e2, indexed by id.
+inline void intersect_triangles8(const Ray& ray, const glm::vec3* v0, const glm::vec3* e1,
+                                 const glm::vec3* e2, const uint32_t* ids, int count,
+                                 TriangleHits8& out) {
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i active = _mm256_cmpgt_epi32(_mm256_set1_epi32(count), lane);
+  // Gather offsets in floats: 3 per vec3. Inactive lanes read triangle ids[0].
+  const __m256i id = _mm256_blendv_epi8(
+      _mm256_set1_epi32(int(ids[0])),
+      _mm256_maskload_epi32(reinterpret_cast<const int*>(ids), active), active);
+  const __m256i offset = _mm256_mullo_epi32(id, _mm256_set1_epi32(3));
+  const auto gather = [&](const glm::vec3* base, int axis) {
+    return _mm256_i32gather_ps(&base[0].x + axis, offset, 4);
+  };
+  const __m256 v0x = gather(v0, 0), v0y = gather(v0, 1), v0z = gather(v0, 2);
+  const __m256 e1x = gather(e1, 0), e1y = gather(e1, 1), e1z = gather(e1, 2);
+  const __m256 e2x = gather(e2, 0), e2y = gather(e2, 1), e2z = gather(e2, 2);
+  const __m256 dx = _mm256_set1_ps(ray.direction.x);
+  const __m256 dy = _mm256_set1_ps(ray.direction.y);
+  const __m256 dz = _mm256_set1_ps(ray.direction.z);
+  const auto mul = [](__m256 a, __m256 b) { return _mm256_mul_ps(a, b); };
+  const auto sub = [](__m256 a, __m256 b) { return _mm256_sub_ps(a, b); };
+  const auto add = [](__m256 a, __m256 b) { return _mm256_add_ps(a, b); };
+  // glm::cross(a, b) = (a.y*b.z - b.y*a.z, a.z*b.x - b.z*a.x, a.x*b.y - b.x*a.y)
+  // glm::dot(a, b)   = (a.x*b.x + a.y*b.y) + a.z*b.z
+  const __m256 px = sub(mul(dy, e2z), mul(e2y, dz));
+  const __m256 py = sub(mul(dz, e2x), mul(e2z, dx));
+  const __m256 pz = sub(mul(dx, e2y), mul(e2x, dy));
+  const __m256 det = add(add(mul(e1x, px), mul(e1y, py)), mul(e1z, pz));
+  const __m256 abs_det = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), det);
+  __m256 ok = _mm256_cmp_ps(abs_det, _mm256_setzero_ps(), _CMP_GT_OQ);
+  const __m256 inv_det = _mm256_div_ps(_mm256_set1_ps(1.0f), det);
+  const __m256 sx = sub(_mm256_set1_ps(ray.origin.x), v0x);
+  const __m256 sy = sub(_mm256_set1_ps(ray.origin.y), v0y);
+  const __m256 sz = sub(_mm256_set1_ps(ray.origin.z), v0z);
+  const __m256 u = mul(add(add(mul(sx, px), mul(sy, py)), mul(sz, pz)), inv_det);
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 one = _mm256_set1_ps(1.0f);
+  ok = _mm256_and_ps(ok, _mm256_cmp_ps(u, zero, _CMP_GE_OQ));
+  ok = _mm256_and_ps(ok, _mm256_cmp_ps(u, one, _CMP_LE_OQ));
+  const __m256 qx = sub(mul(sy, e1z), mul(e1y, sz));
+  const __m256 qy = sub(mul(sz, e1x), mul(e1z, sx));
+  const __m256 qz = sub(mul(sx, e1y), mul(e1x, sy));
+  const __m256 v = mul(add(add(mul(dx, qx), mul(dy, qy)), mul(dz, qz)), inv_det);
+  ok = _mm256_and_ps(ok, _mm256_cmp_ps(v, zero, _CMP_GE_OQ));
+  ok = _mm256_and_ps(ok, _mm256_cmp_ps(add(u, v), one, _CMP_LE_OQ));
+  const __m256 t = mul(add(add(mul(e2x, qx), mul(e2y, qy)), mul(e2z, qz)), inv_det);
+  ok = _mm256_and_ps(ok, _mm256_cmp_ps(t, _mm256_set1_ps(ray.t_min), _CMP_GT_OQ));
+  // isfinite(t): |t| < inf (false for NaN too).
+  const __m256 abs_t = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), t);
+  ok = _mm256_and_ps(ok, _mm256_cmp_ps(abs_t, _mm256_set1_ps(kInfinity), _CMP_LT_OQ));
+  ok = _mm256_and_ps(ok, _mm256_castsi256_ps(active));
+  _mm256_store_ps(out.t, t);
+  _mm256_store_ps(out.u, u);
+  _mm256_store_ps(out.v, v);
+  out.mask = uint32_t(_mm256_movemask_ps(ok));
+}
+#else
+inline constexpr bool kHasTriangleIntersect8 = false;
+
+inline void intersect_triangles8(const Ray& ray, const glm::vec3* v0, const glm::vec3* e1,
+                                 const glm::vec3* e2, const uint32_t* ids, int count,
+                                 TriangleHits8& out) {
+  out.mask = 0;
+  for (int i = 0; i < count; ++i) {
+    TriangleHit h;
+    if (!intersect_triangle(ray, v0[ids[i]], e1[ids[i]], e2[ids[i]], h)) continue;
+    out.t[i] = h.t;
+    out.u[i] = h.u;
+    out.v[i] = h.v;
+    out.mask |= 1u << i;
+  }
+}
+#endif
+
+}  // namespace tracer

@@ -100,10 +100,15 @@ int run_bench_command(const BenchCommand& command) {
 
   bool all_match = true;
   if (has_table("ladder")) {
-    // The reference image: the sequential stage, rendered once untimed
-    // unless it is among the stages timed anyway.
+    // The reference image is the sequential stage's. When that stage is timed
+    // too it goes first and its warm-up run is the reference; otherwise it is
+    // rendered once, untimed.
+    const auto is_sequential = [](const tracer::StagePreset* stage) {
+      return std::string(stage->name) == "sequential";
+    };
+    std::stable_partition(stages.begin(), stages.end(), is_sequential);
     tracer::Image reference;
-    {
+    if (stages.empty() || !is_sequential(stages.front())) {
       tracer::RenderSettings s = base;
       s.acceleration = "nested";
       s.scheduler = "sequential";
@@ -121,7 +126,9 @@ int run_bench_command(const BenchCommand& command) {
       tracer::Image image;
       StageRow row{stage, 0, {}, {}, 0};
       // Warm-up run, and the check before any time is reported.
+      std::fprintf(stderr, "bench: %-12s warm-up and image check\n", stage->name);
       row.frame = renderer.render(s, image);
+      if (is_sequential(stage)) reference = image;
       row.threads = row.frame.threads;
       row.differing_pixels = tracer::count_differing_pixels(image, reference);
       all_match = all_match && row.differing_pixels == 0;

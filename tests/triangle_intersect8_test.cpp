@@ -32,9 +32,13 @@ TEST(TriangleIntersect8, EqualsScalarBitForBit) {
     if (r % 70 == 0) ray.direction.y = -0.0f;
     for (int count = 1; count <= 8; ++count) {
       uint32_t ids[8];
-      for (int i = 0; i < count; ++i) ids[i] = uint32_t((r * 13 + i * 7) % 64);
+      TrianglePacket packet;
+      for (int i = 0; i < count; ++i) {
+        ids[i] = uint32_t((r * 13 + i * 7) % 64);
+        packet.add(ids[i], v0[ids[i]], e1[ids[i]], e2[ids[i]]);
+      }
       TriangleHits8 wide;
-      intersect_triangles8(ray, v0.data(), e1.data(), e2.data(), ids, count, wide);
+      intersect_packet(ray, packet, wide);
       EXPECT_EQ(wide.mask >> count, 0u) << "inactive lanes must not hit";
       for (int i = 0; i < count; ++i) {
         TriangleHit h{};

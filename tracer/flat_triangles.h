@@ -2,7 +2,6 @@
 // Stage 4's layout: every triangle in one array indexed by id, stored as
 // structure of arrays (v0, e1 = v1 - v0, e2 = v2 - v0) so the edges are formed
 // once, not per ray. The trees use it as their triangle store too.
-#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -11,7 +10,6 @@
 #include "tracer/accelerator.h"
 #include "tracer/scene.h"
 #include "tracer/triangle_intersect.h"
-#include "tracer/triangle_intersect8.h"
 
 namespace tracer {
 
@@ -32,29 +30,6 @@ struct FlatTriangleArrays {
   bool test_occluded(const Ray& ray, uint32_t id) const {
     TriangleHit h;
     return intersect_triangle(ray, v0[id], e1[id], e2[id], h) && h.t < ray.t_max;
-  }
-  // The same for a list of ids, 8 at a time where the CPU can.
-  void test_closest(const Ray& ray, const uint32_t* ids, uint32_t count, Hit& best) const {
-    for (uint32_t first = 0; first < count; first += 8) {
-      TriangleHits8 hits;
-      intersect_triangles8(ray, v0.data(), e1.data(), e2.data(), ids + first,
-                           int(std::min<uint32_t>(count - first, 8)), hits);
-      for (uint32_t mask = hits.mask; mask != 0; mask &= mask - 1) {
-        const int lane = __builtin_ctz(mask);
-        const uint32_t id = ids[first + uint32_t(lane)];
-        if (is_closer(hits.t[lane], id, best)) best = {hits.t[lane], id, hits.u[lane], hits.v[lane]};
-      }
-    }
-  }
-  bool test_occluded(const Ray& ray, const uint32_t* ids, uint32_t count) const {
-    for (uint32_t first = 0; first < count; first += 8) {
-      TriangleHits8 hits;
-      intersect_triangles8(ray, v0.data(), e1.data(), e2.data(), ids + first,
-                           int(std::min<uint32_t>(count - first, 8)), hits);
-      for (uint32_t mask = hits.mask; mask != 0; mask &= mask - 1)
-        if (hits.t[__builtin_ctz(mask)] < ray.t_max) return true;
-    }
-    return false;
   }
 };
 

@@ -159,7 +159,9 @@ void subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
 
 }  // namespace
 
-OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) : triangles_(scene) {
+OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) {
+  // The same v0, e1, e2 as every other structure, copied into the packets.
+  const FlatTriangleArrays triangles(scene);
   depth_limit_ = settings.max_depth < 0
                      ? auto_octree_depth(scene.triangle_count(), settings.max_leaf_triangles)
                      : std::min(settings.max_depth, kMaxOctreeDepth);
@@ -197,11 +199,17 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) : trian
         node.count = uint32_t(build->triangles.size());
         leaf_triangles_.insert(leaf_triangles_.end(), build->triangles.begin(),
                                build->triangles.end());
+        node.block = uint32_t(packets_.size());
+        for (size_t i = 0; i < build->triangles.size(); ++i) {
+          if (i % 8 == 0) packets_.emplace_back();
+          const uint32_t id = build->triangles[i];
+          packets_.back().add(id, triangles.v0[id], triangles.e1[id], triangles.e2[id]);
+        }
         depth_ = std::max(depth_, int(depth));
       } else {
         node.first = uint32_t(order.size());
         node.count = uint32_t(build->children.size());
-        node.child_boxes = uint32_t(child_boxes_.size());
+        node.block = uint32_t(child_boxes_.size());
         ChildBoxes& boxes = child_boxes_.emplace_back();
         for (const auto& child : build->children) {
           boxes.set(child->octant, child->bounds.padded(margin));
@@ -258,14 +266,24 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
     const Node& node = nodes_[entry.node];
     if (node.is_leaf) {
       counters.triangles_tested += node.count;
-      triangles_.test_closest(ray, &leaf_triangles_[node.first], node.count, best);
+      const uint32_t packet_count = (node.count + 7) / 8;
+      for (uint32_t p = node.block; p < node.block + packet_count; ++p) {
+        const TrianglePacket& packet = packets_[p];
+        TriangleHits8 hits;
+        intersect_packet(ray, packet, hits);
+        for (uint32_t mask = hits.mask; mask != 0; mask &= mask - 1) {
+          const int lane = __builtin_ctz(mask);
+          if (is_closer(hits.t[lane], packet.id[lane], best))
+            best = {hits.t[lane], packet.id[lane], hits.u[lane], hits.v[lane]};
+        }
+      }
       continue;
     }
     // Children near to far. For a ray whose direction has sign bits s (bit i:
     // negative along axis i), visiting octants in the order k ^ s, k = 0..7,
     // is front to back (Revelles et al., "An efficient parametric algorithm
     // for octree traversal", WSCG 2000). Push the farthest first.
-    const ChildBoxes& boxes = child_boxes_[node.child_boxes];
+    const ChildBoxes& boxes = child_boxes_[node.block];
     float t_entry[ChildBoxes::kWidth];
     const uint32_t mask = intersect_child_boxes(boxes, query, ray.t_min, best.t, t_entry);
     counters.boxes_tested += node.count;
@@ -292,15 +310,21 @@ bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
     const Node& node = nodes_[stack[--top]];
     if (node.is_leaf) {
       counters.triangles_tested += node.count;
-      if (triangles_.test_occluded(ray, &leaf_triangles_[node.first], node.count)) return true;
+      const uint32_t packet_count = (node.count + 7) / 8;
+      for (uint32_t p = node.block; p < node.block + packet_count; ++p) {
+        TriangleHits8 hits;
+        intersect_packet(ray, packets_[p], hits);
+        for (uint32_t mask = hits.mask; mask != 0; mask &= mask - 1)
+          if (hits.t[__builtin_ctz(mask)] < ray.t_max) return true;
+      }
       continue;
     }
     // Any order will do for a yes/no answer: push every child the ray enters.
     float t_entry[ChildBoxes::kWidth];
     uint32_t mask =
-        intersect_child_boxes(child_boxes_[node.child_boxes], query, ray.t_min, ray.t_max, t_entry);
+        intersect_child_boxes(child_boxes_[node.block], query, ray.t_min, ray.t_max, t_entry);
     counters.boxes_tested += node.count;
-    const uint32_t occupied = child_boxes_[node.child_boxes].occupied;
+    const uint32_t occupied = child_boxes_[node.block].occupied;
     for (; mask != 0; mask &= mask - 1)
       stack[top++] = node.first + child_rank(occupied, __builtin_ctz(mask));
   }
@@ -319,7 +343,7 @@ AccelerationStats OctreeBvh::stats() const {
   s.depth = depth_;
   s.depth_limit = depth_limit_;
   s.bytes = nodes_.size() * sizeof(Node) + child_boxes_.size() * sizeof(ChildBoxes) +
-            leaf_triangles_.size() * sizeof(uint32_t) + triangles_.bytes();
+            leaf_triangles_.size() * sizeof(uint32_t) + packets_.size() * sizeof(TrianglePacket);
   return s;
 }
 

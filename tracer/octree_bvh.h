@@ -14,6 +14,7 @@
 #include "tracer/child_boxes.h"
 #include "tracer/flat_triangles.h"
 #include "tracer/scene.h"
+#include "tracer/triangle_intersect8.h"
 
 namespace tracer {
 
@@ -36,7 +37,7 @@ class OctreeBvh final : public Accelerator {
   struct Node {
     Aabb box;  // the octree cell, padded (traversal tests the tighter child_boxes_)
     uint32_t first = 0;  // first child (inner node) or first entry of leaf_triangles_ (leaf)
-    uint32_t child_boxes = 0;  // inner nodes: index into child_boxes_
+    uint32_t block = 0;  // inner: index into child_boxes_; leaf: first of its packets_
     uint32_t count : 26 = 0;  // children or triangles
     uint32_t is_leaf : 1 = 0;
     uint32_t depth : 5 = 0;   // root = 0
@@ -56,13 +57,15 @@ class OctreeBvh final : public Accelerator {
   }
 
  private:
-  FlatTriangleArrays triangles_;
   std::vector<Node> nodes_;
   std::vector<uint32_t> leaf_triangles_;
   // What traversal tests: each inner node's children as cells clipped to the
   // bounds of their triangles, padded; and the same for the root.
   std::vector<ChildBoxes> child_boxes_;
   Aabb root_bounds_;
+  // Each leaf's triangles again, 8 to a packet, so one load-only 8-wide test
+  // covers them (a gather from the flat arrays costs more than the test).
+  std::vector<TrianglePacket> packets_;
   int depth_limit_ = 0;
   int depth_ = 0;
 };

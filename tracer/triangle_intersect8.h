@@ -16,6 +16,27 @@
 
 namespace tracer {
 
+// Up to 8 triangles laid out for one 8-wide test: a leaf's triangles copied
+// out of the flat arrays, so the test loads them instead of gathering.
+struct alignas(32) TrianglePacket {
+  float v0[3][8];  // [axis][lane]
+  float e1[3][8];
+  float e2[3][8];
+  uint32_t id[8];
+  uint32_t count = 0;  // lanes in use; the others hold a zero (never hit) triangle
+
+  TrianglePacket() : v0{}, e1{}, e2{}, id{} {}
+  void add(uint32_t triangle, const glm::vec3& p0, const glm::vec3& edge1, const glm::vec3& edge2) {
+    const uint32_t lane = count++;
+    for (int axis = 0; axis < 3; ++axis) {
+      v0[axis][lane] = p0[axis];
+      e1[axis][lane] = edge1[axis];
+      e2[axis][lane] = edge2[axis];
+    }
+    id[lane] = triangle;
+  }
+};
+
 struct TriangleHits8 {
   alignas(32) float t[8];
   alignas(32) float u[8];
@@ -24,25 +45,11 @@ struct TriangleHits8 {
 };
 
 #if defined(__AVX2__)
-inline constexpr bool kHasTriangleIntersect8 = true;
-
-// Triangles ids[0..count) (count <= 8) of the arrays v0, e1, e2, indexed by id.
-inline void intersect_triangles8(const Ray& ray, const glm::vec3* v0, const glm::vec3* e1,
-                                 const glm::vec3* e2, const uint32_t* ids, int count,
-                                 TriangleHits8& out) {
-  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  const __m256i active = _mm256_cmpgt_epi32(_mm256_set1_epi32(count), lane);
-  // Gather offsets in floats: 3 per vec3. Inactive lanes read triangle ids[0].
-  const __m256i id = _mm256_blendv_epi8(
-      _mm256_set1_epi32(int(ids[0])),
-      _mm256_maskload_epi32(reinterpret_cast<const int*>(ids), active), active);
-  const __m256i offset = _mm256_mullo_epi32(id, _mm256_set1_epi32(3));
-  const auto gather = [&](const glm::vec3* base, int axis) {
-    return _mm256_i32gather_ps(&base[0].x + axis, offset, 4);
-  };
-  const __m256 v0x = gather(v0, 0), v0y = gather(v0, 1), v0z = gather(v0, 2);
-  const __m256 e1x = gather(e1, 0), e1y = gather(e1, 1), e1z = gather(e1, 2);
-  const __m256 e2x = gather(e2, 0), e2y = gather(e2, 1), e2z = gather(e2, 2);
+inline void intersect_packet(const Ray& ray, const TrianglePacket& packet, TriangleHits8& out) {
+  const auto load = [](const float* p) { return _mm256_load_ps(p); };
+  const __m256 v0x = load(packet.v0[0]), v0y = load(packet.v0[1]), v0z = load(packet.v0[2]);
+  const __m256 e1x = load(packet.e1[0]), e1y = load(packet.e1[1]), e1z = load(packet.e1[2]);
+  const __m256 e2x = load(packet.e2[0]), e2y = load(packet.e2[1]), e2z = load(packet.e2[2]);
   const __m256 dx = _mm256_set1_ps(ray.direction.x);
   const __m256 dy = _mm256_set1_ps(ray.direction.y);
   const __m256 dz = _mm256_set1_ps(ray.direction.z);
@@ -55,8 +62,8 @@ inline void intersect_triangles8(const Ray& ray, const glm::vec3* v0, const glm:
   const __m256 py = sub(mul(dz, e2x), mul(e2z, dx));
   const __m256 pz = sub(mul(dx, e2y), mul(e2x, dy));
   const __m256 det = add(add(mul(e1x, px), mul(e1y, py)), mul(e1z, pz));
-  const __m256 abs_det = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), det);
-  __m256 ok = _mm256_cmp_ps(abs_det, _mm256_setzero_ps(), _CMP_GT_OQ);
+  const __m256 sign_bit = _mm256_set1_ps(-0.0f);
+  __m256 ok = _mm256_cmp_ps(_mm256_andnot_ps(sign_bit, det), _mm256_setzero_ps(), _CMP_GT_OQ);
   const __m256 inv_det = _mm256_div_ps(_mm256_set1_ps(1.0f), det);
   const __m256 sx = sub(_mm256_set1_ps(ray.origin.x), v0x);
   const __m256 sy = sub(_mm256_set1_ps(ray.origin.y), v0y);
@@ -74,25 +81,23 @@ inline void intersect_triangles8(const Ray& ray, const glm::vec3* v0, const glm:
   ok = _mm256_and_ps(ok, _mm256_cmp_ps(add(u, v), one, _CMP_LE_OQ));
   const __m256 t = mul(add(add(mul(e2x, qx), mul(e2y, qy)), mul(e2z, qz)), inv_det);
   ok = _mm256_and_ps(ok, _mm256_cmp_ps(t, _mm256_set1_ps(ray.t_min), _CMP_GT_OQ));
-  // isfinite(t): |t| < inf (false for NaN too).
-  const __m256 abs_t = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), t);
-  ok = _mm256_and_ps(ok, _mm256_cmp_ps(abs_t, _mm256_set1_ps(kInfinity), _CMP_LT_OQ));
-  ok = _mm256_and_ps(ok, _mm256_castsi256_ps(active));
+  // isfinite(t): |t| < inf, false for NaN too.
+  ok = _mm256_and_ps(ok, _mm256_cmp_ps(_mm256_andnot_ps(sign_bit, t),
+                                       _mm256_set1_ps(kInfinity), _CMP_LT_OQ));
   _mm256_store_ps(out.t, t);
   _mm256_store_ps(out.u, u);
   _mm256_store_ps(out.v, v);
-  out.mask = uint32_t(_mm256_movemask_ps(ok));
+  out.mask = uint32_t(_mm256_movemask_ps(ok)) & ((1u << packet.count) - 1u);
 }
 #else
-inline constexpr bool kHasTriangleIntersect8 = false;
-
-inline void intersect_triangles8(const Ray& ray, const glm::vec3* v0, const glm::vec3* e1,
-                                 const glm::vec3* e2, const uint32_t* ids, int count,
-                                 TriangleHits8& out) {
+inline void intersect_packet(const Ray& ray, const TrianglePacket& packet, TriangleHits8& out) {
   out.mask = 0;
-  for (int i = 0; i < count; ++i) {
+  for (uint32_t i = 0; i < packet.count; ++i) {
+    const glm::vec3 v0(packet.v0[0][i], packet.v0[1][i], packet.v0[2][i]);
+    const glm::vec3 e1(packet.e1[0][i], packet.e1[1][i], packet.e1[2][i]);
+    const glm::vec3 e2(packet.e2[0][i], packet.e2[1][i], packet.e2[2][i]);
     TriangleHit h;
-    if (!intersect_triangle(ray, v0[ids[i]], e1[ids[i]], e2[ids[i]], h)) continue;
+    if (!intersect_triangle(ray, v0, e1, e2, h)) continue;
     out.t[i] = h.t;
     out.u[i] = h.u;
     out.v[i] = h.v;

@@ -199,12 +199,7 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) {
         node.count = uint32_t(build->triangles.size());
         leaf_triangles_.insert(leaf_triangles_.end(), build->triangles.begin(),
                                build->triangles.end());
-        node.block = uint32_t(packets_.size());
-        for (size_t i = 0; i < build->triangles.size(); ++i) {
-          if (i % 8 == 0) packets_.emplace_back();
-          const uint32_t id = build->triangles[i];
-          packets_.back().add(id, triangles.v0[id], triangles.e1[id], triangles.e2[id]);
-        }
+
         depth_ = std::max(depth_, int(depth));
       } else {
         node.first = uint32_t(order.size());
@@ -217,6 +212,21 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) {
         }
       }
       nodes_.push_back(node);
+    }
+    // Then the leaves' packets, in one allocation.
+    size_t packet_count = 0;
+    for (const Node& node : nodes_)
+      if (node.is_leaf) packet_count += (node.count + 7) / 8;
+    packets_.resize(packet_count);
+    uint32_t next = 0;
+    for (Node& node : nodes_) {
+      if (!node.is_leaf) continue;
+      node.block = next;
+      for (uint32_t i = 0; i < node.count; ++i) {
+        const uint32_t id = leaf_triangles_[node.first + i];
+        packets_[next + i / 8].add(id, triangles.v0[id], triangles.e1[id], triangles.e2[id]);
+      }
+      next += (node.count + 7) / 8;
     }
   }
 }

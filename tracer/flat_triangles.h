@@ -1,7 +1,7 @@
 #pragma once
 // Stage 4's layout: every triangle in one array indexed by id, stored as
 // structure of arrays (v0, e1 = v1 - v0, e2 = v2 - v0) so the edges are formed
-// once, not per ray. The trees use it as their triangle store too.
+// once, not per ray. The octree copies its leaves' triangles from it.
 #include <cstdint>
 #include <vector>
 

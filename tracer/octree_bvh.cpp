@@ -199,7 +199,6 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) {
         node.count = uint32_t(build->triangles.size());
         leaf_triangles_.insert(leaf_triangles_.end(), build->triangles.begin(),
                                build->triangles.end());
-
         depth_ = std::max(depth_, int(depth));
       } else {
         node.first = uint32_t(order.size());

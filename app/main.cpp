@@ -1,6 +1,7 @@
 // tracelab: a lab for the optimisation ladder of a CPU ray tracer.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -15,6 +16,11 @@ int main(int argc, char** argv) {
   tracelab::BenchCommand bench;
   CLI::App* render_app = tracelab::add_render_command(app, render);
   CLI::App* bench_app = tracelab::add_bench_command(app, bench);
+  app.name("tracelab");
+  if (argc == 1) {  // no command: say what there is (the viewer will open here)
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -22,7 +28,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "tracelab: error: %s\n", e.what());
+    if (argv[1][0] != '-' && app.get_subcommands().empty()) {
+      std::string known;
+      for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; }))
+        known += (known.empty() ? "" : ", ") + command->get_name();
+      std::fprintf(stderr, "tracelab: error: unknown command '%s' (known: %s)\n", argv[1],
+                   known.c_str());
+    } else {
+      std::fprintf(stderr, "tracelab: error: %s\n", e.what());
+    }
     return 2;
   }
   try {

@@ -93,6 +93,19 @@ TEST(Cli, RejectsZeroThreads) {
   expect_input_error(run_tracelab(dir, {"render", "--threads", "0"}), {"--threads"});
 }
 
+TEST(Cli, RejectsUnknownCommand) {
+  const tests::TempDir dir;
+  expect_input_error(run_tracelab(dir, {"bogus"}), {"unknown command 'bogus'", "render"});
+}
+
+TEST(Cli, NoCommandPrintsHelp) {
+  const tests::TempDir dir;
+  const CliResult run = run_tracelab(dir, {});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_TRUE(contains(run.out, "render")) << run.out;
+  EXPECT_TRUE(contains(run.out, "bench")) << run.out;
+}
+
 TEST(Cli, RejectsNegativeWidth) {
   const tests::TempDir dir;
   expect_input_error(run_tracelab(dir, {"render", "--width", "-3"}), {"--width"});

@@ -39,10 +39,14 @@ struct RayBoxQuery {
   glm::vec3 origin;
   glm::vec3 inv_direction;  // +-inf for a zero or -0.0 component
   bool negative[3];         // sign of inv_direction, so -0.0 counts as negative
+  int sign_octant = 0;      // bit i set when negative[i]: picks an octree's visiting order
 
   explicit RayBoxQuery(const Ray& ray)
       : origin(ray.origin), inv_direction(1.0f / ray.direction) {
-    for (int axis = 0; axis < 3; ++axis) negative[axis] = std::signbit(inv_direction[axis]);
+    for (int axis = 0; axis < 3; ++axis) {
+      negative[axis] = std::signbit(inv_direction[axis]);
+      sign_octant |= negative[axis] ? 1 << axis : 0;
+    }
   }
 };
 

@@ -262,8 +262,7 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   float t_root;
   ++counters.boxes_tested;
   if (!intersect_box(root_bounds_, query, ray.t_min, kInfinity, t_root)) return best;
-  const int sign_octant = (query.negative[0] ? 1 : 0) | (query.negative[1] ? 2 : 0) |
-                          (query.negative[2] ? 4 : 0);
+  const int sign_octant = query.sign_octant;
   StackEntry stack[kStackSize];
   int top = 0;
   stack[top++] = {0, t_root};

@@ -70,7 +70,14 @@ uint8_t encode_channel(float linear) {
   return uint8_t(std::pow(c, 1.0f / 2.2f) * 255.0f + 0.5f);
 }
 
-Renderer::Renderer(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)) {}
+Renderer::Renderer(std::shared_ptr<const Scene> scene)
+    : scene_(std::move(scene)), bounds_(scene_->bounds()), default_light_(scene_->default_light()) {
+  if (!bounds_.empty()) {
+    const glm::vec3 magnitude = glm::max(glm::abs(bounds_.lo), glm::abs(bounds_.hi));
+    ray_offset_ = 1e-4f * std::max(glm::length(bounds_.extent()),
+                                   std::max({magnitude.x, magnitude.y, magnitude.z}));
+  }
+}
 Renderer::~Renderer() = default;
 
 double Renderer::prepare(const RenderSettings& s) {
@@ -97,26 +104,20 @@ double Renderer::prepare(const RenderSettings& s) {
     scheduler_ = scheduler.make(s.resolved_threads());
     scheduler_key_ = scheduler_key;
   }
-  last_build_ms_ = build_ms;
   return build_ms;
 }
 
 CameraSettings Renderer::camera_for(const RenderSettings& s) const {
   if (s.camera) return *s.camera;
-  return frame_bounds(scene_->bounds(), s.vertical_fov_degrees, float(s.width) / float(s.height));
+  return frame_bounds(bounds_, s.vertical_fov_degrees, float(s.width) / float(s.height));
 }
 
 ShadingSettings Renderer::shading_for(const RenderSettings& s) const {
   ShadingSettings shading;
-  shading.lights = s.lights.empty() ? std::vector<PointLight>{scene_->default_light()} : s.lights;
+  shading.lights = s.lights.empty() ? std::vector<PointLight>{default_light_} : s.lights;
   shading.ambient = s.ambient;
   shading.max_depth = s.max_depth;
-  const Aabb bounds = scene_->bounds();
-  if (!bounds.empty()) {
-    const glm::vec3 magnitude = glm::max(glm::abs(bounds.lo), glm::abs(bounds.hi));
-    shading.ray_offset =
-        1e-4f * std::max(glm::length(bounds.extent()), std::max({magnitude.x, magnitude.y, magnitude.z}));
-  }
+  shading.ray_offset = ray_offset_;
   return shading;
 }
 

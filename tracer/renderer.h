@@ -59,7 +59,11 @@ class Renderer {
   std::string accel_key_;
   std::unique_ptr<Scheduler> scheduler_;
   std::string scheduler_key_;
-  double last_build_ms_ = 0.0;
+  // What every frame derives from the scene, computed once: each is a pass
+  // over all triangles.
+  Aabb bounds_;
+  PointLight default_light_;
+  float ray_offset_ = 1e-4f;
 };
 
 // Checks every number and name; throws InputError naming the offending field.

@@ -15,26 +15,23 @@ ThreadPool::ThreadPool(int threads) {
     for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
   } catch (const std::system_error& e) {
     const size_t started = workers_.size();
-    {
-      std::lock_guard lock(mutex_);
-      stopping_ = true;
-    }
-    job_ready_.notify_all();
-    for (std::thread& t : workers_) t.join();
-    workers_.clear();
+    stop_workers();
     throw RenderError("thread pool: the system refused to start worker " +
                       std::to_string(started + 1) + " of " + std::to_string(threads) + " (" +
                       e.what() + ")");
   }
 }
 
-ThreadPool::~ThreadPool() {
+ThreadPool::~ThreadPool() { stop_workers(); }
+
+void ThreadPool::stop_workers() {
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
   }
   job_ready_.notify_all();
   for (std::thread& t : workers_) t.join();
+  workers_.clear();
 }
 
 void ThreadPool::submit(std::function<void()> job) {

@@ -28,6 +28,7 @@ class ThreadPool {
 
  private:
   void work();
+  void stop_workers();  // lets queued jobs finish, then joins every worker
 
   std::vector<std::thread> workers_;
   std::deque<std::function<void()>> queue_;

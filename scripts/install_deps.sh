@@ -7,6 +7,8 @@ packages=(
   build-essential cmake pkg-config
   libglm-dev libtinyobjloader-dev libstb-dev libcli11-dev
   libgtest-dev libbenchmark-dev
+  libglfw3-dev libgl-dev libosmesa6-dev libimgui-dev  # the viewer and its headless test
+  xvfb xauth                                          # the viewer's smoke test in CI
 )
 packages+=("$@")  # extra packages a caller needs (e.g. python3-matplotlib)
 

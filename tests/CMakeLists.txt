@@ -1,8 +1,9 @@
 # The GoogleTest suite, as three programs so CI can run each where it belongs:
 #   tracelab_tests         everything on one thread's worth of logic (geometry,
 #                          loader, settings, every stage against the reference)
-#   tracelab_thread_tests  thread pool, schedulers and the parallel octree
-#                          build only: the one CI runs under ThreadSanitizer
+#   tracelab_thread_tests  thread pool, schedulers, the viewer's render thread
+#                          and the parallel octree build only: the one CI runs
+#                          under ThreadSanitizer
 #   tracelab_cli_tests     runs the real `tracelab` executable (when it is built)
 # Each test shows up in ctest on its own through gtest_discover_tests.
 include(GoogleTest)
@@ -29,6 +30,7 @@ target_link_libraries(tracelab_tests PRIVATE tracelab_test_scenes GTest::gtest_m
 gtest_discover_tests(tracelab_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(tracelab_thread_tests
+  background_renderer_test.cpp
   parallel_build_test.cpp
   scheduler_test.cpp
   thread_pool_test.cpp

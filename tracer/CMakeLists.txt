@@ -1,6 +1,7 @@
 # The tracer library: geometry, acceleration structures, schedulers, shading.
 # It links no GL, GLFW or ImGui: the viewer in app/ depends on it, never back.
 add_library(tracer STATIC
+  background_renderer.cpp
   camera.cpp
   flat_triangles.cpp
   image.cpp

@@ -12,6 +12,7 @@ struct CameraSettings {
   glm::vec3 target{0.0f};
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float vertical_fov_degrees = 45.0f;
+  bool operator==(const CameraSettings&) const = default;
 };
 
 // Looks at the box from +z (the open side of a Cornell box), far enough back

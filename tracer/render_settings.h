@@ -27,6 +27,8 @@ struct RenderSettings {
   float ambient = 0.1f;                 // constant term of the shading model
 
   int resolved_threads() const;
+  // The viewer restarts a frame exactly when this says the settings changed.
+  bool operator==(const RenderSettings&) const = default;
 };
 
 }  // namespace tracer

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <mutex>
 
 #include <glm/common.hpp>
@@ -24,6 +25,8 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
 void require(bool ok, const std::string& message) {
   if (!ok) throw InputError(message);
 }
+
+uint32_t saturate_u32(uint64_t n) { return n > UINT32_MAX ? UINT32_MAX : uint32_t(n); }
 
 bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -121,29 +124,43 @@ ShadingSettings Renderer::shading_for(const RenderSettings& s) const {
   return shading;
 }
 
-FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl* control) {
+FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl* control,
+                            TraversalImage* costs) {
   FrameStats stats;
   stats.build_ms = prepare(s);
   const Camera camera(camera_for(s), s.width, s.height);
   const WhittedShader shader(*scene_, *accel_, shading_for(s));
   if (image.width != s.width || image.height != s.height) image = Image(s.width, s.height);
+  if (costs && (costs->width != s.width || costs->height != s.height)) costs->resize(s.width, s.height);
 
   std::mutex totals_mutex;
   const auto start = std::chrono::steady_clock::now();
   const RectJob job = [&](const PixelRect& rect) {
     RayCounts rays;
     TraversalCounters traversal;
-    for (int y = rect.y0; y < rect.y1; ++y) {
-      if (control && control->cancel.load(std::memory_order_relaxed)) break;
-      for (int x = rect.x0; x < rect.x1; ++x) {
+    const auto cancelled = [control] {
+      return control && control->cancel.load(std::memory_order_relaxed);
+    };
+    for (int y = rect.y0; y < rect.y1 && !cancelled(); ++y) {
+      int x = rect.x0;
+      for (; x < rect.x1 && !cancelled(); ++x) {
+        const TraversalCounters before = traversal;
         const glm::vec3 colour = shader.trace_primary(camera.primary_ray(x, y), rays, traversal);
         uint8_t* out = image.pixel(x, y);
         out[0] = encode_channel(colour.r);
         out[1] = encode_channel(colour.g);
         out[2] = encode_channel(colour.b);
         out[3] = 255;
+        if (costs) {
+          const size_t i = costs->index(x, y);
+          costs->boxes[i] = saturate_u32(traversal.boxes_tested - before.boxes_tested);
+          costs->triangles[i] = saturate_u32(traversal.triangles_tested - before.triangles_tested);
+        }
       }
-      if (control && rect.x1 - rect.x0 == s.width) control->rows_done.fetch_add(1);
+      if (control && x == rect.x1) {
+        control->pixels_done.fetch_add(rect.x1 - rect.x0, std::memory_order_relaxed);
+        if (control->on_row_done) control->on_row_done({rect.x0, y, rect.x1, y + 1});
+      }
     }
     std::lock_guard lock(totals_mutex);
     stats.rays += rays;

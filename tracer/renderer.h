@@ -3,6 +3,7 @@
 // scheduler (with its thread pool) alive between frames and rebuilds each only
 // when a setting it depends on changes.
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -11,14 +12,20 @@
 #include "tracer/render_settings.h"
 #include "tracer/scene.h"
 #include "tracer/scheduler.h"
+#include "tracer/traversal_image.h"
 #include "tracer/whitted_shader.h"
 
 namespace tracer {
 
 // Shared with whoever watches a frame (the viewer's UI thread).
 struct RenderControl {
-  std::atomic<bool> cancel{false};  // set to stop the frame; rows not started stay untouched
-  std::atomic<int> rows_done{0};
+  // Set to stop the frame: every worker checks it before each pixel, so a
+  // minute-long sequential frame stops within a pixel's time.
+  std::atomic<bool> cancel{false};
+  std::atomic<long long> pixels_done{0};
+  // Called on a worker thread after it finished a row of a rectangle. Those
+  // pixels are not written again during this frame.
+  std::function<void(const PixelRect&)> on_row_done;
 };
 
 struct FrameStats {
@@ -43,9 +50,11 @@ class Renderer {
   // Builds what the settings need; returns the build time in ms (0 if reused).
   // Throws InputError for unknown names or impossible numbers.
   double prepare(const RenderSettings& settings);
-  // Renders into image (resized to the settings). Throws RenderError when the
-  // scheduler cannot run (e.g. the system refuses a thread).
-  FrameStats render(const RenderSettings& settings, Image& image, RenderControl* control = nullptr);
+  // Renders into image (resized to the settings), and each pixel's traversal
+  // cost into costs when given. Throws RenderError when the scheduler cannot
+  // run (e.g. the system refuses a thread).
+  FrameStats render(const RenderSettings& settings, Image& image, RenderControl* control = nullptr,
+                    TraversalImage* costs = nullptr);
 
   const Scene& scene() const { return *scene_; }
   const Accelerator& accelerator() const { return *accel_; }

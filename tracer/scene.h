@@ -34,6 +34,7 @@ struct Shape {
 struct PointLight {
   glm::vec3 position{0.0f};
   float intensity = 1.0f;
+  bool operator==(const PointLight&) const = default;
 };
 
 struct Scene {

@@ -7,6 +7,7 @@
 
 #include "app/bench_command.h"
 #include "app/render_command.h"
+#include "app/view_command.h"
 #include "tracer/error.h"
 
 int main(int argc, char** argv) {
@@ -14,12 +15,16 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   tracelab::RenderCommand render;
   tracelab::BenchCommand bench;
+  tracelab::ViewCommand view;
+  CLI::App* view_app = tracelab::add_view_command(app, view);
   CLI::App* render_app = tracelab::add_render_command(app, render);
   CLI::App* bench_app = tracelab::add_bench_command(app, bench);
   app.name("tracelab");
-  if (argc == 1) {  // no command: say what there is (the viewer will open here)
-    std::fputs(app.help().c_str(), stdout);
-    return 0;
+  // No command: the viewer on the bundled scene.
+  const char* default_command[] = {argv[0], "view"};
+  if (argc == 1) {
+    argc = 2;
+    argv = const_cast<char**>(default_command);
   }
   try {
     app.parse(argc, argv);
@@ -40,6 +45,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (view_app->parsed()) return tracelab::run_view_command(view);
     if (render_app->parsed()) return tracelab::run_render_command(render);
     if (bench_app->parsed()) return tracelab::run_bench_command(bench);
   } catch (const tracer::InputError& e) {

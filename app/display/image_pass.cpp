@@ -1,0 +1,55 @@
+#include "app/display/image_pass.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/display/shader_sources.h"
+
+namespace tracelab::display {
+
+ImagePass::ImagePass()
+    : program_(shader_image_vert, shader_image_frag, "shaders/image"),
+      u_image_(program_.uniform("u_image")),
+      u_cost_(program_.uniform("u_cost")),
+      u_rect_(program_.uniform("u_rect")),
+      u_texture_size_(program_.uniform("u_texture_size")),
+      u_mode_(program_.uniform("u_mode")),
+      u_identity_(program_.uniform("u_identity")),
+      u_exposure_scale_(program_.uniform("u_exposure_scale")),
+      u_inverse_gamma_(program_.uniform("u_inverse_gamma")),
+      u_cost_log_max_(program_.uniform("u_cost_log_max")) {
+  glGenVertexArrays(1, &empty_vertex_array_);
+}
+
+ImagePass::~ImagePass() { glDeleteVertexArrays(1, &empty_vertex_array_); }
+
+void ImagePass::draw(const FrameTexture& texture, const ScreenRect& rect, int window_height,
+                     const DisplaySettings& settings, uint32_t max_cost) const {
+  if (texture.empty() || rect.width <= 0 || rect.height <= 0) return;
+  const int bottom = window_height - rect.y - rect.height;  // GL counts rows from the bottom
+  glViewport(rect.x, bottom, rect.width, rect.height);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(program_.id());
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture.colour());
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, texture.cost());
+  glActiveTexture(GL_TEXTURE0);
+  glUniform1i(u_image_, 0);
+  glUniform1i(u_cost_, 1);
+  glUniform4i(u_rect_, rect.x, bottom, rect.width, rect.height);
+  glUniform2i(u_texture_size_, texture.width(), texture.height());
+  glUniform1i(u_mode_, settings.heat_map ? 1 : 0);
+  glUniform1i(u_identity_, settings.identity() ? 1 : 0);
+  glUniform1f(u_exposure_scale_, std::exp2(settings.exposure_stops));
+  glUniform1f(u_inverse_gamma_, 1.0f / std::max(settings.gamma, 0.1f));
+  glUniform1f(u_cost_log_max_, std::max(1.0f, std::log2(1.0f + float(max_cost))));
+  glBindVertexArray(empty_vertex_array_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+}  // namespace tracelab::display

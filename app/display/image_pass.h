@@ -1,0 +1,31 @@
+#pragma once
+// Draws the frame texture into its rectangle of the window with the
+// programs of shaders/ (exposure and gamma, or the heat map).
+#include <cstdint>
+
+#include "app/display/display_settings.h"
+#include "app/display/frame_texture.h"
+#include "app/display/screen_rect.h"
+#include "app/display/shader_program.h"
+
+namespace tracelab::display {
+
+class ImagePass {
+ public:
+  ImagePass();
+  ~ImagePass();
+  ImagePass(const ImagePass&) = delete;
+  ImagePass& operator=(const ImagePass&) = delete;
+
+  // rect is in top-left-origin window pixels; max_cost scales the heat map.
+  void draw(const FrameTexture& texture, const ScreenRect& rect, int window_height,
+            const DisplaySettings& settings, uint32_t max_cost) const;
+
+ private:
+  ShaderProgram program_;
+  GLuint empty_vertex_array_ = 0;  // core profile draws need one bound, even without attributes
+  GLint u_image_, u_cost_, u_rect_, u_texture_size_, u_mode_, u_identity_, u_exposure_scale_,
+      u_inverse_gamma_, u_cost_log_max_;
+};
+
+}  // namespace tracelab::display

@@ -1,0 +1,45 @@
+#pragma once
+// One UI frame of the viewer, on whatever GL context is current: upload the
+// rows the session took, clear, draw the image with the shader pass, draw the
+// ImGui panel. The platform layer (GLFW in the app, none in the OSMesa test)
+// has already started the ImGui frame's input; this calls the OpenGL3 backend.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "app/display/display_settings.h"
+#include "app/display/frame_texture.h"
+#include "app/display/image_pass.h"
+#include "app/display/screen_rect.h"
+#include "app/display/viewer_panel.h"
+#include "app/viewer_session.h"
+
+namespace tracelab::display {
+
+class ViewerDisplay {
+ public:
+  ViewerDisplay();  // needs a current GL 3.3 core context and ImGui's OpenGL3 backend set up
+
+  // Uploads what update() reported; returns the upload's milliseconds.
+  double upload(const ViewerSession& session, const ViewerSession::Update& update);
+  // Draws the whole window (width x height pixels) and returns the panel's actions.
+  PanelActions draw(ViewerSession& session, int width, int height, const PanelStatus& status);
+
+  // Where the last draw put the image and the panel.
+  const ScreenRect& image_rect() const { return image_rect_; }
+  const WindowLayout& layout() const { return layout_; }
+
+  DisplaySettings settings;
+  std::string scene_field;  // the panel's file field
+
+ private:
+  FrameTexture texture_;
+  ImagePass pass_;
+  WindowLayout layout_;
+  ScreenRect image_rect_;
+  bool uploaded_heat_ = false;  // the cost texture holds the channel settings ask for
+  CostChannel uploaded_channel_ = CostChannel::triangles;
+  uint32_t max_cost_ = 0;
+};
+
+}  // namespace tracelab::display

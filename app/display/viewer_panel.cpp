@@ -1,0 +1,309 @@
+#include "app/display/viewer_panel.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "tracer/build_mode.h"
+#include "tracer/octree_bvh.h"
+#include "tracer/stage_table.h"
+
+namespace tracelab::display {
+namespace {
+
+constexpr int kMaxPanelThreads = 64;
+constexpr int kMaxPanelLeafSize = 64;
+constexpr int kDefaultLeafSize = tracer::RenderSettings{}.leaf_size;
+const ImVec4 kErrorColour{1.0f, 0.45f, 0.4f, 1.0f};
+const ImVec4 kWarningColour{1.0f, 0.8f, 0.35f, 1.0f};
+const ImVec4 kDimColour{0.65f, 0.65f, 0.7f, 1.0f};
+
+// A combo over names; returns true when the user picked another one.
+bool name_combo(const char* label, std::string& value, const std::vector<std::string>& names,
+                const char* shown, const char* (*summary)(const std::string&)) {
+  bool changed = false;
+  if (ImGui::BeginCombo(label, shown)) {
+    for (const std::string& name : names) {
+      const bool selected = name == value;
+      if (ImGui::Selectable(name.c_str(), selected)) {
+        changed = name != value;
+        value = name;
+      }
+      if (summary && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", summary(name));
+      if (selected) ImGui::SetItemDefaultFocus();
+    }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+const char* stage_summary(const std::string& name) {
+  const tracer::StagePreset* stage = tracer::find_stage(name);
+  return stage ? stage->summary : "";
+}
+const char* structure_summary(const std::string& name) {
+  const tracer::AccelerationKind* kind = tracer::find_acceleration(name);
+  return kind ? kind->summary : "";
+}
+const char* scheduler_summary(const std::string& name) {
+  const tracer::SchedulerKind* kind = tracer::find_scheduler(name);
+  return kind ? kind->summary : "";
+}
+
+void stage_section(ViewerSession& session, const PanelChoices& choices) {
+  tracer::RenderSettings& s = session.settings;
+  const tracer::StagePreset* preset = tracer::stage_of(s);
+  std::string stage = preset ? preset->name : "";
+  const std::string shown = preset ? stage : "custom pair";
+  if (name_combo("stage", stage, choices.stages, shown.c_str(), stage_summary)) {
+    const tracer::StagePreset* picked = tracer::find_stage(stage);
+    s.acceleration = picked->acceleration;
+    s.scheduler = picked->scheduler;
+  }
+  if (preset && preset->report_ms > 0)
+    ImGui::TextColored(kDimColour, "report: %.0f ms (1024x768, CornellBox-Water)", preset->report_ms);
+  name_combo("structure", s.acceleration, choices.structures, s.acceleration.c_str(),
+             structure_summary);
+  name_combo("scheduler", s.scheduler, choices.schedulers, s.scheduler.c_str(), scheduler_summary);
+
+  const tracer::SchedulerKind* scheduler = tracer::find_scheduler(s.scheduler);
+  const bool pooled = scheduler && scheduler->uses_threads;
+  ImGui::BeginDisabled(!pooled);
+  char thread_format[48] = "%d";
+  if (s.threads == 0)
+    std::snprintf(thread_format, sizeof thread_format, "all cores (%d)", tracer::hardware_threads());
+  ImGui::SliderInt("threads", &s.threads, 0, kMaxPanelThreads, thread_format,
+                   ImGuiSliderFlags_AlwaysClamp);
+  ImGui::EndDisabled();
+  if (!pooled) ImGui::TextColored(kDimColour, "%s", scheduler ? scheduler->summary : "");
+
+  const tracer::AccelerationKind* structure = tracer::find_acceleration(s.acceleration);
+  ImGui::BeginDisabled(!(structure && structure->uses_tree_settings));
+  char depth_format[48] = "%d";
+  if (s.bvh_depth < 0) {
+    const auto& last = session.last_complete();
+    const int automatic = last && last->settings.bvh_depth < 0 ? last->stats.acceleration.depth_limit
+                          : session.scene()
+                              ? tracer::auto_octree_depth(session.scene()->triangle_count(), s.leaf_size)
+                              : 0;
+    std::snprintf(depth_format, sizeof depth_format, "auto (%d)", automatic);
+  }
+  ImGui::SliderInt("BVH depth", &s.bvh_depth, -1, tracer::kMaxOctreeDepth, depth_format,
+                   ImGuiSliderFlags_AlwaysClamp);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("leftmost: chosen from the scene's size");
+  char leaf_format[48] = "%d";
+  if (s.leaf_size == kDefaultLeafSize) std::snprintf(leaf_format, sizeof leaf_format, "%d (default)", kDefaultLeafSize);
+  ImGui::SliderInt("leaf size", &s.leaf_size, 1, kMaxPanelLeafSize, leaf_format,
+                   ImGuiSliderFlags_AlwaysClamp);
+  int build = s.build == tracer::BuildMode::parallel ? 1 : 0;
+  ImGui::TextUnformatted("build");
+  ImGui::SameLine();
+  ImGui::RadioButton("sequential", &build, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("parallel", &build, 1);
+  s.build = build == 1 ? tracer::BuildMode::parallel : tracer::BuildMode::sequential;
+  ImGui::EndDisabled();
+  ImGui::SliderInt("bounces", &s.max_depth, 0, 16, "%d", ImGuiSliderFlags_AlwaysClamp);
+}
+
+void resolution_section(ViewerSession& session) {
+  ImGui::Checkbox("follow window", &session.follow_window);
+  if (!session.follow_window) {
+    int size[2] = {session.settings.width, session.settings.height};
+    if (ImGui::InputInt2("size", size, ImGuiInputTextFlags_EnterReturnsTrue)) {
+      session.settings.width = std::clamp(size[0], 1, 16384);
+      session.settings.height = std::clamp(size[1], 1, 16384);
+    }
+  }
+  ImGui::SliderFloat("resolution", &session.resolution_scale, 0.1f, 1.0f, "%.2fx",
+                     ImGuiSliderFlags_AlwaysClamp);
+  ImGui::Checkbox("lower resolution while moving", &session.preview_while_moving);
+  const tracer::RenderSettings& r = session.request();
+  ImGui::TextColored(kDimColour, "rendering %dx%d%s", r.width, r.height,
+                     session.previewing() ? " (preview)" : "");
+}
+
+void frame_section(const ViewerSession& session) {
+  const tracer::BackgroundRenderer::Progress p = session.progress();
+  char overlay[96];
+  if (p.busy && p.pixels_total > 0) {
+    const int rows = int(p.pixels_done / std::max(session.request().width, 1));
+    std::snprintf(overlay, sizeof overlay, "rows %d / %d, %.1f s", rows, session.request().height,
+                  p.elapsed_ms / 1e3);
+    ImGui::ProgressBar(float(double(p.pixels_done) / double(p.pixels_total)), ImVec2(-FLT_MIN, 0),
+                       overlay);
+  } else {
+    ImGui::ProgressBar(session.current_frame_complete() ? 1.0f : 0.0f, ImVec2(-FLT_MIN, 0),
+                       session.current_frame_complete() ? "complete" : "waiting");
+  }
+  if (!session.render_error().empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColour, "%s", session.render_error().c_str());
+    ImGui::PopTextWrapPos();
+  }
+  const auto& history = session.history();
+  if (history.empty()) return;
+  const FrameTimes& last = history.back();
+  const auto& complete = session.last_complete();
+  if (ImGui::BeginTable("timings", 2, ImGuiTableFlags_SizingStretchProp)) {
+    const auto row = [](const char* name, const char* format, auto value) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(name);
+      ImGui::TableNextColumn();
+      ImGui::Text(format, value);
+    };
+    row("BVH build", "%.2f ms", last.build_ms);
+    row("render", "%.1f ms", last.render_ms);
+    row("upload", "%.2f ms", last.upload_ms);
+    row("whole frame", "%.1f ms", last.frame_ms);
+    if (complete) {
+      const tracer::FrameStats& f = complete->stats;
+      row("Mrays/s", "%.2f", f.mrays_per_second());
+      row("primary rays", "%llu", (unsigned long long)f.rays.primary);
+      row("shadow rays", "%llu", (unsigned long long)f.rays.shadow);
+      row("secondary rays", "%llu", (unsigned long long)f.rays.secondary);
+      row("boxes tested", "%llu", (unsigned long long)f.traversal.boxes_tested);
+      row("triangles tested", "%llu", (unsigned long long)f.traversal.triangles_tested);
+      row("threads", "%d", f.threads);
+    }
+    ImGui::EndTable();
+  }
+  float times[ViewerSession::kHistoryFrames];
+  const int count = int(std::min(history.size(), ViewerSession::kHistoryFrames));
+  float slowest = 0.0f;
+  for (int i = 0; i < count; ++i) {
+    times[i] = float(history[history.size() - size_t(count) + size_t(i)].render_ms);
+    slowest = std::max(slowest, times[i]);
+  }
+  char plot_label[64];
+  std::snprintf(plot_label, sizeof plot_label, "render ms, last %d frames (max %.1f)", count, slowest);
+  ImGui::PlotLines("##frame_times", times, count, 0, plot_label, 0.0f, slowest * 1.1f + 1e-3f,
+                   ImVec2(-FLT_MIN, 70));
+}
+
+void scene_section(ViewerSession& session, PanelActions& actions, std::string& scene_field) {
+  const tracer::Scene* scene = session.scene();
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextUnformatted(session.scene_path().c_str());
+  ImGui::PopTextWrapPos();
+  if (scene) {
+    const double n = double(std::max<size_t>(scene->triangle_count(), 1));
+    ImGui::Text("%zu triangles, %zu shapes, %zu materials", scene->triangle_count(),
+                scene->shapes.size(), scene->materials.size());
+    ImGui::Text("scene data %.1f bytes/triangle", double(scene->memory_bytes()) / n);
+    if (const auto& frame = session.last_complete()) {
+      const tracer::AccelerationStats& a = frame->stats.acceleration;
+      if (a.nodes > 0) {
+        ImGui::Text("BVH %zu nodes, %zu leaves, depth %d (limit %d)", a.nodes, a.leaves, a.depth,
+                    a.depth_limit);
+        ImGui::Text("BVH %.1f bytes/triangle, <= %zu triangles/leaf", double(a.bytes) / n,
+                    a.max_leaf_triangles);
+      } else {
+        ImGui::TextColored(kDimColour, "no tree: every ray tests every triangle");
+      }
+    }
+  }
+  ImGui::SetNextItemWidth(-70.0f);
+  const bool entered = ImGui::InputTextWithHint("##scene_path", "path/to/scene.obj", &scene_field,
+                                                ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(session.loading_scene());
+  if ((ImGui::Button("open") || entered) && !scene_field.empty()) actions.open_scene = scene_field;
+  ImGui::EndDisabled();
+  ImGui::TextColored(kDimColour, "or drop an OBJ file on the window");
+  const std::string& message = session.scene_message();
+  if (!message.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    const bool error = message.rfind("not loaded", 0) == 0;
+    ImGui::TextColored(error ? kErrorColour : session.loading_scene() ? kDimColour : kWarningColour,
+                       "%s", message.c_str());
+    ImGui::PopTextWrapPos();
+  }
+}
+
+void camera_section(ViewerSession& session, PanelActions& actions) {
+  const tracer::CameraSettings c = session.shown_camera();
+  ImGui::Text("eye    %.3f, %.3f, %.3f", c.eye.x, c.eye.y, c.eye.z);
+  ImGui::Text("target %.3f, %.3f, %.3f", c.target.x, c.target.y, c.target.z);
+  ImGui::Text("fov    %.1f degrees", c.vertical_fov_degrees);
+  if (ImGui::Button("reset camera")) actions.reset_camera = true;
+  ImGui::TextColored(kDimColour, "right drag: orbit   middle drag: pan\nwheel: zoom   W A S D Q E: fly");
+}
+
+void display_section(DisplaySettings& display, const ViewerSession& session) {
+  ImGui::SliderFloat("exposure", &display.exposure_stops, -4.0f, 4.0f, "%+.1f stops");
+  ImGui::SliderFloat("gamma", &display.gamma, 1.0f, 3.0f, "%.2f");
+  if (ImGui::Button("as traced")) {
+    display.exposure_stops = 0.0f;
+    display.gamma = kTracerGamma;
+  }
+  ImGui::Checkbox("heat map: tests per pixel", &display.heat_map);
+  ImGui::BeginDisabled(!display.heat_map);
+  int channel = display.heat_channel == CostChannel::boxes ? 0 : 1;
+  ImGui::RadioButton("boxes", &channel, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("triangles", &channel, 1);
+  display.heat_channel = channel == 0 ? CostChannel::boxes : CostChannel::triangles;
+  ImGui::EndDisabled();
+  if (display.heat_map) {
+    const auto& costs = session.shown_costs();
+    const auto& values = display.heat_channel == CostChannel::boxes ? costs.boxes : costs.triangles;
+    const uint32_t most = values.empty() ? 0 : *std::max_element(values.begin(), values.end());
+    ImGui::TextColored(kDimColour, "black 0 ... white %u (log scale)", most);
+  }
+}
+
+}  // namespace
+
+PanelChoices panel_choices() {
+  PanelChoices choices;
+  for (const tracer::StagePreset& stage : tracer::stage_presets()) choices.stages.push_back(stage.name);
+  for (const tracer::AccelerationKind& kind : tracer::acceleration_kinds())
+    choices.structures.push_back(kind.name);
+  for (const tracer::SchedulerKind& kind : tracer::scheduler_kinds())
+    choices.schedulers.push_back(kind.name);
+  for (tracer::BuildMode mode : {tracer::BuildMode::sequential, tracer::BuildMode::parallel})
+    choices.build_modes.push_back(tracer::build_mode_name(mode));
+  return choices;
+}
+
+PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
+                               const ScreenRect& rect, const PanelStatus& status,
+                               std::string& scene_field) {
+  static const PanelChoices choices = panel_choices();
+  PanelActions actions;
+  ImGui::SetNextWindowPos(ImVec2(float(rect.x), float(rect.y)));
+  ImGui::SetNextWindowSize(ImVec2(float(rect.width), float(rect.height)));
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+  if (ImGui::Begin("tracelab", nullptr, flags)) {
+    ImGui::TextColored(kDimColour, "UI %.0f frames/s", status.ui_frames_per_second);
+    ImGui::PushItemWidth(-110.0f);
+    if (ImGui::CollapsingHeader("Stage", ImGuiTreeNodeFlags_DefaultOpen)) stage_section(session, choices);
+    if (ImGui::CollapsingHeader("Resolution", ImGuiTreeNodeFlags_DefaultOpen)) resolution_section(session);
+    if (ImGui::CollapsingHeader("Frame", ImGuiTreeNodeFlags_DefaultOpen)) frame_section(session);
+    if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))
+      scene_section(session, actions, scene_field);
+    if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) camera_section(session, actions);
+    if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(display, session);
+    if (ImGui::CollapsingHeader("Screenshot", ImGuiTreeNodeFlags_DefaultOpen)) {
+      if (ImGui::Button("save screenshot (F12)")) actions.screenshot = true;
+      if (status.screenshot_pending) ImGui::TextColored(kDimColour, "saving when the frame completes...");
+      if (!status.screenshot_message.empty()) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextUnformatted(status.screenshot_message.c_str());
+        ImGui::PopTextWrapPos();
+      }
+    }
+    ImGui::PopItemWidth();
+  }
+  ImGui::End();
+  return actions;
+}
+
+}  // namespace tracelab::display

@@ -46,6 +46,8 @@ add_library(tracelab_display STATIC
   ${shader_sources_cpp}
 )
 target_link_libraries(tracelab_display PUBLIC tracer tracelab_commands PkgConfig::IMGUI)
+# Whoever includes GL headers before gl_api.h still gets the prototypes.
+target_compile_definitions(tracelab_display PUBLIC GL_GLEXT_PROTOTYPES)
 
 add_executable(tracelab
   main.cpp

@@ -70,7 +70,11 @@ class ViewerSession {
   Update update(int area_width, int area_height, double now_seconds);
   void record_upload_ms(double ms) { pending_upload_ms_ += ms; }
   // Renders the current request again (scripted runs count whole frames).
-  void restart() { request_generation_ = background_.restart(); }
+  void restart(double now_seconds) {
+    request_generation_ = background_.restart();
+    request_time_ = now_seconds;
+    pending_upload_ms_ = 0.0;
+  }
 
   // --- What is on screen -----------------------------------------------------
   const tracer::Image& shown_image() const { return shown_; }

@@ -259,7 +259,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
         std::fprintf(stderr, "tracelab view: %s\n", session.render_error().c_str());
         return 1;
       }
-      if (session.current_frame_complete() && ++frames_done < options.frames) session.restart();
+      if (session.current_frame_complete() && ++frames_done < options.frames) session.restart(now);
     }
     const bool scripted_done = scripted && frames_done >= options.frames;
 

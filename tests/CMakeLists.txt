@@ -45,3 +45,29 @@ if(TARGET tracelab)
   add_dependencies(tracelab_cli_tests tracelab)
   gtest_discover_tests(tracelab_cli_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The viewer's display path on OSMesa, headless: the project's shaders and
+# panel on a real GL 4.5 core context (llvmpipe), read back and checked. Its
+# own program because it links OSMesa as the GL provider (never with libGL).
+# ImGui's OpenGL3 backend in Debian's libimgui.a opens libGL itself, so this
+# program compiles the backend source Debian ships among libimgui-dev's
+# examples, with the GL prototypes OSMesa exports; nothing is copied here.
+if(TARGET tracelab_display)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+  find_file(IMGUI_OPENGL3_BACKEND_SOURCE imgui_impl_opengl3.cpp
+    PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH)
+  if(OSMESA_FOUND AND IMGUI_OPENGL3_BACKEND_SOURCE)
+    add_executable(tracelab_osmesa_tests
+      osmesa_display_test.cpp
+      ${IMGUI_OPENGL3_BACKEND_SOURCE})
+    set_source_files_properties(${IMGUI_OPENGL3_BACKEND_SOURCE} PROPERTIES
+      COMPILE_DEFINITIONS "IMGUI_IMPL_OPENGL_LOADER_CUSTOM;GL_GLEXT_PROTOTYPES"
+      COMPILE_OPTIONS "-include;GL/gl.h;-w")  # Debian's source, built as shipped
+    target_include_directories(tracelab_osmesa_tests PRIVATE /usr/include/imgui/backends)
+    target_link_libraries(tracelab_osmesa_tests PRIVATE
+      tracelab_display tracelab_test_scenes PkgConfig::OSMESA GTest::gtest_main)
+    gtest_discover_tests(tracelab_osmesa_tests TEST_PREFIX "osmesa." DISCOVERY_TIMEOUT 60)
+  else()
+    message(STATUS "tracelab: no OSMesa or no imgui_impl_opengl3.cpp: the headless display test is not built")
+  endif()
+endif()

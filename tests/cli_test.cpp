@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 
 #include "tests/test_scenes.h"
+#include "tracer/image.h"
 #include "tracer/stage_table.h"
 
 namespace tracer {
@@ -38,9 +39,11 @@ std::string shell_quoted(const std::string& word) {
 }
 
 // Runs tracelab with these arguments in `dir`, capturing stdout, stderr and the exit code.
-CliResult run_tracelab(const tests::TempDir& dir, const std::vector<std::string>& args) {
+// env: words put before the program, e.g. "env -u DISPLAY".
+CliResult run_tracelab(const tests::TempDir& dir, const std::vector<std::string>& args,
+                       const std::string& env = "") {
   std::string command =
-      "cd " + shell_quoted(dir.path().string()) + " && " + shell_quoted(TRACELAB_EXE);
+      "cd " + shell_quoted(dir.path().string()) + " && " + env + " " + shell_quoted(TRACELAB_EXE);
   for (const std::string& arg : args) command += " " + shell_quoted(arg);
   command += " >stdout.txt 2>stderr.txt";
   const int status = std::system(command.c_str());
@@ -98,12 +101,103 @@ TEST(Cli, RejectsUnknownCommand) {
   expect_input_error(run_tracelab(dir, {"bogus"}), {"unknown command 'bogus'", "render"});
 }
 
-TEST(Cli, NoCommandPrintsHelp) {
+constexpr const char* kNoDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY";
+
+TEST(Cli, HelpNamesEveryCommand) {
   const tests::TempDir dir;
-  const CliResult run = run_tracelab(dir, {});
+  const CliResult run = run_tracelab(dir, {"--help"});
   EXPECT_EQ(run.exit_code, 0);
-  EXPECT_TRUE(contains(run.out, "render")) << run.out;
-  EXPECT_TRUE(contains(run.out, "bench")) << run.out;
+  for (const char* command : {"view", "render", "bench"})
+    EXPECT_TRUE(contains(run.out, command)) << run.out;
+}
+
+// `tracelab` alone opens the viewer on the bundled scene; with no display it
+// says so and renders that scene to a PNG instead.
+TEST(Cli, NoCommandWithoutDisplayRendersTheDefaultScene) {
+  const tests::TempDir dir;
+  const CliResult run = run_tracelab(dir, {}, kNoDisplay);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(contains(run.err, "no display")) << run.err;
+  const Image image = read_png(dir.file("tracelab.png"));
+  EXPECT_EQ(image.width, 1024);
+  EXPECT_EQ(image.height, 768);
+}
+
+TEST(Cli, ViewWithoutDisplayWritesTheFrameRenderWrites) {
+  const tests::TempDir dir;
+  const std::vector<std::string> flags = {tests::scene_path("tests/sphere.obj"), "--width", "64",
+                                          "--height", "48", "--stage", "flat", "--threads", "2"};
+  std::vector<std::string> view = {"view", "--frames", "2", "--screenshot", "view.png"};
+  view.insert(view.end(), flags.begin(), flags.end());
+  const CliResult run = run_tracelab(dir, view, kNoDisplay);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  std::vector<std::string> render = {"render", "-o", "render.png"};
+  render.insert(render.end(), flags.begin(), flags.end());
+  ASSERT_EQ(run_tracelab(dir, render).exit_code, 0);
+  EXPECT_EQ(read_png(dir.file("view.png")), read_png(dir.file("render.png")));
+}
+
+TEST(Cli, ViewRejectsScreenshotWithoutFramesAndBadWindowSize) {
+  const tests::TempDir dir;
+  expect_input_error(run_tracelab(dir, {"view", "--screenshot", "x.png"}, kNoDisplay),
+                     {"--screenshot", "--frames"});
+  expect_input_error(run_tracelab(dir, {"view", "--window", "12x"}, kNoDisplay), {"--window"});
+}
+
+// With a display (CI runs these under xvfb-run): N scripted frames in a real
+// window; the saved frame is what `render` renders at the window's image-area
+// size, and the window shot shows it pixel for pixel right of the panel.
+TEST(ViewerOnDisplay, ScreenshotEqualsRenderAndTheWindowShowsIt) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (CI runs this under xvfb-run)";
+  const tests::TempDir dir;
+  const CliResult run = run_tracelab(dir, {"view", "--frames", "3", "--screenshot", "frame.png",
+                                           "--window-shot", "window.png", "--threads", "2"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(contains(run.out, "3 frames")) << run.out;
+  const Image frame = read_png(dir.file("frame.png"));
+  const Image window = read_png(dir.file("window.png"));
+  EXPECT_EQ(window.width, 1280);
+  EXPECT_EQ(window.height, 800);
+  ASSERT_GT(frame.width, 100);
+  ASSERT_EQ(frame.height, window.height);
+
+  const CliResult render = run_tracelab(
+      dir, {"render", "-o", "render.png", "--threads", "2", "--width",
+            std::to_string(frame.width), "--height", std::to_string(frame.height)});
+  ASSERT_EQ(render.exit_code, 0) << render.err;
+  EXPECT_EQ(count_differing_pixels(frame, read_png(dir.file("render.png"))), 0);
+
+  const int panel = window.width - frame.width;
+  long differing = 0;
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x)
+      if (!std::equal(frame.pixel(x, y), frame.pixel(x, y) + 3, window.pixel(panel + x, y)))
+        ++differing;
+  EXPECT_EQ(differing, 0) << "the window's image area is not the traced frame";
+  long bright_in_panel = 0;  // the panel's text
+  for (int y = 0; y < window.height; ++y)
+    for (int x = 0; x < panel; ++x)
+      if (window.pixel(x, y)[0] > 200 && window.pixel(x, y)[1] > 200) ++bright_in_panel;
+  EXPECT_GT(bright_in_panel, 2000);
+}
+
+TEST(ViewerOnDisplay, FixedResolutionScreenshotEqualsRender) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (CI runs this under xvfb-run)";
+  const tests::TempDir dir;
+  const std::vector<std::string> flags = {
+      "--width", "320", "--height", "240", "--stage", "octree", "--threads", "2",
+      "--eye", "0,1,3.2", "--target", "0,0.9,0", "--bvh-depth", "4", "--build", "parallel"};
+  std::vector<std::string> view = {"view", "--frames", "2", "--screenshot", "view.png"};
+  view.insert(view.end(), flags.begin(), flags.end());
+  const CliResult run = run_tracelab(dir, view);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::vector<std::string> render = {"render", "-o", "render.png"};
+  render.insert(render.end(), flags.begin(), flags.end());
+  ASSERT_EQ(run_tracelab(dir, render).exit_code, 0);
+  const Image shot = read_png(dir.file("view.png"));
+  EXPECT_EQ(shot.width, 320);
+  EXPECT_EQ(shot.height, 240);
+  EXPECT_EQ(count_differing_pixels(shot, read_png(dir.file("render.png"))), 0);
 }
 
 TEST(Cli, RejectsNegativeWidth) {

@@ -34,24 +34,27 @@ void BackgroundRenderer::start_new_generation() {
   wake_.notify_all();
 }
 
-void BackgroundRenderer::set_scene(std::shared_ptr<const Scene> scene) {
+uint64_t BackgroundRenderer::set_scene(std::shared_ptr<const Scene> scene) {
   std::lock_guard lock(mutex_);
-  if (scene == scene_) return;
+  if (scene == scene_) return requested_;
   scene_ = std::move(scene);
   if (has_request_) start_new_generation();
+  return requested_;
 }
 
-void BackgroundRenderer::request(const RenderSettings& settings) {
+uint64_t BackgroundRenderer::request(const RenderSettings& settings) {
   std::lock_guard lock(mutex_);
-  if (has_request_ && settings == settings_) return;
+  if (has_request_ && settings == settings_) return requested_;
   settings_ = settings;
   has_request_ = true;
   start_new_generation();
+  return requested_;
 }
 
-void BackgroundRenderer::restart() {
+uint64_t BackgroundRenderer::restart() {
   std::lock_guard lock(mutex_);
   if (has_request_) start_new_generation();
+  return requested_;
 }
 
 BackgroundRenderer::Progress BackgroundRenderer::progress() const {

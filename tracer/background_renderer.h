@@ -54,11 +54,12 @@ class BackgroundRenderer {
   BackgroundRenderer(const BackgroundRenderer&) = delete;
   BackgroundRenderer& operator=(const BackgroundRenderer&) = delete;
 
-  // Each of these cancels the frame in flight when it changes something.
-  void set_scene(std::shared_ptr<const Scene> scene);
-  void request(const RenderSettings& settings);
+  // Each of these cancels the frame in flight when it changes something, and
+  // returns the generation that frames with the new state will carry.
+  uint64_t set_scene(std::shared_ptr<const Scene> scene);
+  uint64_t request(const RenderSettings& settings);
   // Renders the current request once more (a scripted run counts frames).
-  void restart();
+  uint64_t restart();
 
   Progress progress() const;
   // Copies the rows finished since the last call into image and costs (both

@@ -1,8 +1,10 @@
 #include "tracer/image.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
+#include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
 #include "tracer/error.h"
@@ -22,6 +24,17 @@ void write_png(const Image& image, const std::string& path) {
     std::remove(temporary.c_str());
     throw InputError(path + ": cannot write PNG: " + error.message());
   }
+}
+
+Image read_png(const std::string& path) {
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
+  if (!pixels)
+    throw InputError(path + ": cannot read PNG: " + std::string(stbi_failure_reason()));
+  Image image(width, height);
+  std::copy_n(pixels, image.rgba.size(), image.rgba.begin());
+  stbi_image_free(pixels);
+  return image;
 }
 
 long count_differing_pixels(const Image& a, const Image& b) {

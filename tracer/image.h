@@ -24,6 +24,10 @@ struct Image {
 // half a file. Throws InputError naming the path when it cannot.
 void write_png(const Image& image, const std::string& path);
 
+// Reads a PNG (any channel count, as RGBA8). Throws InputError naming the
+// path when it cannot.
+Image read_png(const std::string& path);
+
 // Pixels whose RGBA differ; -1 when the sizes differ.
 long count_differing_pixels(const Image& a, const Image& b);
 

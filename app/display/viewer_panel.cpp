@@ -148,27 +148,28 @@ void frame_section(const ViewerSession& session) {
   if (history.empty()) return;
   const FrameTimes& last = history.back();
   const auto& complete = session.last_complete();
-  if (ImGui::BeginTable("timings", 2, ImGuiTableFlags_SizingStretchProp)) {
+  // Two facts per row: name, value, name, value.
+  if (ImGui::BeginTable("timings", 4, ImGuiTableFlags_SizingStretchProp)) {
     const auto row = [](const char* name, const char* format, auto value) {
-      ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(name);
+      ImGui::TextColored(kDimColour, "%s", name);
       ImGui::TableNextColumn();
       ImGui::Text(format, value);
     };
-    row("BVH build", "%.2f ms", last.build_ms);
     row("render", "%.1f ms", last.render_ms);
+    row("BVH build", "%.2f ms", last.build_ms);
+    row("frame", "%.1f ms", last.frame_ms);
     row("upload", "%.2f ms", last.upload_ms);
-    row("whole frame", "%.1f ms", last.frame_ms);
     if (complete) {
       const tracer::FrameStats& f = complete->stats;
       row("Mrays/s", "%.2f", f.mrays_per_second());
-      row("primary rays", "%llu", (unsigned long long)f.rays.primary);
-      row("shadow rays", "%llu", (unsigned long long)f.rays.shadow);
-      row("secondary rays", "%llu", (unsigned long long)f.rays.secondary);
-      row("boxes tested", "%llu", (unsigned long long)f.traversal.boxes_tested);
-      row("triangles tested", "%llu", (unsigned long long)f.traversal.triangles_tested);
       row("threads", "%d", f.threads);
+      row("primary", "%llu", (unsigned long long)f.rays.primary);
+      row("shadow", "%llu", (unsigned long long)f.rays.shadow);
+      row("secondary", "%llu", (unsigned long long)f.rays.secondary);
+      row("rays", "%llu", (unsigned long long)f.rays.total());
+      row("boxes", "%llu", (unsigned long long)f.traversal.boxes_tested);
+      row("triangles", "%llu", (unsigned long long)f.traversal.triangles_tested);
     }
     ImGui::EndTable();
   }

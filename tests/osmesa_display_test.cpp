@@ -1,0 +1,316 @@
+// The viewer's display path, headless on OSMesa (ctest: osmesa.*): a tracer
+// frame goes through the session, the texture upload, the shaders/ pass and
+// the ImGui panel into a real GL 3.3 core framebuffer, which is read back.
+// The image area must hold the tracer's bytes after the display transform,
+// the panel must hold text, and both must survive a resize. Also here,
+// because they need the viewer's code but no window: the panel offers what
+// the CLI accepts, and a changed setting restarts the frame.
+#include "app/display/gl_api.h"  // first: the GL prototypes, before osmesa.h includes gl.h
+
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include <backends/imgui_impl_opengl3.h>
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include "app/cli_options.h"
+#include "app/display/viewer_display.h"
+#include "app/display/viewer_panel.h"
+#include "app/viewer_session.h"
+#include "tests/test_scenes.h"
+#include "tracer/error.h"
+#include "tracer/stage_table.h"
+
+namespace tracelab {
+namespace {
+
+namespace tests = tracer::tests;
+
+// An OSMesa GL 3.3 core context over a buffer we own, with ImGui on it.
+class HeadlessDisplay {
+ public:
+  HeadlessDisplay(int width, int height) {
+    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
+                              OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                              OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (!context_) return;
+    resize(width, height);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui::StyleColorsDark();
+    backend_ = ImGui_ImplOpenGL3_Init("#version 330 core");
+  }
+  ~HeadlessDisplay() {
+    if (backend_) ImGui_ImplOpenGL3_Shutdown();
+    if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
+    if (context_) OSMesaDestroyContext(context_);
+  }
+  bool ready() const { return context_ && made_current_ && backend_; }
+
+  void resize(int width, int height) {
+    width_ = width;
+    height_ = height;
+    buffer_.assign(size_t(width) * size_t(height) * 4, 0);
+    made_current_ = OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height);
+  }
+
+  // One UI frame, as the GLFW loop does it minus the window.
+  display::PanelActions frame(ViewerSession& session, display::ViewerDisplay& display, double now) {
+    const display::WindowLayout layout =
+        display::layout_window(width_, height_, std::min(display::kPanelWidth, width_ / 2));
+    const ViewerSession::Update update =
+        session.update(layout.image_area.width, layout.image_area.height, now);
+    session.record_upload_ms(display.upload(session, update));
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(float(width_), float(height_));
+    io.DeltaTime = 1.0f / 60.0f;
+    const display::PanelActions actions = display.draw(session, width_, height_, {});
+    glFinish();
+    return actions;
+  }
+
+  // Frames until the session's current frame is complete, then two more so
+  // ImGui has laid the panel out with the final numbers.
+  void frames_until_complete(ViewerSession& session, display::ViewerDisplay& display) {
+    const auto start = std::chrono::steady_clock::now();
+    double now = 0.0;
+    frame(session, display, now += 0.016);  // sends the request for the current size
+    while (!session.current_frame_complete()) {
+      frame(session, display, now += 0.016);
+      ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(120))
+          << "the frame never completed: " << session.render_error();
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    frame(session, display, now += 0.016);
+    frame(session, display, now += 0.016);
+  }
+
+  // The window pixel (x, y), y = 0 the top row; OSMesa's row 0 is the bottom.
+  const uint8_t* pixel(int x, int y) const {
+    return &buffer_[(size_t(height_ - 1 - y) * size_t(width_) + size_t(x)) * 4];
+  }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  OSMesaContext context_ = nullptr;
+  std::vector<uint8_t> buffer_;
+  int width_ = 0, height_ = 0;
+  bool made_current_ = false;
+  bool backend_ = false;
+};
+
+tracer::RenderSettings viewer_settings() {
+  tracer::RenderSettings s;
+  s.threads = 2;
+  return s;
+}
+
+// Every pixel of the image rectangle against the traced frame, after the
+// display transform (exact in identity, within 1 otherwise: GPU pow).
+void expect_image_area_shows(const HeadlessDisplay& window, const display::ScreenRect& rect,
+                             const tracer::Image& traced, const display::DisplaySettings& settings) {
+  ASSERT_EQ(rect.width, traced.width);
+  ASSERT_EQ(rect.height, traced.height);
+  const int tolerance = settings.identity() ? 0 : 1;
+  long wrong = 0;
+  for (int y = 0; y < traced.height; ++y)
+    for (int x = 0; x < traced.width; ++x) {
+      const uint8_t* shown = window.pixel(rect.x + x, rect.y + y);
+      const uint8_t* want = traced.pixel(x, y);
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(int(shown[c]) - int(display::display_colour(want[c], settings))) > tolerance) {
+          if (wrong++ < 5)
+            ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": shown "
+                          << int(shown[c]) << ", traced " << int(want[c]) << ", expected "
+                          << int(display::display_colour(want[c], settings));
+          break;
+        }
+    }
+  EXPECT_EQ(wrong, 0) << "of " << traced.width * traced.height << " pixels";
+}
+
+// Text in ImGui's dark style is near-white on a dark window: count the rows of
+// the panel that hold such pixels, i.e. lines of text.
+int text_rows_in(const HeadlessDisplay& window, const display::ScreenRect& panel) {
+  int rows = 0;
+  for (int y = panel.y; y < panel.y + panel.height; ++y) {
+    int bright = 0;
+    for (int x = panel.x; x < panel.x + panel.width; ++x) {
+      const uint8_t* p = window.pixel(x, y);
+      if (p[0] > 200 && p[1] > 200 && p[2] > 200) ++bright;
+    }
+    if (bright >= 3) ++rows;
+  }
+  return rows;
+}
+
+class OsmesaDisplay : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window_ = std::make_unique<HeadlessDisplay>(900, 480);
+    if (!window_->ready()) GTEST_SKIP() << "OSMesa gave no GL 3.3 core context";
+    display_ = std::make_unique<display::ViewerDisplay>();
+    scene_ = tests::load_scene(tests::scene_path("default.obj"));
+    session_ = std::make_unique<ViewerSession>(viewer_settings(), false);
+    session_->set_scene(scene_, tests::scene_path("default.obj"));
+  }
+  void TearDown() override {
+    session_.reset();
+    display_.reset();  // GL objects go while the context lives
+    window_.reset();
+  }
+
+  std::unique_ptr<HeadlessDisplay> window_;
+  std::unique_ptr<display::ViewerDisplay> display_;
+  std::shared_ptr<const tracer::Scene> scene_;
+  std::unique_ptr<ViewerSession> session_;
+};
+
+TEST_F(OsmesaDisplay, ImageAreaHoldsTheTracersFrameAndThePanelHoldsText) {
+  window_->frames_until_complete(*session_, *display_);
+  const auto& frame = session_->last_complete();
+  ASSERT_TRUE(frame.has_value());
+  // The window's image area is 900 - 390 by 480, rendered one texel per pixel.
+  EXPECT_EQ(frame->image.width, 900 - display::kPanelWidth);
+  EXPECT_EQ(frame->image.height, 480);
+  tracer::RenderSettings same = session_->request();
+  EXPECT_EQ(frame->image, tests::render_image(scene_, same)) << "the viewer renders what render renders";
+  EXPECT_EQ(display_->image_rect(), display_->layout().image_area);
+  expect_image_area_shows(*window_, display_->image_rect(), frame->image, display_->settings);
+  EXPECT_GT(text_rows_in(*window_, display_->layout().panel), 60);
+}
+
+TEST_F(OsmesaDisplay, ExposureAndGammaMatchTheCpuTransform) {
+  window_->frames_until_complete(*session_, *display_);
+  display_->settings.exposure_stops = 1.0f;
+  display_->settings.gamma = 1.8f;
+  window_->frame(*session_, *display_, 10.0);
+  expect_image_area_shows(*window_, display_->image_rect(), session_->last_complete()->image,
+                          display_->settings);
+}
+
+TEST_F(OsmesaDisplay, HeatMapShowsTraversalCostFromBlackToWhite) {
+  window_->frames_until_complete(*session_, *display_);
+  display_->settings.heat_map = true;
+  display_->settings.heat_channel = display::CostChannel::triangles;
+  window_->frame(*session_, *display_, 10.0);
+  const tracer::TraversalImage& costs = session_->shown_costs();
+  const auto most = std::max_element(costs.triangles.begin(), costs.triangles.end());
+  ASSERT_GT(*most, 0u);
+  const size_t at = size_t(most - costs.triangles.begin());
+  const display::ScreenRect& rect = display_->image_rect();
+  const uint8_t* hottest = window_->pixel(rect.x + int(at % size_t(costs.width)),
+                                          rect.y + int(at / size_t(costs.width)));
+  EXPECT_GE(hottest[0], 250);  // the ramp's white end
+  EXPECT_GE(hottest[1], 250);
+  const auto cold = std::find(costs.triangles.begin(), costs.triangles.end(), 0u);
+  ASSERT_NE(cold, costs.triangles.end()) << "no pixel missed the scene's box";
+  const size_t c = size_t(cold - costs.triangles.begin());
+  const uint8_t* coldest = window_->pixel(rect.x + int(c % size_t(costs.width)),
+                                          rect.y + int(c / size_t(costs.width)));
+  EXPECT_LE(coldest[0] + coldest[1] + coldest[2], 3);  // the ramp's black end
+}
+
+TEST_F(OsmesaDisplay, ResizeRendersAtTheNewSizeAndKeepsBothAreasRight) {
+  window_->frames_until_complete(*session_, *display_);
+  window_->resize(1100, 640);
+  window_->frames_until_complete(*session_, *display_);
+  const auto& frame = session_->last_complete();
+  EXPECT_EQ(frame->image.width, 1100 - display::kPanelWidth);
+  EXPECT_EQ(frame->image.height, 640);
+  EXPECT_EQ(display_->layout().panel.height, 640);
+  expect_image_area_shows(*window_, display_->image_rect(), frame->image, display_->settings);
+  EXPECT_GT(text_rows_in(*window_, display_->layout().panel), 60);
+
+  // A fixed resolution letterboxes into the area: centred, aspect kept.
+  session_->follow_window = false;
+  session_->settings.width = 200;
+  session_->settings.height = 100;
+  window_->frames_until_complete(*session_, *display_);
+  const display::ScreenRect& rect = display_->image_rect();
+  EXPECT_EQ(rect.width, 1100 - display::kPanelWidth);
+  EXPECT_EQ(rect.height, (1100 - display::kPanelWidth) / 2);
+  EXPECT_EQ(rect.y, (640 - rect.height) / 2);
+}
+
+// The panel's combos list exactly the tracer's tables, and the CLI takes every
+// name the panel offers to the same pair of structure and scheduler.
+TEST(ViewerPanel, OffersWhatTheCliAccepts) {
+  const display::PanelChoices choices = display::panel_choices();
+  ASSERT_EQ(choices.stages.size(), tracer::stage_presets().size());
+  for (size_t i = 0; i < choices.stages.size(); ++i) {
+    const tracer::StagePreset& preset = tracer::stage_presets()[i];
+    EXPECT_EQ(choices.stages[i], preset.name);
+    RenderOptions options;
+    options.stage = choices.stages[i];
+    const tracer::RenderSettings s = resolve_settings(options);
+    EXPECT_EQ(s.acceleration, preset.acceleration);
+    EXPECT_EQ(s.scheduler, preset.scheduler);
+  }
+  ASSERT_EQ(choices.structures.size(), tracer::acceleration_kinds().size());
+  for (const std::string& name : choices.structures) {
+    RenderOptions options;
+    options.acceleration = name;
+    EXPECT_EQ(resolve_settings(options).acceleration, name);
+  }
+  ASSERT_EQ(choices.schedulers.size(), tracer::scheduler_kinds().size());
+  for (const std::string& name : choices.schedulers) {
+    RenderOptions options;
+    options.scheduler = name;
+    EXPECT_EQ(resolve_settings(options).scheduler, name);
+  }
+  for (const std::string& mode : choices.build_modes) {
+    RenderOptions options;
+    options.build = mode;
+    EXPECT_EQ(tracer::build_mode_name(resolve_settings(options).build), mode);
+  }
+  RenderOptions unknown;
+  unknown.stage = "not-a-stage";
+  EXPECT_THROW(resolve_settings(unknown), tracer::InputError);
+}
+
+// A setting changed in the session's struct (as the panel changes it) cancels
+// the frame in flight and renders the new one; no window needed.
+TEST(ViewerSession, ChangedSettingCancelsTheFrameAndRestarts) {
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  tracer::RenderSettings slow;
+  slow.width = 400;
+  slow.height = 300;
+  slow.acceleration = "nested";
+  slow.scheduler = "sequential";
+  ViewerSession session(slow, true);
+  session.set_scene(scene, "default.obj");
+  double now = 0.0;
+  session.update(0, 0, now);
+  while (session.progress().pixels_done == 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    session.update(0, 0, now += 0.001);
+  }
+  const uint64_t slow_generation = session.progress().generation;
+
+  session.settings.acceleration = "octree";
+  session.settings.scheduler = "queue";
+  session.settings.threads = 2;
+  while (!session.current_frame_complete()) {
+    session.update(0, 0, now += 0.001);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_GT(session.last_complete()->generation, slow_generation);
+  EXPECT_EQ(session.last_complete()->settings.acceleration, "octree");
+  EXPECT_EQ(session.progress().frames_completed, 1u) << "the slow frame ran to its end";
+  EXPECT_EQ(session.last_complete()->image, tests::render_image(scene, session.request()));
+}
+
+}  // namespace
+}  // namespace tracelab

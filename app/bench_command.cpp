@@ -152,8 +152,9 @@ int run_bench_command(const BenchCommand& command) {
 
     std::printf("## Table 3.1: stages (k-best of %d, %dx%d)\n\n", command.k, base.width,
                 base.height);
-    std::printf("| stage | structure + scheduler | threads | runs | best ms | median ms | "
-                "speed-up | Mrays/s | image vs sequential | report ms | report speed-up |\n");
+    std::printf(
+        "| stage | structure + scheduler | threads | runs | best ms | median ms | "
+        "speed-up | Mrays/s | image vs sequential | report ms | report speed-up |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---|---:|---:|\n");
     for (const StageRow& row : rows) {
       const double speedup = sequential ? sequential->timing.best_ms / row.timing.best_ms : 0.0;
@@ -186,8 +187,9 @@ int run_bench_command(const BenchCommand& command) {
 
   if (has_table("build")) {
     std::printf("## Table 3.2: octree build (k-best of %d)\n\n", command.k);
-    std::printf("| build | threads | runs | best ms | median ms | depth limit | nodes | leaves | "
-                "bytes/triangle | same tree as sequential |\n");
+    std::printf(
+        "| build | threads | runs | best ms | median ms | depth limit | nodes | leaves | "
+        "bytes/triangle | same tree as sequential |\n");
     std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
     tracer::OctreeSettings octree;
     octree.max_depth = base.bvh_depth;
@@ -215,12 +217,13 @@ int run_bench_command(const BenchCommand& command) {
       const double per_triangle =
           double(stats.bytes) / double(std::max<size_t>(scene->triangle_count(), 1));
       std::printf("| %s | %s | %d | %.2f | %.2f | %d | %zu | %zu | %.1f | %s |\n",
-                  tracer::build_mode_name(mode), mode == tracer::BuildMode::parallel ? "async" : "1",
-                  t.runs, t.best_ms, t.median_ms, stats.depth_limit, stats.nodes, stats.leaves,
-                  per_triangle, same ? "yes" : "NO");
+                  tracer::build_mode_name(mode),
+                  mode == tracer::BuildMode::parallel ? "async" : "1", t.runs, t.best_ms,
+                  t.median_ms, stats.depth_limit, stats.nodes, stats.leaves, per_triangle,
+                  same ? "yes" : "NO");
       csv << "build," << tracer::build_mode_name(mode) << ",octree,,"
-          << (mode == tracer::BuildMode::parallel ? "async" : "1") << ",,," << t.runs << "," << t.best_ms << "," << t.median_ms
-          << ",,,,," << (same ? 0 : 1) << ",,\n";
+          << (mode == tracer::BuildMode::parallel ? "async" : "1") << ",,," << t.runs << ","
+          << t.best_ms << "," << t.median_ms << ",,,,," << (same ? 0 : 1) << ",,\n";
     }
     std::printf("\nThe report: 22 ms sequential; its parallel build lost a box.\n");
   }

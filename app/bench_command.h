@@ -3,10 +3,9 @@
 // speed-up against `sequential`) and Table 3.2 (octree build, sequential and
 // parallel) on this machine. Each stage's image is checked against
 // `sequential` before its time is printed.
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "app/cli_options.h"
 
@@ -14,9 +13,9 @@ namespace tracelab {
 
 struct BenchCommand {
   RenderOptions options;
-  int k = 8;                       // k-best: the report's k
-  double budget_seconds = 120.0;   // stop repeating a stage after this long (at least one run)
-  std::vector<std::string> stages; // empty: every preset
+  int k = 8;                        // k-best: the report's k
+  double budget_seconds = 120.0;    // stop repeating a stage after this long (at least one run)
+  std::vector<std::string> stages;  // empty: every preset
   std::vector<std::string> tables{"ladder", "build"};
   std::string csv_path;
 };

@@ -1,19 +1,18 @@
 #pragma once
 // The flags `render`, `bench` and (later) `view` share, bound to one
 // RenderSettings. Stage and structure names come from tracer/stage_table.h.
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "tracer/render_settings.h"
 
 namespace tracelab {
 
 struct RenderOptions {
-  std::string scene;            // empty: the bundled default scene
-  std::string stage;            // a preset; --accel/--scheduler override its halves
+  std::string scene;  // empty: the bundled default scene
+  std::string stage;  // a preset; --accel/--scheduler override its halves
   std::string acceleration;
   std::string scheduler;
   std::string build = "sequential";

@@ -1,9 +1,8 @@
 // tracelab: a lab for the optimisation ladder of a CPU ray tracer.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "app/bench_command.h"
 #include "app/render_command.h"
@@ -55,7 +54,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "tracelab: render failed: %s\n", e.what());
     return 1;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "tracelab: error: out of memory (try a smaller --width/--height or --bvh-depth)\n");
+    std::fprintf(
+        stderr, "tracelab: error: out of memory (try a smaller --width/--height or --bvh-depth)\n");
     return 1;
   }
   return 0;

@@ -38,11 +38,12 @@ int run_render_command(const RenderCommand& command) {
               settings.acceleration.c_str(), settings.scheduler.c_str(), frame.threads,
               frame.threads == 1 ? "" : "s");
   if (a.nodes > 0)
-    std::printf("bvh        depth limit %d%s (deepest leaf %d), %zu nodes, %zu leaves, "
-                "<= %zu triangles/leaf, %.1f bytes/triangle, %s build %.2f ms\n",
-                a.depth_limit, settings.bvh_depth < 0 ? " (auto)" : "", a.depth, a.nodes,
-                a.leaves, a.max_leaf_triangles, double(a.bytes) / n,
-                tracer::build_mode_name(settings.build), build_ms);
+    std::printf(
+        "bvh        depth limit %d%s (deepest leaf %d), %zu nodes, %zu leaves, "
+        "<= %zu triangles/leaf, %.1f bytes/triangle, %s build %.2f ms\n",
+        a.depth_limit, settings.bvh_depth < 0 ? " (auto)" : "", a.depth, a.nodes, a.leaves,
+        a.max_leaf_triangles, double(a.bytes) / n, tracer::build_mode_name(settings.build),
+        build_ms);
   std::printf("frame      %dx%d in %.1f ms, %.2f Mrays/s\n", settings.width, settings.height,
               frame.render_ms, frame.mrays_per_second());
   std::printf("rays       %llu primary, %llu shadow, %llu secondary\n",

@@ -1,8 +1,7 @@
 #pragma once
 // `tracelab render`: one frame to a PNG, with its stats.
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "app/cli_options.h"
 

@@ -27,7 +27,8 @@ int render_instead(const ViewCommand& command, const std::string& reason) {
   const std::string output =
       !command.screenshot.empty() ? command.screenshot : command.fallback_output;
   std::fprintf(stderr, "tracelab view: no display (%s): rendering %s to %s instead\n",
-               reason.c_str(), command.options.scene.empty() ? "the default scene" : command.options.scene.c_str(),
+               reason.c_str(),
+               command.options.scene.empty() ? "the default scene" : command.options.scene.c_str(),
                output.c_str());
   RenderCommand render;
   render.options = command.options;
@@ -39,7 +40,8 @@ int render_instead(const ViewCommand& command, const std::string& reason) {
 
 CLI::App* add_view_command(CLI::App& app, ViewCommand& command) {
   CLI::App* sub = app.add_subcommand(
-      "view", "Open the interactive viewer (the default command; renders a PNG when there is no display)");
+      "view",
+      "Open the interactive viewer (the default command; renders a PNG when there is no display)");
   add_render_options(*sub, command.options, OptionSet::render);
   sub->add_option("--frames", command.frames, "Render this many complete frames, save, and exit")
       ->check(CLI::Range(1, 100000));
@@ -47,7 +49,8 @@ CLI::App* add_view_command(CLI::App& app, ViewCommand& command) {
                   "With --frames: save the traced image here (full resolution PNG)");
   sub->add_option("--window-shot", command.window_shot,
                   "With --frames: save the whole window, panel included, here");
-  sub->add_option("--window", command.window_size, "Window size WIDTHxHEIGHT")->capture_default_str();
+  sub->add_option("--window", command.window_size, "Window size WIDTHxHEIGHT")
+      ->capture_default_str();
   sub->add_option("-o,--output", command.fallback_output,
                   "Where to render the PNG when there is no display")
       ->capture_default_str();
@@ -60,7 +63,8 @@ int run_view_command(ViewCommand& command) {
     command.fixed_resolution =
         command.command->count("--width") > 0 || command.command->count("--height") > 0;
   if (command.frames == 0 && (!command.screenshot.empty() || !command.window_shot.empty()))
-    throw tracer::InputError("--screenshot and --window-shot need --frames N (in the window, press F12)");
+    throw tracer::InputError(
+        "--screenshot and --window-shot need --frames N (in the window, press F12)");
   WindowOptions window;
   parse_window_size(command.window_size, window);
   window.frames = command.frames;
@@ -71,7 +75,8 @@ int run_view_command(ViewCommand& command) {
   const std::string reason = display_unavailable_reason();
   if (!reason.empty()) return render_instead(command, reason);
 
-  const std::string path = command.options.scene.empty() ? default_scene_path() : command.options.scene;
+  const std::string path =
+      command.options.scene.empty() ? default_scene_path() : command.options.scene;
   ViewerSession session(settings, command.fixed_resolution);
   session.set_scene(load_scene(path), path);
   try {

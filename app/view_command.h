@@ -3,9 +3,8 @@
 // viewer. With --frames N it renders N complete frames, saves the screenshots
 // asked for and exits (how tests and scripts drive it). With no display it
 // says so and renders a PNG instead.
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "app/cli_options.h"
 
@@ -13,9 +12,9 @@ namespace tracelab {
 
 struct ViewCommand {
   RenderOptions options;
-  int frames = 0;                 // 0: interactive until the window closes
-  std::string screenshot;         // the traced image after the last frame (needs --frames)
-  std::string window_shot;        // the whole window, panel included (needs --frames)
+  int frames = 0;           // 0: interactive until the window closes
+  std::string screenshot;   // the traced image after the last frame (needs --frames)
+  std::string window_shot;  // the whole window, panel included (needs --frames)
   std::string window_size = "1280x800";
   std::string fallback_output = "tracelab.png";  // written when there is no display
   bool fixed_resolution = false;  // --width or --height given: do not follow the window

@@ -24,7 +24,9 @@ int scaled_edge(int edge, float scale) {
 }  // namespace
 
 ViewerSession::ViewerSession(const tracer::RenderSettings& initial, bool fixed_resolution)
-    : settings(initial), follow_window(!fixed_resolution), camera(initial.camera),
+    : settings(initial),
+      follow_window(!fixed_resolution),
+      camera(initial.camera),
       initial_camera_(initial.camera) {
   settings.camera.reset();  // the session's camera is the one that moves
 }
@@ -53,8 +55,7 @@ void ViewerSession::open_scene(const std::string& path) {
 }
 
 void ViewerSession::accept_loaded_scene() {
-  if (!loading_.valid() ||
-      loading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+  if (!loading_.valid() || loading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
     return;
   try {
     LoadedScene loaded = loading_.get();
@@ -93,7 +94,8 @@ tracer::RenderSettings ViewerSession::make_request(int area_width, int area_heig
   if (moving && preview_while_moving && full_frame_ms_ > kPreviewTargetMs) {
     // Halve the edge until the frame should take about kPreviewTargetMs.
     float preview = 1.0f;
-    while (preview > 0.125f && full_frame_ms_ * preview * preview > kPreviewTargetMs) preview *= 0.5f;
+    while (preview > 0.125f && full_frame_ms_ * preview * preview > kPreviewTargetMs)
+      preview *= 0.5f;
     previewing_ = preview < 1.0f;
     scale *= preview;
   }
@@ -155,8 +157,7 @@ ViewerSession::Update ViewerSession::update(int area_width, int area_height, dou
 std::string ViewerSession::screenshot_name(const std::string& suffix) const {
   const std::string scene = std::filesystem::path(scene_path_).stem().string();
   const tracer::StagePreset* stage = tracer::stage_of(request_);
-  const std::string method =
-      stage ? stage->name : request_.acceleration + "+" + request_.scheduler;
+  const std::string method = stage ? stage->name : request_.acceleration + "+" + request_.scheduler;
   const std::time_t now = std::time(nullptr);
   std::tm local{};
   localtime_r(&now, &local);

@@ -45,10 +45,10 @@ class ViewerSession {
   const std::string& scene_message() const { return scene_message_; }
 
   // --- What the user edits (the panel writes these directly) ---------------
-  tracer::RenderSettings settings;  // width x height: the fixed resolution
-  bool follow_window = true;        // render at the image area's size
-  float resolution_scale = 1.0f;    // of that resolution
-  bool preview_while_moving = true; // lower resolution while the camera moves
+  tracer::RenderSettings settings;   // width x height: the fixed resolution
+  bool follow_window = true;         // render at the image area's size
+  float resolution_scale = 1.0f;     // of that resolution
+  bool preview_while_moving = true;  // lower resolution while the camera moves
   // The camera; unset: framed from the scene's box as `tracelab render` frames it.
   std::optional<tracer::CameraSettings> camera;
 
@@ -62,7 +62,7 @@ class ViewerSession {
   // --- Once per UI frame -----------------------------------------------------
   struct Update {
     std::optional<tracer::BackgroundRenderer::RowSpan> rows;  // of shown_image() that changed
-    bool frame_finished = false;  // a frame completed or failed
+    bool frame_finished = false;                              // a frame completed or failed
     bool scene_changed = false;
   };
   // Sends the request for an image area of area_width x area_height pixels,
@@ -103,6 +103,7 @@ class ViewerSession {
  private:
   static constexpr double kMovingGraceSeconds = 0.2;  // still "moving" this long after input
   static constexpr double kPreviewTargetMs = 30.0;    // a preview frame should take about this
+  static constexpr int kRenderNice = 10;              // the tracer yields to the UI thread
 
   tracer::RenderSettings make_request(int area_width, int area_height, double now_seconds);
   void accept_loaded_scene();
@@ -122,7 +123,7 @@ class ViewerSession {
   bool previewing_ = false;
   double full_frame_ms_ = 0.0;  // the last full-resolution frame's render time
 
-  tracer::BackgroundRenderer background_;
+  tracer::BackgroundRenderer background_{kRenderNice};
   tracer::RenderSettings request_;
   bool has_request_ = false;
   uint64_t request_generation_ = 0;

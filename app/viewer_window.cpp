@@ -4,9 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <deque>
-#include <string>
-
 #include <glm/geometric.hpp>
+#include <string>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -26,8 +25,8 @@ namespace tracelab {
 namespace {
 
 constexpr double kBusyFrameSeconds = 1.0 / 40.0;  // UI redraw pace while a frame renders
-constexpr double kIdleWaitSeconds = 0.5;           // wake up this often when nothing happens
-constexpr int kSettleFrames = 3;                   // ImGui needs a few frames after an input
+constexpr double kIdleWaitSeconds = 0.5;          // wake up this often when nothing happens
+constexpr int kSettleFrames = 3;                  // ImGui needs a few frames after an input
 constexpr float kOrbitRadiansPerPixel = 0.006f;
 
 std::string glfw_error_text;  // the last GLFW error, for messages
@@ -65,9 +64,12 @@ void install_callbacks(GLFWwindow* window) {
     input_of(w).event_seen = true;
     if (key == GLFW_KEY_F12 && action == GLFW_PRESS) input_of(w).screenshot_key = true;
   });
-  glfwSetCursorPosCallback(window, [](GLFWwindow* w, double, double) { input_of(w).event_seen = true; });
-  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int, int, int) { input_of(w).event_seen = true; });
-  glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) { input_of(w).event_seen = true; });
+  glfwSetCursorPosCallback(window,
+                           [](GLFWwindow* w, double, double) { input_of(w).event_seen = true; });
+  glfwSetMouseButtonCallback(window,
+                             [](GLFWwindow* w, int, int, int) { input_of(w).event_seen = true; });
+  glfwSetFramebufferSizeCallback(window,
+                                 [](GLFWwindow* w, int, int) { input_of(w).event_seen = true; });
   glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) { input_of(w).event_seen = true; });
   glfwSetCharCallback(window, [](GLFWwindow* w, unsigned int) { input_of(w).event_seen = true; });
 }
@@ -105,7 +107,9 @@ class CameraControls {
       moved = true;
     }
     if (!io.WantCaptureKeyboard) {
-      const auto held = [&](int key) { return glfwGetKey(window, key) == GLFW_PRESS ? 1.0f : 0.0f; };
+      const auto held = [&](int key) {
+        return glfwGetKey(window, key) == GLFW_PRESS ? 1.0f : 0.0f;
+      };
       const float forward = held(GLFW_KEY_W) - held(GLFW_KEY_S);
       const float right_axis = held(GLFW_KEY_D) - held(GLFW_KEY_A);
       const float up = held(GLFW_KEY_E) - held(GLFW_KEY_Q);
@@ -187,8 +191,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
   GlfwWindow owner;
   const std::string title = "tracelab - " + session.scene_path();
   owner.window = glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
-  if (!owner.window)
-    throw display::DisplayError("no OpenGL 3.3 core window: " + glfw_error_text);
+  if (!owner.window) throw display::DisplayError("no OpenGL 3.3 core window: " + glfw_error_text);
   GLFWwindow* window = owner.window;
   glfwMakeContextCurrent(window);
   glfwSwapInterval(0);  // the loop paces itself; vsync would block the UI thread
@@ -202,10 +205,11 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the panel's place is fixed: nothing to remember
-  ImGui::StyleColorsDark();
+  display::style_viewer_panel();
   imgui.glfw = ImGui_ImplGlfw_InitForOpenGL(window, true);
   imgui.opengl = ImGui_ImplOpenGL3_Init("#version 330 core");
-  if (!imgui.glfw || !imgui.opengl) throw display::DisplayError("ImGui's GLFW/OpenGL3 backends did not start");
+  if (!imgui.glfw || !imgui.opengl)
+    throw display::DisplayError("ImGui's GLFW/OpenGL3 backends did not start");
 
   display::ViewerDisplay viewer;
   CameraControls camera;
@@ -218,13 +222,18 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
   int frames_done = 0;
   double last_draw = -1.0;
   double last_time = glfwGetTime();
+  const double start_time = last_time;
+  long draws = 0;
   const bool scripted = options.frames > 0;
 
   while (!glfwWindowShouldClose(window)) {
     const bool busy = session.progress().busy || session.loading_scene() || scripted;
-    if (redraw_frames > 0 || camera.dragging()) glfwPollEvents();
-    else if (busy) glfwWaitEventsTimeout(std::max(0.001, kBusyFrameSeconds - (glfwGetTime() - last_draw)));
-    else glfwWaitEventsTimeout(kIdleWaitSeconds);
+    if (redraw_frames > 0 || camera.dragging())
+      glfwPollEvents();
+    else if (busy)
+      glfwWaitEventsTimeout(std::max(0.001, kBusyFrameSeconds - (glfwGetTime() - last_draw)));
+    else
+      glfwWaitEventsTimeout(kIdleWaitSeconds);
 
     const double now = glfwGetTime();
     const double dt = now - last_time;
@@ -250,7 +259,8 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     if (screenshot_pending && session.current_frame_complete()) {
       screenshot_pending = false;
       status.screenshot_message.clear();
-      save_png(session.last_complete()->image, session.screenshot_name(""), status.screenshot_message);
+      save_png(session.last_complete()->image, session.screenshot_name(""),
+               status.screenshot_message);
       window_shot_pending = true;
       window_shot_path = session.screenshot_name("-window");
     }
@@ -276,6 +286,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     ImGui_ImplGlfw_NewFrame();
     const display::PanelActions actions = viewer.draw(session, width, height, status);
     draw_rate.drew(now);
+    ++draws;
     last_draw = now;
     --redraw_frames;
     if (actions.reset_camera) session.reset_camera();
@@ -284,17 +295,22 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
 
     if (window_shot_pending) {
       window_shot_pending = false;
-      save_png(display::read_back_buffer(width, height), window_shot_path, status.screenshot_message);
+      save_png(display::read_back_buffer(width, height), window_shot_path,
+               status.screenshot_message);
     }
     if (scripted_done) {
       std::string message;
-      if (!options.screenshot.empty()) save_png(session.last_complete()->image, options.screenshot, message);
+      if (!options.screenshot.empty())
+        save_png(session.last_complete()->image, options.screenshot, message);
       if (!options.window_shot.empty())
         save_png(display::read_back_buffer(width, height), options.window_shot, message);
       const tracer::FrameStats& stats = session.last_complete()->stats;
-      std::printf("tracelab view: %d frames of %dx%d, last %.1f ms render, %.2f Mrays/s\n",
-                  frames_done, session.request().width, session.request().height, stats.render_ms,
-                  stats.mrays_per_second());
+      const double seconds = now - start_time;
+      std::printf(
+          "tracelab view: %d frames of %dx%d, last %.1f ms render, %.2f Mrays/s; "
+          "UI drew %ld times in %.2f s (%.1f per second)\n",
+          frames_done, session.request().width, session.request().height, stats.render_ms,
+          stats.mrays_per_second(), draws, seconds, seconds > 0 ? draws / seconds : 0.0);
       if (!message.empty()) std::printf("%s\n", message.c_str());
       const bool failed = message.find("cannot") != std::string::npos;
       glfwSwapBuffers(window);

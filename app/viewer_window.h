@@ -11,9 +11,9 @@ namespace tracelab {
 struct WindowOptions {
   int width = 1280;
   int height = 800;
-  int frames = 0;            // > 0: exit after this many complete frames
-  std::string screenshot;    // scripted: traced image path
-  std::string window_shot;   // scripted: whole-window path
+  int frames = 0;           // > 0: exit after this many complete frames
+  std::string screenshot;   // scripted: traced image path
+  std::string window_shot;  // scripted: whole-window path
 };
 
 // Why a window could not open ("" when it can): no display, no GL 3.3.

@@ -3,14 +3,15 @@
 // and starts again; finished rows can be taken before the frame ends; bad
 // settings come back as an error, not a crash. In tracelab_thread_tests, which
 // CI runs under ThreadSanitizer.
+#include "tracer/background_renderer.h"
+
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <memory>
 #include <thread>
 
-#include <gtest/gtest.h>
-
 #include "tests/test_scenes.h"
-#include "tracer/background_renderer.h"
 #include "tracer/renderer.h"
 
 namespace tracer {
@@ -36,7 +37,8 @@ RenderSettings slow_frame() {
 }
 
 void wait_until_some_pixels_done(const BackgroundRenderer& renderer) {
-  while (renderer.progress().pixels_done == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (renderer.progress().pixels_done == 0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 TEST(BackgroundRenderer, RendersWhatRendererRenders) {

@@ -1,6 +1,9 @@
 // The real `tracelab` program: what a user sees. Exit 0 and the files on
 // success; exit 2 and one line on stderr naming the flag, file or line on bad
 // input; warnings, not errors, for a missing MTL; and the bench's tables.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -8,9 +11,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include "tests/test_scenes.h"
 #include "tracer/image.h"
@@ -125,8 +125,15 @@ TEST(Cli, NoCommandWithoutDisplayRendersTheDefaultScene) {
 
 TEST(Cli, ViewWithoutDisplayWritesTheFrameRenderWrites) {
   const tests::TempDir dir;
-  const std::vector<std::string> flags = {tests::scene_path("tests/sphere.obj"), "--width", "64",
-                                          "--height", "48", "--stage", "flat", "--threads", "2"};
+  const std::vector<std::string> flags = {tests::scene_path("tests/sphere.obj"),
+                                          "--width",
+                                          "64",
+                                          "--height",
+                                          "48",
+                                          "--stage",
+                                          "flat",
+                                          "--threads",
+                                          "2"};
   std::vector<std::string> view = {"view", "--frames", "2", "--screenshot", "view.png"};
   view.insert(view.end(), flags.begin(), flags.end());
   const CliResult run = run_tracelab(dir, view, kNoDisplay);
@@ -161,9 +168,9 @@ TEST(ViewerOnDisplay, ScreenshotEqualsRenderAndTheWindowShowsIt) {
   ASSERT_GT(frame.width, 100);
   ASSERT_EQ(frame.height, window.height);
 
-  const CliResult render = run_tracelab(
-      dir, {"render", "-o", "render.png", "--threads", "2", "--width",
-            std::to_string(frame.width), "--height", std::to_string(frame.height)});
+  const CliResult render =
+      run_tracelab(dir, {"render", "-o", "render.png", "--threads", "2", "--width",
+                         std::to_string(frame.width), "--height", std::to_string(frame.height)});
   ASSERT_EQ(render.exit_code, 0) << render.err;
   EXPECT_EQ(count_differing_pixels(frame, read_png(dir.file("render.png"))), 0);
 
@@ -184,9 +191,10 @@ TEST(ViewerOnDisplay, ScreenshotEqualsRenderAndTheWindowShowsIt) {
 TEST(ViewerOnDisplay, FixedResolutionScreenshotEqualsRender) {
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (CI runs this under xvfb-run)";
   const tests::TempDir dir;
-  const std::vector<std::string> flags = {
-      "--width", "320", "--height", "240", "--stage", "octree", "--threads", "2",
-      "--eye", "0,1,3.2", "--target", "0,0.9,0", "--bvh-depth", "4", "--build", "parallel"};
+  const std::vector<std::string> flags = {"--width",     "320",     "--height",  "240",
+                                          "--stage",     "octree",  "--threads", "2",
+                                          "--eye",       "0,1,3.2", "--target",  "0,0.9,0",
+                                          "--bvh-depth", "4",       "--build",   "parallel"};
   std::vector<std::string> view = {"view", "--frames", "2", "--screenshot", "view.png"};
   view.insert(view.end(), flags.begin(), flags.end());
   const CliResult run = run_tracelab(dir, view);

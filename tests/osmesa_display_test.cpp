@@ -5,22 +5,21 @@
 // the panel must hold text, and both must survive a resize. Also here,
 // because they need the viewer's code but no window: the panel offers what
 // the CLI accepts, and a changed setting restarts the frame.
-#include "app/display/gl_api.h"  // first: the GL prototypes, before osmesa.h includes gl.h
-
 #include <GL/osmesa.h>
-
-#include <algorithm>
-#include <chrono>
-#include <cstdint>
-#include <memory>
-#include <thread>
-#include <vector>
-
 #include <backends/imgui_impl_opengl3.h>
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <thread>
+#include <vector>
+
 #include "app/cli_options.h"
+#include "app/display/gl_api.h"  // first: the GL prototypes, before osmesa.h includes gl.h
 #include "app/display/viewer_display.h"
 #include "app/display/viewer_panel.h"
 #include "app/viewer_session.h"
@@ -37,17 +36,24 @@ namespace tests = tracer::tests;
 class HeadlessDisplay {
  public:
   HeadlessDisplay(int width, int height) {
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
-                              OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                              OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
     if (!context_) return;
     resize(width, height);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;
-    ImGui::StyleColorsDark();
+    display::style_viewer_panel();
     backend_ = ImGui_ImplOpenGL3_Init("#version 330 core");
   }
   ~HeadlessDisplay() {
@@ -101,6 +107,15 @@ class HeadlessDisplay {
   }
   int width() const { return width_; }
   int height() const { return height_; }
+  // The window as a PNG, for a person to look at (TRACELAB_OSMESA_DUMP=dir).
+  void dump(const std::string& name) const {
+    const char* dir = std::getenv("TRACELAB_OSMESA_DUMP");
+    if (!dir) return;
+    tracer::Image image(width_, height_);
+    for (int y = 0; y < height_; ++y)
+      std::copy_n(pixel(0, y), size_t(width_) * 4, image.pixel(0, y));
+    tracer::write_png(image, std::string(dir) + "/" + name + ".png");
+  }
 
  private:
   OSMesaContext context_ = nullptr;
@@ -119,7 +134,8 @@ tracer::RenderSettings viewer_settings() {
 // Every pixel of the image rectangle against the traced frame, after the
 // display transform (exact in identity, within 1 otherwise: GPU pow).
 void expect_image_area_shows(const HeadlessDisplay& window, const display::ScreenRect& rect,
-                             const tracer::Image& traced, const display::DisplaySettings& settings) {
+                             const tracer::Image& traced,
+                             const display::DisplaySettings& settings) {
   ASSERT_EQ(rect.width, traced.width);
   ASSERT_EQ(rect.height, traced.height);
   const int tolerance = settings.identity() ? 0 : 1;
@@ -158,7 +174,8 @@ int text_rows_in(const HeadlessDisplay& window, const display::ScreenRect& panel
 class OsmesaDisplay : public ::testing::Test {
  protected:
   void SetUp() override {
-    window_ = std::make_unique<HeadlessDisplay>(900, 480);
+    window_ =
+        std::make_unique<HeadlessDisplay>(900, std::getenv("TRACELAB_OSMESA_TALL") ? 1100 : 480);
     if (!window_->ready()) GTEST_SKIP() << "OSMesa gave no GL 3.3 core context";
     display_ = std::make_unique<display::ViewerDisplay>();
     scene_ = tests::load_scene(tests::scene_path("default.obj"));
@@ -185,10 +202,12 @@ TEST_F(OsmesaDisplay, ImageAreaHoldsTheTracersFrameAndThePanelHoldsText) {
   EXPECT_EQ(frame->image.width, 900 - display::kPanelWidth);
   EXPECT_EQ(frame->image.height, 480);
   tracer::RenderSettings same = session_->request();
-  EXPECT_EQ(frame->image, tests::render_image(scene_, same)) << "the viewer renders what render renders";
+  EXPECT_EQ(frame->image, tests::render_image(scene_, same))
+      << "the viewer renders what render renders";
   EXPECT_EQ(display_->image_rect(), display_->layout().image_area);
   expect_image_area_shows(*window_, display_->image_rect(), frame->image, display_->settings);
   EXPECT_GT(text_rows_in(*window_, display_->layout().panel), 60);
+  window_->dump("osmesa-display");
 }
 
 TEST_F(OsmesaDisplay, ExposureAndGammaMatchTheCpuTransform) {
@@ -217,8 +236,8 @@ TEST_F(OsmesaDisplay, HeatMapShowsTraversalCostFromBlackToWhite) {
   const auto cold = std::find(costs.triangles.begin(), costs.triangles.end(), 0u);
   ASSERT_NE(cold, costs.triangles.end()) << "no pixel missed the scene's box";
   const size_t c = size_t(cold - costs.triangles.begin());
-  const uint8_t* coldest = window_->pixel(rect.x + int(c % size_t(costs.width)),
-                                          rect.y + int(c / size_t(costs.width)));
+  const uint8_t* coldest =
+      window_->pixel(rect.x + int(c % size_t(costs.width)), rect.y + int(c / size_t(costs.width)));
   EXPECT_LE(coldest[0] + coldest[1] + coldest[2], 3);  // the ramp's black end
 }
 

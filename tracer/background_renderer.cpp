@@ -1,5 +1,9 @@
 #include "tracer/background_renderer.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -10,12 +14,12 @@
 
 namespace tracer {
 
-BackgroundRenderer::BackgroundRenderer() {
+BackgroundRenderer::BackgroundRenderer(int nice_increment) {
   control_.on_row_done = [this](const PixelRect& row) {
     std::lock_guard lock(rows_mutex_);
     finished_rows_.push_back(row);
   };
-  worker_ = std::thread([this] { run(); });
+  worker_ = std::thread([this, nice_increment] { run(nice_increment); });
 }
 
 BackgroundRenderer::~BackgroundRenderer() {
@@ -66,9 +70,9 @@ BackgroundRenderer::Progress BackgroundRenderer::progress() const {
   p.pixels_done = control_.pixels_done.load(std::memory_order_relaxed);
   p.pixels_total = busy_ ? frame_pixels_ : 0;
   if (busy_)
-    p.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                             frame_start_)
-                       .count();
+    p.elapsed_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start_)
+            .count();
   return p;
 }
 
@@ -108,7 +112,12 @@ void BackgroundRenderer::wait_idle() {
   idle_.wait(lock, [&] { return quit_ || (!busy_ && (!has_request_ || started_ == requested_)); });
 }
 
-void BackgroundRenderer::run() {
+void BackgroundRenderer::run(int nice_increment) {
+  // Linux keeps a nice value per thread, and new threads inherit it. Raising
+  // it needs no privilege; failing to is harmless.
+  if (nice_increment > 0)
+    (void)setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)),
+                      getpriority(PRIO_PROCESS, 0) + nice_increment);
   for (;;) {
     std::unique_lock lock(mutex_);
     idle_.notify_all();

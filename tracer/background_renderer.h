@@ -25,11 +25,11 @@ namespace tracer {
 class BackgroundRenderer {
  public:
   struct Progress {
-    uint64_t generation = 0;    // the frame in flight, or the last one started
-    bool busy = false;          // a frame is rendering
+    uint64_t generation = 0;  // the frame in flight, or the last one started
+    bool busy = false;        // a frame is rendering
     long long pixels_done = 0;
     long long pixels_total = 0;
-    double elapsed_ms = 0.0;    // since the frame in flight started
+    double elapsed_ms = 0.0;        // since the frame in flight started
     uint64_t frames_completed = 0;  // frames that rendered to the end, ever
   };
 
@@ -37,19 +37,22 @@ class BackgroundRenderer {
     uint64_t generation = 0;
     RenderSettings settings;
     FrameStats stats;
-    Image image;                // empty when error is set
+    Image image;  // empty when error is set
     TraversalImage costs;
-    std::string error;          // why the frame could not render (bad settings, refused thread)
+    std::string error;  // why the frame could not render (bad settings, refused thread)
   };
 
   // Rows taken by take_finished_rows: y0 <= y < y1 changed in the caller's image.
   struct RowSpan {
     int y0 = 0;
     int y1 = 0;
-    bool resized = false;       // the caller's image took a new size (all of it changed)
+    bool resized = false;  // the caller's image took a new size (all of it changed)
   };
 
-  BackgroundRenderer();
+  // Nice value for the render thread and every thread it starts (pools,
+  // row threads inherit it): above 0 the caller's UI thread wins the cores
+  // whenever it needs them, and the tracer has them the rest of the time.
+  explicit BackgroundRenderer(int nice_increment = 0);
   ~BackgroundRenderer();  // cancels the frame in flight and joins the thread
   BackgroundRenderer(const BackgroundRenderer&) = delete;
   BackgroundRenderer& operator=(const BackgroundRenderer&) = delete;
@@ -72,21 +75,21 @@ class BackgroundRenderer {
   void wait_idle();
 
  private:
-  void run();
+  void run(int nice_increment);
   void start_new_generation();  // with mutex_ held
 
   mutable std::mutex mutex_;
-  std::condition_variable wake_;       // the worker waits for a request
-  std::condition_variable idle_;       // wait_idle waits for the worker
+  std::condition_variable wake_;  // the worker waits for a request
+  std::condition_variable idle_;  // wait_idle waits for the worker
   std::shared_ptr<const Scene> scene_;
   RenderSettings settings_;
   bool has_request_ = false;
-  uint64_t requested_ = 0;             // generation asked for
-  uint64_t started_ = 0;               // generation the worker took
+  uint64_t requested_ = 0;  // generation asked for
+  uint64_t started_ = 0;    // generation the worker took
   bool busy_ = false;
   bool quit_ = false;
   std::chrono::steady_clock::time_point frame_start_;
-  long long frame_pixels_ = 0;         // of the frame in flight
+  long long frame_pixels_ = 0;  // of the frame in flight
   std::optional<FinishedFrame> finished_;
   uint64_t frames_completed_ = 0;
 

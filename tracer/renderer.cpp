@@ -4,10 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <mutex>
-
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <mutex>
 
 #include "tracer/camera.h"
 #include "tracer/error.h"
@@ -45,15 +44,18 @@ void validate_settings(const RenderSettings& s) {
   require(s.width >= 1 && s.width <= kMaxImageEdge, "--width" + range(1, kMaxImageEdge, s.width));
   require(s.height >= 1 && s.height <= kMaxImageEdge,
           "--height" + range(1, kMaxImageEdge, s.height));
-  require(s.threads >= 0 && s.threads <= kMaxThreads, "--threads" + range(1, kMaxThreads, s.threads));
+  require(s.threads >= 0 && s.threads <= kMaxThreads,
+          "--threads" + range(1, kMaxThreads, s.threads));
   require(s.bvh_depth >= -1 && s.bvh_depth <= kMaxOctreeDepth,
           "--bvh-depth" + range(0, kMaxOctreeDepth, s.bvh_depth));
-  require(s.leaf_size >= 1 && s.leaf_size <= 1 << 20, "--leaf-size" + range(1, 1 << 20, s.leaf_size));
+  require(s.leaf_size >= 1 && s.leaf_size <= 1 << 20,
+          "--leaf-size" + range(1, 1 << 20, s.leaf_size));
   require(s.max_depth >= 0 && s.max_depth <= 64, "--max-depth" + range(0, 64, s.max_depth));
-  require(find_acceleration(s.acceleration) != nullptr,
-          "--accel: unknown structure '" + s.acceleration + "' (known: " + acceleration_names() + ")");
-  require(find_scheduler(s.scheduler) != nullptr,
-          "--scheduler: unknown scheduler '" + s.scheduler + "' (known: " + scheduler_names() + ")");
+  require(
+      find_acceleration(s.acceleration) != nullptr,
+      "--accel: unknown structure '" + s.acceleration + "' (known: " + acceleration_names() + ")");
+  require(find_scheduler(s.scheduler) != nullptr, "--scheduler: unknown scheduler '" + s.scheduler +
+                                                      "' (known: " + scheduler_names() + ")");
   require(std::isfinite(s.vertical_fov_degrees) && s.vertical_fov_degrees > 0.0f &&
               s.vertical_fov_degrees < 180.0f,
           "--fov must be between 0 and 180 degrees");
@@ -131,7 +133,8 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
   const Camera camera(camera_for(s), s.width, s.height);
   const WhittedShader shader(*scene_, *accel_, shading_for(s));
   if (image.width != s.width || image.height != s.height) image = Image(s.width, s.height);
-  if (costs && (costs->width != s.width || costs->height != s.height)) costs->resize(s.width, s.height);
+  if (costs && (costs->width != s.width || costs->height != s.height))
+    costs->resize(s.width, s.height);
 
   std::mutex totals_mutex;
   const auto start = std::chrono::steady_clock::now();

@@ -29,13 +29,13 @@ struct RenderControl {
 };
 
 struct FrameStats {
-  double build_ms = 0.0;   // time to build the acceleration structure; 0 if it was reused
+  double build_ms = 0.0;  // time to build the acceleration structure; 0 if it was reused
   double render_ms = 0.0;
-  bool complete = true;    // false when cancelled
+  bool complete = true;  // false when cancelled
   RayCounts rays;
   TraversalCounters traversal;
   AccelerationStats acceleration;
-  int threads = 1;         // workers the scheduler used (row-threads: one per row)
+  int threads = 1;  // workers the scheduler used (row-threads: one per row)
 
   double mrays_per_second() const {
     return render_ms > 0.0 ? double(rays.total()) / (render_ms * 1e3) : 0.0;

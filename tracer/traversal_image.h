@@ -11,7 +11,7 @@ namespace tracer {
 struct TraversalImage {
   int width = 0;
   int height = 0;
-  std::vector<uint32_t> boxes;      // row 0 is the top row, as in Image
+  std::vector<uint32_t> boxes;  // row 0 is the top row, as in Image
   std::vector<uint32_t> triangles;
 
   void resize(int w, int h) {

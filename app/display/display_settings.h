@@ -12,9 +12,9 @@ namespace tracelab::display {
 inline constexpr float kTracerGamma = 2.2f;  // tracer::encode_channel's gamma
 
 struct DisplaySettings {
-  float exposure_stops = 0.0f;   // 0: as traced; +1 doubles the linear radiance
-  float gamma = kTracerGamma;    // the display's gamma
-  bool heat_map = false;         // show traversal cost instead of colour
+  float exposure_stops = 0.0f;  // 0: as traced; +1 doubles the linear radiance
+  float gamma = kTracerGamma;   // the display's gamma
+  bool heat_map = false;        // show traversal cost instead of colour
   CostChannel heat_channel = CostChannel::triangles;
 
   // Exposure 0 and the tracer's own gamma: the bytes are shown as traced.

@@ -31,7 +31,7 @@ class FrameTexture {
  private:
   GLuint colour_ = 0;
   GLuint cost_ = 0;
-  int width_ = 0, height_ = 0;            // of the colour texture
+  int width_ = 0, height_ = 0;  // of the colour texture
   int cost_width_ = 0, cost_height_ = 0;
 };
 

@@ -1,10 +1,10 @@
 #include "app/display/viewer_display.h"
 
-#include <algorithm>
-#include <chrono>
-
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
 
 #include "app/display/gl_api.h"
 
@@ -27,16 +27,20 @@ double ViewerDisplay::upload(const ViewerSession& session, const ViewerSession::
   // The cost texture only while the heat map shows: it is twice the colour's size.
   if (settings.heat_map) {
     const bool whole = !uploaded_heat_ || uploaded_channel_ != settings.heat_channel;
-    if (whole) texture_.upload_cost(costs, settings.heat_channel, 0, costs.height);
-    else if (update.rows) texture_.upload_cost(costs, settings.heat_channel, update.rows->y0, update.rows->y1);
+    if (whole)
+      texture_.upload_cost(costs, settings.heat_channel, 0, costs.height);
+    else if (update.rows)
+      texture_.upload_cost(costs, settings.heat_channel, update.rows->y0, update.rows->y1);
     if (whole || update.rows)
-      max_cost_ = largest(settings.heat_channel == CostChannel::boxes ? costs.boxes : costs.triangles);
+      max_cost_ =
+          largest(settings.heat_channel == CostChannel::boxes ? costs.boxes : costs.triangles);
     uploaded_heat_ = true;
     uploaded_channel_ = settings.heat_channel;
   } else {
     uploaded_heat_ = false;
   }
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 PanelActions ViewerDisplay::draw(ViewerSession& session, int width, int height,
@@ -47,7 +51,8 @@ PanelActions ViewerDisplay::draw(ViewerSession& session, int width, int height,
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
-  const PanelActions actions = draw_viewer_panel(session, settings, layout_.panel, status, scene_field);
+  const PanelActions actions =
+      draw_viewer_panel(session, settings, layout_.panel, status, scene_field);
   ImGui::Render();
 
   glViewport(0, 0, width, height);

@@ -1,11 +1,11 @@
 #include "app/display/viewer_panel.h"
 
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <string>
-
-#include <imgui.h>
-#include <imgui_stdlib.h>
 
 #include "tracer/build_mode.h"
 #include "tracer/octree_bvh.h"
@@ -64,7 +64,8 @@ void stage_section(ViewerSession& session, const PanelChoices& choices) {
     s.scheduler = picked->scheduler;
   }
   if (preset && preset->report_ms > 0)
-    ImGui::TextColored(kDimColour, "report: %.0f ms (1024x768, CornellBox-Water)", preset->report_ms);
+    ImGui::TextColored(kDimColour, "report: %.0f ms (1024x768, CornellBox-Water)",
+                       preset->report_ms);
   name_combo("structure", s.acceleration, choices.structures, s.acceleration.c_str(),
              structure_summary);
   name_combo("scheduler", s.scheduler, choices.schedulers, s.scheduler.c_str(), scheduler_summary);
@@ -74,7 +75,8 @@ void stage_section(ViewerSession& session, const PanelChoices& choices) {
   ImGui::BeginDisabled(!pooled);
   char thread_format[48] = "%d";
   if (s.threads == 0)
-    std::snprintf(thread_format, sizeof thread_format, "all cores (%d)", tracer::hardware_threads());
+    std::snprintf(thread_format, sizeof thread_format, "all cores (%d)",
+                  tracer::hardware_threads());
   ImGui::SliderInt("threads", &s.threads, 0, kMaxPanelThreads, thread_format,
                    ImGuiSliderFlags_AlwaysClamp);
   ImGui::EndDisabled();
@@ -85,17 +87,19 @@ void stage_section(ViewerSession& session, const PanelChoices& choices) {
   char depth_format[48] = "%d";
   if (s.bvh_depth < 0) {
     const auto& last = session.last_complete();
-    const int automatic = last && last->settings.bvh_depth < 0 ? last->stats.acceleration.depth_limit
-                          : session.scene()
-                              ? tracer::auto_octree_depth(session.scene()->triangle_count(), s.leaf_size)
-                              : 0;
+    const int automatic =
+        last && last->settings.bvh_depth < 0 ? last->stats.acceleration.depth_limit
+        : session.scene()
+            ? tracer::auto_octree_depth(session.scene()->triangle_count(), s.leaf_size)
+            : 0;
     std::snprintf(depth_format, sizeof depth_format, "auto (%d)", automatic);
   }
   ImGui::SliderInt("BVH depth", &s.bvh_depth, -1, tracer::kMaxOctreeDepth, depth_format,
                    ImGuiSliderFlags_AlwaysClamp);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("leftmost: chosen from the scene's size");
   char leaf_format[48] = "%d";
-  if (s.leaf_size == kDefaultLeafSize) std::snprintf(leaf_format, sizeof leaf_format, "%d (default)", kDefaultLeafSize);
+  if (s.leaf_size == kDefaultLeafSize)
+    std::snprintf(leaf_format, sizeof leaf_format, "%d (default)", kDefaultLeafSize);
   ImGui::SliderInt("leaf size", &s.leaf_size, 1, kMaxPanelLeafSize, leaf_format,
                    ImGuiSliderFlags_AlwaysClamp);
   int build = s.build == tracer::BuildMode::parallel ? 1 : 0;
@@ -181,9 +185,11 @@ void frame_section(const ViewerSession& session) {
     slowest = std::max(slowest, times[i]);
   }
   char plot_label[64];
-  std::snprintf(plot_label, sizeof plot_label, "render ms, last %d frames (max %.1f)", count, slowest);
+  std::snprintf(plot_label, sizeof plot_label, "render ms, last %d frames (max %.1f)", count,
+                slowest);
+  // ImGui 1.86's PlotLines takes its size literally (no -FLT_MIN = "to the edge").
   ImGui::PlotLines("##frame_times", times, count, 0, plot_label, 0.0f, slowest * 1.1f + 1e-3f,
-                   ImVec2(-FLT_MIN, 70));
+                   ImVec2(ImGui::GetContentRegionAvail().x, 48.0f));
 }
 
 void scene_section(ViewerSession& session, PanelActions& actions, std::string& scene_field) {
@@ -193,9 +199,8 @@ void scene_section(ViewerSession& session, PanelActions& actions, std::string& s
   ImGui::PopTextWrapPos();
   if (scene) {
     const double n = double(std::max<size_t>(scene->triangle_count(), 1));
-    ImGui::Text("%zu triangles, %zu shapes, %zu materials", scene->triangle_count(),
-                scene->shapes.size(), scene->materials.size());
-    ImGui::Text("scene data %.1f bytes/triangle", double(scene->memory_bytes()) / n);
+    ImGui::Text("%zu triangles, %zu shapes, %zu materials, %.0f B/tri", scene->triangle_count(),
+                scene->shapes.size(), scene->materials.size(), double(scene->memory_bytes()) / n);
     if (const auto& frame = session.last_complete()) {
       const tracer::AccelerationStats& a = frame->stats.acceleration;
       if (a.nodes > 0) {
@@ -209,18 +214,19 @@ void scene_section(ViewerSession& session, PanelActions& actions, std::string& s
     }
   }
   ImGui::SetNextItemWidth(-70.0f);
-  const bool entered = ImGui::InputTextWithHint("##scene_path", "path/to/scene.obj", &scene_field,
-                                                ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool entered = ImGui::InputTextWithHint("##scene_path", "scene.obj, or drop one here",
+                                                &scene_field, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   ImGui::BeginDisabled(session.loading_scene());
   if ((ImGui::Button("open") || entered) && !scene_field.empty()) actions.open_scene = scene_field;
   ImGui::EndDisabled();
-  ImGui::TextColored(kDimColour, "or drop an OBJ file on the window");
   const std::string& message = session.scene_message();
   if (!message.empty()) {
     ImGui::PushTextWrapPos(0.0f);
     const bool error = message.rfind("not loaded", 0) == 0;
-    ImGui::TextColored(error ? kErrorColour : session.loading_scene() ? kDimColour : kWarningColour,
+    ImGui::TextColored(error                     ? kErrorColour
+                       : session.loading_scene() ? kDimColour
+                                                 : kWarningColour,
                        "%s", message.c_str());
     ImGui::PopTextWrapPos();
   }
@@ -232,7 +238,7 @@ void camera_section(ViewerSession& session, PanelActions& actions) {
   ImGui::Text("target %.3f, %.3f, %.3f", c.target.x, c.target.y, c.target.z);
   ImGui::Text("fov    %.1f degrees", c.vertical_fov_degrees);
   if (ImGui::Button("reset camera")) actions.reset_camera = true;
-  ImGui::TextColored(kDimColour, "right drag: orbit   middle drag: pan\nwheel: zoom   W A S D Q E: fly");
+  ImGui::TextColored(kDimColour, "right: orbit, middle: pan, wheel: zoom, WASDQE: fly");
 }
 
 void display_section(DisplaySettings& display, const ViewerSession& session) {
@@ -260,9 +266,18 @@ void display_section(DisplaySettings& display, const ViewerSession& session) {
 
 }  // namespace
 
+void style_viewer_panel() {
+  ImGui::StyleColorsDark();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.ItemSpacing = ImVec2(6.0f, 3.0f);
+  style.FramePadding = ImVec2(4.0f, 2.0f);
+  style.WindowPadding = ImVec2(6.0f, 6.0f);
+}
+
 PanelChoices panel_choices() {
   PanelChoices choices;
-  for (const tracer::StagePreset& stage : tracer::stage_presets()) choices.stages.push_back(stage.name);
+  for (const tracer::StagePreset& stage : tracer::stage_presets())
+    choices.stages.push_back(stage.name);
   for (const tracer::AccelerationKind& kind : tracer::acceleration_kinds())
     choices.structures.push_back(kind.name);
   for (const tracer::SchedulerKind& kind : tracer::scheduler_kinds())
@@ -283,18 +298,24 @@ PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoBringToFrontOnFocus;
   if (ImGui::Begin("tracelab", nullptr, flags)) {
-    ImGui::TextColored(kDimColour, "UI %.0f frames/s", status.ui_frames_per_second);
+    ImGui::TextColored(kDimColour, "UI %.0f draws/s (it draws only on a change)   %dx%d%s",
+                       status.ui_frames_per_second, session.request().width,
+                       session.request().height, session.previewing() ? " preview" : "");
     ImGui::PushItemWidth(-110.0f);
-    if (ImGui::CollapsingHeader("Stage", ImGuiTreeNodeFlags_DefaultOpen)) stage_section(session, choices);
-    if (ImGui::CollapsingHeader("Resolution", ImGuiTreeNodeFlags_DefaultOpen)) resolution_section(session);
+    if (ImGui::CollapsingHeader("Stage", ImGuiTreeNodeFlags_DefaultOpen))
+      stage_section(session, choices);
+    if (ImGui::CollapsingHeader("Resolution")) resolution_section(session);
     if (ImGui::CollapsingHeader("Frame", ImGuiTreeNodeFlags_DefaultOpen)) frame_section(session);
     if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))
       scene_section(session, actions, scene_field);
-    if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) camera_section(session, actions);
-    if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(display, session);
+    if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen))
+      camera_section(session, actions);
+    if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen))
+      display_section(display, session);
     if (ImGui::CollapsingHeader("Screenshot", ImGuiTreeNodeFlags_DefaultOpen)) {
       if (ImGui::Button("save screenshot (F12)")) actions.screenshot = true;
-      if (status.screenshot_pending) ImGui::TextColored(kDimColour, "saving when the frame completes...");
+      if (status.screenshot_pending)
+        ImGui::TextColored(kDimColour, "saving when the frame completes...");
       if (!status.screenshot_message.empty()) {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextUnformatted(status.screenshot_message.c_str());

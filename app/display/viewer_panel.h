@@ -32,11 +32,14 @@ struct PanelActions {
 // Facts the panel shows that the session does not hold.
 struct PanelStatus {
   float ui_frames_per_second = 0.0f;
-  std::string screenshot_message;  // what was saved last, or why not
-  bool screenshot_pending = false; // waiting for the frame to complete
+  std::string screenshot_message;   // what was saved last, or why not
+  bool screenshot_pending = false;  // waiting for the frame to complete
 };
 
 inline constexpr int kPanelWidth = 390;  // pixels, left column of the window
+
+// ImGui's dark style, packed tighter so the whole panel fits 800 pixels.
+void style_viewer_panel();
 
 PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
                                const ScreenRect& rect, const PanelStatus& status,

@@ -49,6 +49,10 @@ CLI::App* add_view_command(CLI::App& app, ViewCommand& command) {
                   "With --frames: save the traced image here (full resolution PNG)");
   sub->add_option("--window-shot", command.window_shot,
                   "With --frames: save the whole window, panel included, here");
+  sub->add_option("--nice", command.render_nice,
+                  "Nice increment of the render threads (0: equal to the UI thread)")
+      ->check(CLI::Range(0, 19))
+      ->capture_default_str();
   sub->add_option("--window", command.window_size, "Window size WIDTHxHEIGHT")
       ->capture_default_str();
   sub->add_option("-o,--output", command.fallback_output,
@@ -77,7 +81,7 @@ int run_view_command(ViewCommand& command) {
 
   const std::string path =
       command.options.scene.empty() ? default_scene_path() : command.options.scene;
-  ViewerSession session(settings, command.fixed_resolution);
+  ViewerSession session(settings, command.fixed_resolution, command.render_nice);
   session.set_scene(load_scene(path), path);
   try {
     return run_viewer_window(session, window);

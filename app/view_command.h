@@ -17,6 +17,7 @@ struct ViewCommand {
   std::string window_shot;  // the whole window, panel included (needs --frames)
   std::string window_size = "1280x800";
   std::string fallback_output = "tracelab.png";  // written when there is no display
+  int render_nice = 5;                           // the tracer's threads yield to the UI thread
   bool fixed_resolution = false;  // --width or --height given: do not follow the window
   CLI::App* command = nullptr;
 };

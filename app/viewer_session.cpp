@@ -23,11 +23,13 @@ int scaled_edge(int edge, float scale) {
 
 }  // namespace
 
-ViewerSession::ViewerSession(const tracer::RenderSettings& initial, bool fixed_resolution)
+ViewerSession::ViewerSession(const tracer::RenderSettings& initial, bool fixed_resolution,
+                             int render_nice)
     : settings(initial),
       follow_window(!fixed_resolution),
       camera(initial.camera),
-      initial_camera_(initial.camera) {
+      initial_camera_(initial.camera),
+      background_(render_nice) {
   settings.camera.reset();  // the session's camera is the one that moves
 }
 

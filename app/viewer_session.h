@@ -32,7 +32,8 @@ class ViewerSession {
 
   // fixed_resolution: render at settings.width x height whatever the window
   // (the CLI gave a size); otherwise follow the window's image area.
-  ViewerSession(const tracer::RenderSettings& settings, bool fixed_resolution);
+  // render_nice: the render threads' nice increment (BackgroundRenderer).
+  ViewerSession(const tracer::RenderSettings& settings, bool fixed_resolution, int render_nice = 0);
 
   // --- The scene -----------------------------------------------------------
   void set_scene(std::shared_ptr<const tracer::Scene> scene, const std::string& path);
@@ -103,7 +104,6 @@ class ViewerSession {
  private:
   static constexpr double kMovingGraceSeconds = 0.2;  // still "moving" this long after input
   static constexpr double kPreviewTargetMs = 30.0;    // a preview frame should take about this
-  static constexpr int kRenderNice = 10;              // the tracer yields to the UI thread
 
   tracer::RenderSettings make_request(int area_width, int area_height, double now_seconds);
   void accept_loaded_scene();
@@ -123,7 +123,7 @@ class ViewerSession {
   bool previewing_ = false;
   double full_frame_ms_ = 0.0;  // the last full-resolution frame's render time
 
-  tracer::BackgroundRenderer background_{kRenderNice};
+  tracer::BackgroundRenderer background_;
   tracer::RenderSettings request_;
   bool has_request_ = false;
   uint64_t request_generation_ = 0;

@@ -148,33 +148,35 @@ void frame_section(const ViewerSession& session) {
     ImGui::TextColored(kErrorColour, "%s", session.render_error().c_str());
     ImGui::PopTextWrapPos();
   }
+  // The same rows from the first frame on, so the panel below never jumps.
   const auto& history = session.history();
-  if (history.empty()) return;
-  const FrameTimes& last = history.back();
+  const FrameTimes last = history.empty() ? FrameTimes{} : history.back();
   const auto& complete = session.last_complete();
+  const tracer::FrameStats f = complete ? complete->stats : tracer::FrameStats{};
+  const bool known = complete.has_value();
   // Two facts per row: name, value, name, value.
   if (ImGui::BeginTable("timings", 4, ImGuiTableFlags_SizingStretchProp)) {
-    const auto row = [](const char* name, const char* format, auto value) {
+    const auto row = [known](const char* name, const char* format, auto value) {
       ImGui::TableNextColumn();
       ImGui::TextColored(kDimColour, "%s", name);
       ImGui::TableNextColumn();
-      ImGui::Text(format, value);
+      if (known)
+        ImGui::Text(format, value);
+      else
+        ImGui::TextColored(kDimColour, "-");
     };
     row("render", "%.1f ms", last.render_ms);
     row("BVH build", "%.2f ms", last.build_ms);
     row("frame", "%.1f ms", last.frame_ms);
     row("upload", "%.2f ms", last.upload_ms);
-    if (complete) {
-      const tracer::FrameStats& f = complete->stats;
-      row("Mrays/s", "%.2f", f.mrays_per_second());
-      row("threads", "%d", f.threads);
-      row("primary", "%llu", (unsigned long long)f.rays.primary);
-      row("shadow", "%llu", (unsigned long long)f.rays.shadow);
-      row("secondary", "%llu", (unsigned long long)f.rays.secondary);
-      row("rays", "%llu", (unsigned long long)f.rays.total());
-      row("boxes", "%llu", (unsigned long long)f.traversal.boxes_tested);
-      row("triangles", "%llu", (unsigned long long)f.traversal.triangles_tested);
-    }
+    row("Mrays/s", "%.2f", f.mrays_per_second());
+    row("threads", "%d", f.threads);
+    row("primary", "%llu", (unsigned long long)f.rays.primary);
+    row("shadow", "%llu", (unsigned long long)f.rays.shadow);
+    row("secondary", "%llu", (unsigned long long)f.rays.secondary);
+    row("rays", "%llu", (unsigned long long)f.rays.total());
+    row("boxes", "%llu", (unsigned long long)f.traversal.boxes_tested);
+    row("triangles", "%llu", (unsigned long long)f.traversal.triangles_tested);
     ImGui::EndTable();
   }
   float times[ViewerSession::kHistoryFrames];
@@ -201,7 +203,11 @@ void scene_section(ViewerSession& session, PanelActions& actions, std::string& s
     const double n = double(std::max<size_t>(scene->triangle_count(), 1));
     ImGui::Text("%zu triangles, %zu shapes, %zu materials, %.0f B/tri", scene->triangle_count(),
                 scene->shapes.size(), scene->materials.size(), double(scene->memory_bytes()) / n);
-    if (const auto& frame = session.last_complete()) {
+    const auto& frame = session.last_complete();
+    if (!frame) {
+      ImGui::TextColored(kDimColour, "BVH: after the first frame");
+      ImGui::NewLine();
+    } else {
       const tracer::AccelerationStats& a = frame->stats.acceleration;
       if (a.nodes > 0) {
         ImGui::Text("BVH %zu nodes, %zu leaves, depth %d (limit %d)", a.nodes, a.leaves, a.depth,
@@ -210,6 +216,7 @@ void scene_section(ViewerSession& session, PanelActions& actions, std::string& s
                     a.max_leaf_triangles);
       } else {
         ImGui::TextColored(kDimColour, "no tree: every ray tests every triangle");
+        ImGui::NewLine();
       }
     }
   }
@@ -301,6 +308,16 @@ PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
     ImGui::TextColored(kDimColour, "UI %.0f draws/s (it draws only on a change)   %dx%d%s",
                        status.ui_frames_per_second, session.request().width,
                        session.request().height, session.previewing() ? " preview" : "");
+    if (ImGui::Button("save screenshot (F12)")) actions.screenshot = true;
+    ImGui::SameLine();
+    ImGui::TextColored(
+        kDimColour, "%s",
+        status.screenshot_pending ? "when the frame completes..." : "image + window PNGs");
+    if (!status.screenshot_message.empty()) {
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextUnformatted(status.screenshot_message.c_str());
+      ImGui::PopTextWrapPos();
+    }
     ImGui::PushItemWidth(-110.0f);
     if (ImGui::CollapsingHeader("Stage", ImGuiTreeNodeFlags_DefaultOpen))
       stage_section(session, choices);
@@ -312,16 +329,6 @@ PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
       camera_section(session, actions);
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen))
       display_section(display, session);
-    if (ImGui::CollapsingHeader("Screenshot", ImGuiTreeNodeFlags_DefaultOpen)) {
-      if (ImGui::Button("save screenshot (F12)")) actions.screenshot = true;
-      if (status.screenshot_pending)
-        ImGui::TextColored(kDimColour, "saving when the frame completes...");
-      if (!status.screenshot_message.empty()) {
-        ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextUnformatted(status.screenshot_message.c_str());
-        ImGui::PopTextWrapPos();
-      }
-    }
     ImGui::PopItemWidth();
   }
   ImGui::End();

@@ -66,7 +66,9 @@ if(TARGET tracelab_display)
     target_include_directories(tracelab_osmesa_tests PRIVATE /usr/include/imgui/backends)
     target_link_libraries(tracelab_osmesa_tests PRIVATE
       tracelab_display tracelab_test_scenes PkgConfig::OSMESA GTest::gtest_main)
-    gtest_discover_tests(tracelab_osmesa_tests TEST_PREFIX "osmesa." DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(tracelab_osmesa_tests TEST_PREFIX "osmesa." DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT
+        "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/osmesa_lsan.supp")
   else()
     message(STATUS "tracelab: no OSMesa or no imgui_impl_opengl3.cpp: the headless display test is not built")
   endif()

@@ -333,3 +333,53 @@ TEST(ViewerSession, ChangedSettingCancelsTheFrameAndRestarts) {
 
 }  // namespace
 }  // namespace tracelab
+
+namespace tracelab {
+namespace {
+
+// What a drop on the window or the panel's file field does: a scene that
+// fails to load leaves the current one in place and says why; one that loads
+// replaces it and renders.
+TEST(ViewerSession, OpenSceneKeepsTheCurrentOneWhenTheNewOneFails) {
+  const tracer::tests::TempDir dir;
+  const std::string broken = dir.write("broken.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+  const auto first = tracer::tests::load_scene(tracer::tests::scene_path("tests/cube.obj"));
+  tracer::RenderSettings settings;
+  settings.width = 32;
+  settings.height = 24;
+  ViewerSession session(settings, true);
+  session.set_scene(first, "cube.obj");
+
+  const auto wait_for_load = [&] {
+    double now = 0.0;
+    while (session.loading_scene()) {
+      session.update(0, 0, now += 0.01);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  };
+  session.open_scene(broken);
+  EXPECT_TRUE(session.loading_scene());
+  wait_for_load();
+  EXPECT_EQ(session.scene(), first.get());
+  EXPECT_NE(session.scene_message().find("not loaded"), std::string::npos)
+      << session.scene_message();
+  EXPECT_NE(session.scene_message().find(broken + ":4"), std::string::npos)
+      << session.scene_message();
+
+  const std::string sphere = tracer::tests::scene_path("tests/sphere.obj");
+  session.open_scene(sphere);
+  wait_for_load();
+  ASSERT_NE(session.scene(), first.get());
+  EXPECT_EQ(session.scene_path(), sphere);
+  EXPECT_EQ(session.scene()->triangle_count(), 1280u);
+  double now = 1.0;
+  while (!session.current_frame_complete()) {
+    session.update(0, 0, now += 0.01);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(session.last_complete()->image,
+            tracer::tests::render_image(tracer::tests::load_scene(sphere), session.request()));
+}
+
+}  // namespace
+}  // namespace tracelab

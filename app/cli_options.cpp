@@ -66,6 +66,19 @@ void add_render_options(CLI::App& command, RenderOptions& o, OptionSet set) {
   command.add_option("--max-depth", s.max_depth, "Mirror/glass bounces")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
+  command.add_option("--spp", s.spp, "Samples per pixel (correlated multi-jittered)")
+      ->check(CLI::Range(1, 1 << 16))
+      ->capture_default_str();
+  command
+      .add_option("--light-samples", s.light_samples,
+                  "Shadow rays per shading point to the emissive triangles (0: point lights)")
+      ->check(CLI::Range(0, 1 << 16))
+      ->capture_default_str();
+  command
+      .add_option("--offset", o.offset, "Secondary ray origins: epsilon or robust (Wächter-Binder)")
+      ->check(CLI::IsMember({"epsilon", "robust"}))
+      ->capture_default_str();
+  command.add_option("--seed", s.seed, "Seed of the sample pattern")->capture_default_str();
   if (set == OptionSet::render) {
     command.add_option("--stage", o.stage, "Optimisation stage: " + tracer::stage_names())
         ->default_str("octree");
@@ -88,6 +101,7 @@ tracer::RenderSettings resolve_settings(const RenderOptions& o) {
   if (!o.acceleration.empty()) s.acceleration = o.acceleration;
   if (!o.scheduler.empty()) s.scheduler = o.scheduler;
   s.build = o.build == "parallel" ? tracer::BuildMode::parallel : tracer::BuildMode::sequential;
+  s.offset = o.offset == "robust" ? tracer::OffsetMethod::robust : tracer::OffsetMethod::epsilon;
   if (o.fov) s.vertical_fov_degrees = *o.fov;
   if (!o.eye.empty() || !o.target.empty() || !o.up.empty()) {
     if (o.eye.empty() || o.target.empty())

@@ -1,9 +1,11 @@
 # The tracer library: geometry, acceleration structures, schedulers, shading.
 # It links no GL, GLFW or ImGui: the viewer in app/ depends on it, never back.
 add_library(tracer STATIC
+  area_lights.cpp
   background_renderer.cpp
   camera.cpp
   flat_triangles.cpp
+  float_image.cpp
   image.cpp
   nested_shapes.cpp
   obj_loader.cpp

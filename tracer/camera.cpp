@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -39,8 +38,12 @@ Camera::Camera(const CameraSettings& s, int width, int height)
 }
 
 Ray Camera::primary_ray(int x, int y) const {
-  const float sx = 2.0f * (float(x) + 0.5f) * inv_width_ - 1.0f;
-  const float sy = 1.0f - 2.0f * (float(y) + 0.5f) * inv_height_;
+  return primary_ray_through(float(x) + 0.5f, float(y) + 0.5f);
+}
+
+Ray Camera::primary_ray_through(float px, float py) const {
+  const float sx = 2.0f * px * inv_width_ - 1.0f;
+  const float sy = 1.0f - 2.0f * py * inv_height_;
   Ray ray;
   ray.origin = eye_;
   ray.direction = glm::normalize(forward_ + sx * right_ + sy * up_);

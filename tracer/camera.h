@@ -22,8 +22,11 @@ CameraSettings frame_bounds(const Aabb& bounds, float vertical_fov_degrees, floa
 class Camera {
  public:
   Camera(const CameraSettings& settings, int width, int height);
-  // Pixel (x, y), y = 0 the top row.
+  // Through the centre of pixel (x, y), y = 0 the top row.
   Ray primary_ray(int x, int y) const;
+  // Through the point (px, py) of the image, in pixels from its top-left
+  // corner: primary_ray(x, y) is primary_ray_through(x + 0.5, y + 0.5).
+  Ray primary_ray_through(float px, float py) const;
 
  private:
   glm::vec3 eye_;

@@ -1,30 +1,37 @@
 #pragma once
 // The one settings struct: the CLI, the bench and the viewer all fill it in
 // and hand it to the Renderer by const reference.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "tracer/build_mode.h"
 #include "tracer/camera.h"
+#include "tracer/ray_offset.h"
 #include "tracer/scene.h"
 
 namespace tracer {
 
 struct RenderSettings {
-  int width = 1024;   // pixels
-  int height = 768;   // pixels
+  int width = 1024;                     // pixels
+  int height = 768;                     // pixels
   std::string acceleration = "octree";  // a row of acceleration_kinds()
   std::string scheduler = "queue";      // a row of scheduler_kinds()
   int threads = 0;                      // workers for pooled schedulers; 0: the machine's cores
   int bvh_depth = -1;                   // octree depth limit; -1: chosen from the scene
   int leaf_size = 8;                    // a tree node with this many triangles or fewer is a leaf
   BuildMode build = BuildMode::sequential;
-  int max_depth = 5;                    // mirror/glass bounces after the primary hit
-  std::optional<CameraSettings> camera; // unset: frame the scene's bounding box
-  float vertical_fov_degrees = 45.0f;   // used when the camera is framed automatically
-  std::vector<PointLight> lights;       // empty: Scene::default_light()
-  float ambient = 0.1f;                 // constant term of the shading model
+  int max_depth = 5;                     // mirror/glass bounces after the primary hit
+  std::optional<CameraSettings> camera;  // unset: frame the scene's bounding box
+  float vertical_fov_degrees = 45.0f;    // used when the camera is framed automatically
+  std::vector<PointLight> lights;        // empty: Scene::default_light()
+  float ambient = 0.1f;                  // constant term of the shading model
+  // What trades accuracy for speed (1, 0 and epsilon: the report's tracer).
+  int spp = 1;                                  // samples per pixel, correlated multi-jittered
+  int light_samples = 0;                        // > 0: emissive triangles are area lights
+  OffsetMethod offset = OffsetMethod::epsilon;  // secondary ray origins
+  uint32_t seed = 0;                            // the random numbers: f(seed, pixel, sample)
 
   int resolved_threads() const;
   // The viewer restarts a frame exactly when this says the settings changed.

@@ -11,6 +11,8 @@
 #include "tracer/camera.h"
 #include "tracer/error.h"
 #include "tracer/octree_bvh.h"
+#include "tracer/pixel_samples.h"
+#include "tracer/sample_stream.h"
 #include "tracer/stage_table.h"
 
 namespace tracer {
@@ -35,6 +37,7 @@ bool finite(const glm::vec3& v) {
 
 inline constexpr int kMaxImageEdge = 16384;
 inline constexpr int kMaxThreads = 1024;
+inline constexpr int kMaxSamples = 1 << 16;
 
 void validate_settings(const RenderSettings& s) {
   const auto range = [](int lo, int hi, int got) {
@@ -51,6 +54,9 @@ void validate_settings(const RenderSettings& s) {
   require(s.leaf_size >= 1 && s.leaf_size <= 1 << 20,
           "--leaf-size" + range(1, 1 << 20, s.leaf_size));
   require(s.max_depth >= 0 && s.max_depth <= 64, "--max-depth" + range(0, 64, s.max_depth));
+  require(s.spp >= 1 && s.spp <= kMaxSamples, "--spp" + range(1, kMaxSamples, s.spp));
+  require(s.light_samples >= 0 && s.light_samples <= kMaxSamples,
+          "--light-samples" + range(0, kMaxSamples, s.light_samples));
   require(
       find_acceleration(s.acceleration) != nullptr,
       "--accel: unknown structure '" + s.acceleration + "' (known: " + acceleration_names() + ")");
@@ -76,7 +82,10 @@ uint8_t encode_channel(float linear) {
 }
 
 Renderer::Renderer(std::shared_ptr<const Scene> scene)
-    : scene_(std::move(scene)), bounds_(scene_->bounds()), default_light_(scene_->default_light()) {
+    : scene_(std::move(scene)),
+      bounds_(scene_->bounds()),
+      default_light_(scene_->default_light()),
+      area_lights_(*scene_) {
   if (!bounds_.empty()) {
     const glm::vec3 magnitude = glm::max(glm::abs(bounds_.lo), glm::abs(bounds_.hi));
     ray_offset_ = 1e-4f * std::max(glm::length(bounds_.extent()),
@@ -87,6 +96,10 @@ Renderer::~Renderer() = default;
 
 double Renderer::prepare(const RenderSettings& s) {
   validate_settings(s);
+  if (s.light_samples > 0 && area_lights_.empty())
+    throw InputError(
+        "--light-samples: " + scene_->source +
+        " has no emissive triangles (Ke) to sample; use point lights (--light-samples 0)");
   const AccelerationKind& accel = *find_acceleration(s.acceleration);
   std::string accel_key = s.acceleration;
   if (accel.uses_tree_settings)
@@ -123,11 +136,14 @@ ShadingSettings Renderer::shading_for(const RenderSettings& s) const {
   shading.ambient = s.ambient;
   shading.max_depth = s.max_depth;
   shading.ray_offset = ray_offset_;
+  shading.offset = s.offset;
+  shading.light_samples = s.light_samples;
+  shading.area_lights = &area_lights_;
   return shading;
 }
 
 FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl* control,
-                            TraversalImage* costs) {
+                            TraversalImage* costs, FloatImage* linear) {
   FrameStats stats;
   stats.build_ms = prepare(s);
   const Camera camera(camera_for(s), s.width, s.height);
@@ -135,6 +151,12 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
   if (image.width != s.width || image.height != s.height) image = Image(s.width, s.height);
   if (costs && (costs->width != s.width || costs->height != s.height))
     costs->resize(s.width, s.height);
+  if (linear && (linear->width != s.width || linear->height != s.height))
+    *linear = FloatImage(s.width, s.height);
+  // One sample at the pixel centre and no area lights: the report's tracer,
+  // with no random number drawn at all.
+  const bool sampled = s.spp > 1 || s.light_samples > 0;
+  const float inverse_spp = 1.0f / float(s.spp);
 
   std::mutex totals_mutex;
   const auto start = std::chrono::steady_clock::now();
@@ -148,7 +170,21 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
       int x = rect.x0;
       for (; x < rect.x1 && !cancelled(); ++x) {
         const TraversalCounters before = traversal;
-        const glm::vec3 colour = shader.trace_primary(camera.primary_ray(x, y), rays, traversal);
+        glm::vec3 colour(0.0f);
+        if (!sampled) {
+          colour = shader.trace_primary(camera.primary_ray(x, y), rays, traversal);
+        } else {
+          const uint64_t pixel = uint64_t(y) * uint64_t(s.width) + uint64_t(x);
+          for (int sample = 0; sample < s.spp; ++sample) {
+            SampleStream stream(s.seed, pixel, uint32_t(sample));
+            const glm::vec2 offset = pixel_sample(uint32_t(sample), uint32_t(s.spp), stream.key());
+            colour += shader.trace_primary(
+                camera.primary_ray_through(float(x) + offset.x, float(y) + offset.y), rays,
+                traversal, &stream);
+          }
+          colour *= inverse_spp;
+        }
+        if (linear) linear->at(x, y) = colour;
         uint8_t* out = image.pixel(x, y);
         out[0] = encode_channel(colour.r);
         out[1] = encode_channel(colour.g);

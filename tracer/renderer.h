@@ -8,6 +8,8 @@
 #include <string>
 
 #include "tracer/accelerator.h"
+#include "tracer/area_lights.h"
+#include "tracer/float_image.h"
 #include "tracer/image.h"
 #include "tracer/render_settings.h"
 #include "tracer/scene.h"
@@ -53,8 +55,10 @@ class Renderer {
   // Renders into image (resized to the settings), and each pixel's traversal
   // cost into costs when given. Throws RenderError when the scheduler cannot
   // run (e.g. the system refuses a thread).
+  // linear, when given, receives each pixel's linear radiance (the mean of
+  // its samples) before clamping and encoding: for references and errors.
   FrameStats render(const RenderSettings& settings, Image& image, RenderControl* control = nullptr,
-                    TraversalImage* costs = nullptr);
+                    TraversalImage* costs = nullptr, FloatImage* linear = nullptr);
 
   const Scene& scene() const { return *scene_; }
   const Accelerator& accelerator() const { return *accel_; }
@@ -73,6 +77,7 @@ class Renderer {
   Aabb bounds_;
   PointLight default_light_;
   float ray_offset_ = 1e-4f;
+  AreaLights area_lights_;
 };
 
 // Checks every number and name; throws InputError naming the offending field.

@@ -4,12 +4,18 @@
 //          + Ks * reflected                     (mirror: illum 3, 5)
 //          + F * reflected + (1 - F) * refracted (dielectric: illum 4, 6, 7)
 // with one shadow ray per light, no distance fall-off, and Fresnel F from Ni.
+// With light_samples > 0 the emissive triangles are the lights instead (area
+// lights, soft shadows): the sum becomes the Monte Carlo estimate of
+//   (1/pi) * integral over the emitters of Ke * cos(surface) * cos(light) / d^2
+// with light_samples shadow rays to points drawn by AreaLights.
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <vector>
 
-#include <glm/vec3.hpp>
-
 #include "tracer/accelerator.h"
+#include "tracer/area_lights.h"
+#include "tracer/ray_offset.h"
+#include "tracer/sample_stream.h"
 #include "tracer/scene.h"
 
 namespace tracer {
@@ -34,21 +40,30 @@ struct ShadingSettings {
   // Secondary rays start this far off the surface along the geometric normal,
   // against self-intersection ("shadow acne"). Scaled to the scene's size.
   float ray_offset = 1e-4f;
+  OffsetMethod offset = OffsetMethod::epsilon;
+  int light_samples = 0;                    // 0: the point lights above
+  const AreaLights* area_lights = nullptr;  // used when light_samples > 0
 };
 
 class WhittedShader {
  public:
   WhittedShader(const Scene& scene, const Accelerator& accel, const ShadingSettings& settings);
-  // Linear radiance along a primary ray.
-  glm::vec3 trace_primary(const Ray& ray, RayCounts& rays, TraversalCounters& traversal) const;
+  // Linear radiance along a primary ray. samples supplies the path's random
+  // numbers (area lights); without them only the point-light model runs.
+  glm::vec3 trace_primary(const Ray& ray, RayCounts& rays, TraversalCounters& traversal,
+                          SampleStream* samples = nullptr) const;
 
  private:
-  glm::vec3 trace(const Ray& ray, int depth, RayCounts& rays, TraversalCounters& traversal) const;
-  glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, RayCounts& rays,
-                  TraversalCounters& traversal) const;
+  struct Path {  // what every bounce of one primary ray shares
+    RayCounts& rays;
+    TraversalCounters& traversal;
+    SampleStream* samples;
+  };
+  glm::vec3 trace(const Ray& ray, int depth, Path& path) const;
+  glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, Path& path) const;
   glm::vec3 direct_light(const glm::vec3& point, const glm::vec3& normal,
-                         const glm::vec3& shadow_origin, RayCounts& rays,
-                         TraversalCounters& traversal) const;
+                         const glm::vec3& shadow_origin, Path& path) const;
+  glm::vec3 area_light(const glm::vec3& normal, const glm::vec3& shadow_origin, Path& path) const;
 
   const Scene& scene_;
   const Accelerator& accel_;

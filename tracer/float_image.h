@@ -1,0 +1,27 @@
+#pragma once
+// A linear RGB float frame, before clamping and gamma: what a reference image
+// keeps, and what error measures compare against. Files are PFM (Portable
+// Float Map: "PF", width height, scale < 0 for little-endian, rows bottom up).
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+namespace tracer {
+
+struct FloatImage {
+  int width = 0;
+  int height = 0;
+  std::vector<glm::vec3> rgb;  // row 0 is the top row, as in Image
+
+  FloatImage() = default;
+  FloatImage(int w, int h) : width(w), height(h), rgb(size_t(w) * size_t(h), glm::vec3(0.0f)) {}
+  glm::vec3& at(int x, int y) { return rgb[size_t(y) * size_t(width) + size_t(x)]; }
+  const glm::vec3& at(int x, int y) const { return rgb[size_t(y) * size_t(width) + size_t(x)]; }
+};
+
+// Through a temporary file and a rename, like write_png. Throw InputError
+// naming the path (and what is wrong with the file, when reading).
+void write_pfm(const FloatImage& image, const std::string& path);
+FloatImage read_pfm(const std::string& path);
+
+}  // namespace tracer

@@ -1,0 +1,44 @@
+#pragma once
+// Where a secondary ray starts, off the surface it leaves, against
+// self-intersection ("shadow acne") and light leaks:
+//   epsilon: a fixed distance along the normal, 1e-4 of the scene's size
+//            (the report's way; wrong for scenes far from unit size or far
+//            from the origin);
+//   robust:  Wächter and Binder, "A Fast and Robust Method for Avoiding
+//            Self-Intersection" (Ray Tracing Gems, ch. 6, 2019): a few units
+//            in the last place of each coordinate, so the offset scales with
+//            the point's magnitude, with a small fixed step near the origin.
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <glm/vec3.hpp>
+
+namespace tracer {
+
+enum class OffsetMethod { epsilon, robust };
+
+inline const char* offset_method_name(OffsetMethod method) {
+  return method == OffsetMethod::robust ? "robust" : "epsilon";
+}
+
+// n: unit geometric normal on the side the ray leaves towards.
+inline glm::vec3 robust_offset(const glm::vec3& p, const glm::vec3& n) {
+  constexpr float kNearOrigin = 1.0f / 32.0f;  // below this, ulps are too small to help
+  constexpr float kFloatStep = 1.0f / 65536.0f;
+  constexpr float kUlpsPerUnit = 256.0f;
+  glm::vec3 out;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int32_t ulps = int32_t(kUlpsPerUnit * n[axis]);
+    const int32_t bits = std::bit_cast<int32_t>(p[axis]);
+    const float moved = std::bit_cast<float>(bits + (p[axis] < 0.0f ? -ulps : ulps));
+    out[axis] = std::fabs(p[axis]) < kNearOrigin ? p[axis] + kFloatStep * n[axis] : moved;
+  }
+  return out;
+}
+
+inline glm::vec3 offset_origin(OffsetMethod method, const glm::vec3& p, const glm::vec3& n,
+                               float epsilon) {
+  return method == OffsetMethod::robust ? robust_offset(p, n) : p + epsilon * n;
+}
+
+}  // namespace tracer

@@ -3,8 +3,9 @@
 // structure of arrays (v0, e1 = v1 - v0, e2 = v2 - v0) so the edges are formed
 // once, not per ray. The octree copies its leaves' triangles from it.
 #include <cstdint>
-#include <glm/vec3.hpp>
 #include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "tracer/accelerator.h"
 #include "tracer/scene.h"

@@ -2,8 +2,9 @@
 // The report's scene layout (stages 1-3): a list of shapes, each a list of
 // triangles with their own three corners. Brute force: every ray tests every
 // triangle of every shape.
-#include <glm/vec3.hpp>
 #include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "tracer/accelerator.h"
 #include "tracer/scene.h"

@@ -4,10 +4,11 @@
 // of shapes, a flat array, trees); shading reads normals and materials here.
 #include <cstddef>
 #include <cstdint>
-#include <glm/vec3.hpp>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "tracer/aabb.h"
 #include "tracer/material.h"

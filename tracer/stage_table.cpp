@@ -19,15 +19,16 @@ std::unique_ptr<Accelerator> build_octree(const Scene& scene, const RenderSettin
 }
 
 constexpr AccelerationKind kAccelerations[] = {
-    {"nested", "the report's list of shapes, each a list of triangles; every ray tests all", false,
-     [](const Scene& scene, const RenderSettings&) -> std::unique_ptr<Accelerator> {
+    {"nested", "the report's list of shapes, each a list of triangles; every ray tests all",
+     false, [](const Scene& scene, const RenderSettings&) -> std::unique_ptr<Accelerator> {
        return std::make_unique<NestedShapes>(scene);
      }},
     {"flat", "one flat triangle array (structure of arrays); every ray tests all", false,
      [](const Scene& scene, const RenderSettings&) -> std::unique_ptr<Accelerator> {
        return std::make_unique<FlatTriangles>(scene);
      }},
-    {"octree", "the report's BVH: octree of boxes, exact triangle-box overlap", true, build_octree},
+    {"octree", "the report's BVH: octree of boxes, exact triangle-box overlap", true,
+     build_octree},
 };
 
 constexpr SchedulerKind kSchedulers[] = {

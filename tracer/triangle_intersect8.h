@@ -4,6 +4,7 @@
 // cross and dot products as glm writes them, no FMA), so a lane's t, u and v
 // are bit for bit what intersect_triangle() computes for that triangle.
 #include <cstdint>
+
 #include <glm/vec3.hpp>
 
 #include "tracer/ray.h"
@@ -81,8 +82,8 @@ inline void intersect_packet(const Ray& ray, const TrianglePacket& packet, Trian
   const __m256 t = mul(add(add(mul(e2x, qx), mul(e2y, qy)), mul(e2z, qz)), inv_det);
   ok = _mm256_and_ps(ok, _mm256_cmp_ps(t, _mm256_set1_ps(ray.t_min), _CMP_GT_OQ));
   // isfinite(t): |t| < inf, false for NaN too.
-  ok = _mm256_and_ps(
-      ok, _mm256_cmp_ps(_mm256_andnot_ps(sign_bit, t), _mm256_set1_ps(kInfinity), _CMP_LT_OQ));
+  ok = _mm256_and_ps(ok, _mm256_cmp_ps(_mm256_andnot_ps(sign_bit, t),
+                                       _mm256_set1_ps(kInfinity), _CMP_LT_OQ));
   _mm256_store_ps(out.t, t);
   _mm256_store_ps(out.u, u);
   _mm256_store_ps(out.v, v);

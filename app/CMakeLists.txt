@@ -12,6 +12,8 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(tracelab_commands STATIC
   bench_command.cpp
   cli_options.cpp
+  compare_command.cpp
+  reference_images.cpp
   render_command.cpp
   scene_files.cpp
   stats_json.cpp

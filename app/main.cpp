@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/bench_command.h"
+#include "app/compare_command.h"
 #include "app/render_command.h"
 #include "app/view_command.h"
 #include "tracer/error.h"
@@ -15,9 +16,11 @@ int main(int argc, char** argv) {
   tracelab::RenderCommand render;
   tracelab::BenchCommand bench;
   tracelab::ViewCommand view;
+  tracelab::CompareCommand compare;
   CLI::App* view_app = tracelab::add_view_command(app, view);
   CLI::App* render_app = tracelab::add_render_command(app, render);
   CLI::App* bench_app = tracelab::add_bench_command(app, bench);
+  CLI::App* compare_app = tracelab::add_compare_command(app, compare);
   app.name("tracelab");
   // No command: the viewer on the bundled scene.
   const char* default_command[] = {argv[0], "view"};
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
     if (view_app->parsed()) return tracelab::run_view_command(view);
     if (render_app->parsed()) return tracelab::run_render_command(render);
     if (bench_app->parsed()) return tracelab::run_bench_command(bench);
+    if (compare_app->parsed()) return tracelab::run_compare_command(compare);
   } catch (const tracer::InputError& e) {
     std::fprintf(stderr, "tracelab: error: %s\n", e.what());
     return 2;

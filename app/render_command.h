@@ -10,7 +10,9 @@ namespace tracelab {
 struct RenderCommand {
   RenderOptions options;
   std::string output = "tracelab.png";
-  std::string stats_path;  // empty: no JSON
+  std::string stats_path;      // empty: no JSON
+  bool reference = false;      // render this view's reference instead (cached PFM)
+  bool measure_error = false;  // measure the frame against its view's reference
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderCommand& command);

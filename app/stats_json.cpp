@@ -1,5 +1,6 @@
 #include "app/stats_json.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -29,7 +30,8 @@ std::string quoted(const std::string& text) {
 }  // namespace
 
 std::string frame_stats_json(const tracer::Scene& scene, const tracer::RenderSettings& s,
-                             const tracer::FrameStats& f, double build_ms) {
+                             const tracer::FrameStats& f, double build_ms,
+                             const tracer::ImageError* error) {
   const tracer::StagePreset* stage = tracer::stage_of(s);
   const size_t triangles = scene.triangle_count();
   const auto per_triangle = [&](size_t bytes) {
@@ -67,6 +69,12 @@ std::string frame_stats_json(const tracer::Scene& scene, const tracer::RenderSet
   j << "  \"rays_secondary\": " << f.rays.secondary << ",\n";
   j << "  \"boxes_tested\": " << f.traversal.boxes_tested << ",\n";
   j << "  \"triangles_tested\": " << f.traversal.triangles_tested << ",\n";
+  j << "  \"spp\": " << s.spp << ",\n";
+  j << "  \"light_samples\": " << s.light_samples << ",\n";
+  j << "  \"max_depth\": " << s.max_depth << ",\n";
+  j << "  \"offset\": " << quoted(tracer::offset_method_name(s.offset)) << ",\n";
+  j << "  \"seed\": " << s.seed << ",\n";
+  if (error) j << "  \"error_vs_reference\": " << image_error_json(*error) << ",\n";
   j << "  \"mrays_per_s\": " << f.mrays_per_second() << "\n";
   j << "}\n";
   return j.str();
@@ -82,6 +90,20 @@ void write_text_file(const std::string& path, const std::string& text) {
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
   if (error) throw tracer::InputError(path + ": cannot write file: " + error.message());
+}
+
+std::string image_error_json(const tracer::ImageError& e) {
+  std::ostringstream j;
+  j.precision(8);
+  j << "{\"rmse\": " << e.rmse << ", \"psnr_db\": ";
+  if (std::isfinite(e.psnr_db))
+    j << e.psnr_db;
+  else
+    j << "null";  // identical images: JSON has no infinity
+  j << ", \"mean_absolute\": " << e.mean_absolute << ", \"max_absolute\": " << e.max_absolute
+    << ", \"differing_pixels\": " << e.differing_pixels << ", \"pixels\": " << e.pixels
+    << ", \"differing_share\": " << e.differing_share() << "}";
+  return j.str();
 }
 
 }  // namespace tracelab

@@ -7,6 +7,7 @@ add_library(tracer STATIC
   flat_triangles.cpp
   float_image.cpp
   image.cpp
+  image_error.cpp
   nested_shapes.cpp
   obj_loader.cpp
   octree_bvh.cpp

@@ -18,8 +18,10 @@ target_compile_definitions(tracelab_test_scenes PUBLIC
 
 add_executable(tracelab_tests
   aabb_test.cpp
+  image_error_test.cpp
   obj_loader_test.cpp
   octree_test.cpp
+  sampling_test.cpp
   settings_test.cpp
   stage_parity_test.cpp
   triangle_box_overlap_test.cpp

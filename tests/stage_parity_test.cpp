@@ -2,18 +2,18 @@
 // the image `nested` + `sequential` gives, bit for bit, whatever the thread
 // count, octree depth or build mode (STYLE.md points 5 and 7). Below that, the
 // structures must agree ray by ray: same triangle, t, u and v, same occlusion.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <glm/geometric.hpp>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 #include "tests/test_scenes.h"
 #include "tracer/camera.h"
@@ -65,6 +65,10 @@ std::string replay_command(const ParityScene& parity, const RenderSettings& s) {
   out << "stage " << (stage ? stage->name : "custom") << "; replay: tracelab render " << parity.path
       << " --width " << s.width << " --height " << s.height << " --max-depth " << s.max_depth
       << parity.replay_flags << " --accel " << s.acceleration << " --scheduler " << s.scheduler;
+  if (s.spp != 1) out << " --spp " << s.spp;
+  if (s.light_samples != 0) out << " --light-samples " << s.light_samples;
+  if (s.offset != OffsetMethod::epsilon) out << " --offset " << offset_method_name(s.offset);
+  if (s.seed != 0) out << " --seed " << s.seed;
   if (find_scheduler(s.scheduler)->uses_threads) out << " --threads " << s.threads;
   if (find_acceleration(s.acceleration)->uses_tree_settings) {
     if (s.bvh_depth >= 0) out << " --bvh-depth " << s.bvh_depth;
@@ -149,6 +153,25 @@ Image expect_every_stage_matches_reference(const ParityScene& parity) {
 TEST(StageParity, DefaultScene) {
   const Image reference = expect_every_stage_matches_reference(bundled("default.obj"));
   EXPECT_GT(tests::count_lit_pixels(reference), 48 * 36 / 2) << "the scene should fill the frame";
+}
+
+// Samples per pixel and area lights draw random numbers: they come from
+// (seed, pixel, sample, dimension), so every stage and thread count still
+// gives the same image.
+TEST(StageParity, DefaultSceneWithSamplesAndAreaLights) {
+  ParityScene parity = bundled("default.obj");
+  parity.settings.spp = 2;
+  parity.settings.light_samples = 1;
+  parity.settings.offset = OffsetMethod::robust;
+  parity.settings.seed = 7;
+  const Image reference = expect_every_stage_matches_reference(parity);
+  RenderSettings centre = parity.settings;
+  centre.spp = 1;
+  centre.light_samples = 0;
+  EXPECT_GT(count_differing_pixels(reference,
+                                   tests::render_image(tests::load_scene(parity.path), centre)),
+            48 * 36 / 4)
+      << "samples and area lights should change the picture";
 }
 
 TEST(StageParity, Cube) {

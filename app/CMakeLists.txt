@@ -10,6 +10,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(tracelab_commands STATIC
+  accuracy_bench.cpp
   bench_command.cpp
   cli_options.cpp
   compare_command.cpp

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/accuracy_bench.h"
 #include "app/scene_files.h"
 #include "app/stats_json.h"
 #include "tracer/error.h"
@@ -69,10 +70,29 @@ CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
       ->check(CLI::IsMember({"ladder", "build"}))
       ->capture_default_str();
   sub->add_option("--csv", command.csv_path, "Also write the rows as CSV");
+  sub->add_flag("--accuracy", command.accuracy,
+                "Speed against accuracy: every configuration's ms and error against the "
+                "view's reference (default size 128x96, k 3)");
+  command.command = sub;
   return sub;
 }
 
 int run_bench_command(const BenchCommand& command) {
+  if (command.accuracy) {
+    RenderOptions options = command.options;
+    const bool sized = command.command && (command.command->count("--width") > 0 ||
+                                           command.command->count("--height") > 0);
+    if (!sized) {  // the reference costs 256 spp x 16 light samples a pixel
+      options.settings.width = 128;
+      options.settings.height = 96;
+    }
+    AccuracyBenchOptions accuracy;
+    accuracy.csv_path = command.csv_path;
+    if (command.command && command.command->count("--k") > 0) accuracy.k = command.k;
+    if (command.command && command.command->count("--budget") > 0)
+      accuracy.budget_seconds = command.budget_seconds;
+    return run_accuracy_bench(options, accuracy);
+  }
   tracer::RenderSettings base = resolve_settings(command.options);
   std::vector<const tracer::StagePreset*> stages;
   if (command.stages.empty()) {

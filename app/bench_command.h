@@ -18,6 +18,8 @@ struct BenchCommand {
   std::vector<std::string> stages;  // empty: every preset
   std::vector<std::string> tables{"ladder", "build"};
   std::string csv_path;
+  bool accuracy = false;  // speed against accuracy instead (accuracy_bench.h)
+  CLI::App* command = nullptr;
 };
 
 CLI::App* add_bench_command(CLI::App& app, BenchCommand& command);

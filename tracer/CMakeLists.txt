@@ -1,6 +1,7 @@
 # The tracer library: geometry, acceleration structures, schedulers, shading.
 # It links no GL, GLFW or ImGui: the viewer in app/ depends on it, never back.
 add_library(tracer STATIC
+  binned_sah_builder.cpp
   camera.cpp
   flat_triangles.cpp
   image.cpp
@@ -11,10 +12,12 @@ add_library(tracer STATIC
   render_settings.cpp
   renderer.cpp
   row_thread_scheduler.cpp
+  sah_bvh.cpp
   scene.cpp
   sequential_scheduler.cpp
   stage_table.cpp
   thread_pool.cpp
+  tile_scheduler.cpp
   triangle_box_overlap.cpp
   whitted_shader.cpp
 )

@@ -8,9 +8,10 @@ FlatTriangleArrays::FlatTriangleArrays(const Scene& scene) {
   e1.resize(n);
   e2.resize(n);
   for (uint32_t id = 0; id < n; ++id) {
-    v0[id] = scene.vertex(id, 0);
-    e1[id] = scene.vertex(id, 1) - v0[id];
-    e2[id] = scene.vertex(id, 2) - v0[id];
+    const TriangleEdges t = triangle_edges(scene, id);
+    v0[id] = t.v0;
+    e1[id] = t.e1;
+    e2[id] = t.e2;
   }
 }
 

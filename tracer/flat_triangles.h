@@ -13,6 +13,18 @@
 
 namespace tracer {
 
+// The form every structure stores a triangle in, computed once per triangle
+// the same way everywhere so every structure feeds the test the same bits.
+struct TriangleEdges {
+  glm::vec3 v0;
+  glm::vec3 e1;  // v1 - v0
+  glm::vec3 e2;  // v2 - v0
+};
+inline TriangleEdges triangle_edges(const Scene& scene, uint32_t id) {
+  const glm::vec3 v0 = scene.vertex(id, 0);
+  return {v0, scene.vertex(id, 1) - v0, scene.vertex(id, 2) - v0};
+}
+
 struct FlatTriangleArrays {
   std::vector<glm::vec3> v0;
   std::vector<glm::vec3> e1;

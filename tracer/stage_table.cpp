@@ -5,7 +5,9 @@
 #include "tracer/octree_bvh.h"
 #include "tracer/queue_scheduler.h"
 #include "tracer/row_thread_scheduler.h"
+#include "tracer/sah_bvh.h"
 #include "tracer/sequential_scheduler.h"
+#include "tracer/tile_scheduler.h"
 
 namespace tracer {
 namespace {
@@ -16,6 +18,14 @@ std::unique_ptr<Accelerator> build_octree(const Scene& scene, const RenderSettin
   octree.max_leaf_triangles = s.leaf_size;
   octree.build = s.build;
   return std::make_unique<OctreeBvh>(scene, octree);
+}
+
+std::unique_ptr<Accelerator> build_sah(const Scene& scene, const RenderSettings& s) {
+  BinnedSahBuilder::Config sah;
+  sah.max_depth = s.bvh_depth;
+  sah.max_leaf_triangles = s.leaf_size;
+  sah.build = s.build;
+  return std::make_unique<SahBvh>(scene, sah);
 }
 
 constexpr AccelerationKind kAccelerations[] = {
@@ -29,6 +39,7 @@ constexpr AccelerationKind kAccelerations[] = {
      }},
     {"octree", "the report's BVH: octree of boxes, exact triangle-box overlap", true,
      build_octree},
+    {"sah", "binary BVH, binned SAH (Wald 2007), nearer child first", true, build_sah},
 };
 
 constexpr SchedulerKind kSchedulers[] = {
@@ -40,6 +51,10 @@ constexpr SchedulerKind kSchedulers[] = {
      [](int threads) -> std::unique_ptr<Scheduler> {
        return std::make_unique<QueueScheduler>(threads);
      }},
+    {"tiles", "N threads (the caller too) claiming square tiles from an atomic counter", true,
+     [](int threads) -> std::unique_ptr<Scheduler> {
+       return std::make_unique<TileScheduler>(threads);
+     }},
 };
 
 constexpr StagePreset kStages[] = {
@@ -48,6 +63,8 @@ constexpr StagePreset kStages[] = {
     {"queue", "nested", "queue", "3. N workers pulling row ranges from a locked queue", 45207},
     {"flat", "flat", "queue", "4. scene flattened into one triangle list", 43063},
     {"octree", "octree", "queue", "5. BVH: octree of AABBs", 343},
+    {"sah", "sah", "queue", "binary BVH built with binned SAH", 0},
+    {"sah-tiles", "sah", "tiles", "SAH BVH, lock-free tiles, the calling thread works too", 0},
 };
 
 template <typename Row>

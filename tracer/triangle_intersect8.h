@@ -45,11 +45,21 @@ struct TriangleHits8 {
 };
 
 #if defined(__AVX2__)
-inline void intersect_packet(const Ray& ray, const TrianglePacket& packet, TriangleHits8& out) {
-  const auto load = [](const float* p) { return _mm256_load_ps(p); };
-  const __m256 v0x = load(packet.v0[0]), v0y = load(packet.v0[1]), v0z = load(packet.v0[2]);
-  const __m256 e1x = load(packet.e1[0]), e1y = load(packet.e1[1]), e1z = load(packet.e1[2]);
-  const __m256 e2x = load(packet.e2[0]), e2y = load(packet.e2[1]), e2z = load(packet.e2[2]);
+// Eight triangles' v0, e1 and e2 in registers, one lane per triangle, however
+// they were loaded: from a TrianglePacket, or straight from structure-of-arrays
+// storage (the SAH BVH's leaf-ordered triangles).
+struct TriangleLanes8 {
+  __m256 v0[3];  // [axis]
+  __m256 e1[3];
+  __m256 e2[3];
+};
+
+// The arithmetic of intersect_triangle(), 8 lanes at once. Returns the mask of
+// lanes that hit with t > ray.t_min; writes t, u and v for every lane.
+inline uint32_t intersect_lanes(const Ray& ray, const TriangleLanes8& tri, TriangleHits8& out) {
+  const __m256 v0x = tri.v0[0], v0y = tri.v0[1], v0z = tri.v0[2];
+  const __m256 e1x = tri.e1[0], e1y = tri.e1[1], e1z = tri.e1[2];
+  const __m256 e2x = tri.e2[0], e2y = tri.e2[1], e2z = tri.e2[2];
   const __m256 dx = _mm256_set1_ps(ray.direction.x);
   const __m256 dy = _mm256_set1_ps(ray.direction.y);
   const __m256 dz = _mm256_set1_ps(ray.direction.z);
@@ -87,7 +97,17 @@ inline void intersect_packet(const Ray& ray, const TrianglePacket& packet, Trian
   _mm256_store_ps(out.t, t);
   _mm256_store_ps(out.u, u);
   _mm256_store_ps(out.v, v);
-  out.mask = uint32_t(_mm256_movemask_ps(ok)) & ((1u << packet.count) - 1u);
+  return uint32_t(_mm256_movemask_ps(ok));
+}
+
+inline void intersect_packet(const Ray& ray, const TrianglePacket& packet, TriangleHits8& out) {
+  TriangleLanes8 lanes;
+  for (int axis = 0; axis < 3; ++axis) {
+    lanes.v0[axis] = _mm256_load_ps(packet.v0[axis]);
+    lanes.e1[axis] = _mm256_load_ps(packet.e1[axis]);
+    lanes.e2[axis] = _mm256_load_ps(packet.e2[axis]);
+  }
+  out.mask = intersect_lanes(ray, lanes, out) & ((1u << packet.count) - 1u);
 }
 #else
 inline void intersect_packet(const Ray& ray, const TrianglePacket& packet, TriangleHits8& out) {

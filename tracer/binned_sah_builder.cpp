@@ -1,0 +1,364 @@
+#include "tracer/binned_sah_builder.h"
+
+#include <immintrin.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <future>
+#include <memory>
+#include <system_error>
+#include <utility>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace tracer {
+namespace {
+
+inline constexpr int kMaxBins = 32;
+
+// One triangle as the build sees it: its bounds and its id, 32 bytes, moved
+// in place as nodes are partitioned (cheaper than chasing ids into the scene).
+struct TriangleRef {
+  float lo[3];
+  uint32_t id;
+  float hi[3];
+  uint32_t unused = 0;
+};
+static_assert(sizeof(TriangleRef) == 32);
+
+// A box in SSE registers (the fourth lane is ignored): the build's inner loops
+// do nothing but grow boxes, and glm's vec3 min/max stay scalar.
+struct Box4 {
+  __m128 lo = _mm_set1_ps(kInfinity);
+  __m128 hi = _mm_set1_ps(-kInfinity);
+
+  void extend(__m128 point) {
+    lo = _mm_min_ps(lo, point);
+    hi = _mm_max_ps(hi, point);
+  }
+  void extend(__m128 box_lo, __m128 box_hi) {
+    lo = _mm_min_ps(lo, box_lo);
+    hi = _mm_max_ps(hi, box_hi);
+  }
+  void extend(const Box4& box) { extend(box.lo, box.hi); }
+  // Half the surface area: SAH only compares ratios.
+  float half_area() const {
+    alignas(16) float e[4];
+    _mm_store_ps(e, _mm_sub_ps(hi, lo));
+    return e[0] * e[1] + e[1] * e[2] + e[2] * e[0];
+  }
+  Aabb to_aabb() const {
+    alignas(16) float l[4], h[4];
+    _mm_store_ps(l, lo);
+    _mm_store_ps(h, hi);
+    return {{l[0], l[1], l[2]}, {h[0], h[1], h[2]}};
+  }
+};
+
+inline __m128 load_lo(const TriangleRef& ref) { return _mm_loadu_ps(ref.lo); }  // lane 3: id bits
+inline __m128 load_hi(const TriangleRef& ref) { return _mm_loadu_ps(ref.hi); }
+// Twice the centroid: the same ordering as the centroid, one multiply fewer.
+// Lane 3 is cleared so the id's bits never enter float arithmetic.
+inline __m128 doubled_centroid(const TriangleRef& ref) {
+  return _mm_blend_ps(_mm_add_ps(load_lo(ref), load_hi(ref)), _mm_setzero_ps(), 0b1000);
+}
+
+// A node before it is placed: its triangles refs[begin, end), their bounds and
+// the bounds of their doubled centroids.
+struct NodeInput {
+  size_t begin = 0;
+  size_t end = 0;
+  Box4 bounds;
+  Box4 centroids;
+  int depth = 0;
+  size_t size() const { return end - begin; }
+};
+
+// Where the centroid bounds put a triangle on each axis: bin
+// floor(bins * (c - lo) / (hi - lo)), scaled by (1 - 1e-6) so the largest
+// centroid lands in the last bin (Wald 2007, section 3.2). Binning and
+// partitioning both use bin_of(), so they agree on every triangle.
+struct Binning {
+  __m128 origin;
+  __m128 scale;
+  __m128i last_bin;
+
+  Binning(const Box4& centroids, int bins) : origin(centroids.lo) {
+    alignas(16) float extent[4], s[4];
+    _mm_store_ps(extent, _mm_sub_ps(centroids.hi, centroids.lo));
+    for (int axis = 0; axis < 4; ++axis) {
+      const float k = axis < 3 && extent[axis] > 0.0f
+                          ? float(bins) * (1.0f - 1e-6f) / extent[axis]
+                          : 0.0f;
+      s[axis] = std::isfinite(k) ? k : 0.0f;  // a denormal extent: one bin, no split there
+    }
+    scale = _mm_load_ps(s);
+    last_bin = _mm_set1_epi32(bins - 1);
+  }
+  __m128i bin_of(const TriangleRef& ref) const {
+    const __m128 k = _mm_mul_ps(_mm_sub_ps(doubled_centroid(ref), origin), scale);
+    const __m128i bin = _mm_cvttps_epi32(k);
+    return _mm_max_epi32(_mm_setzero_si128(), _mm_min_epi32(bin, last_bin));
+  }
+};
+
+struct Split {
+  bool valid = false;
+  int axis = 0;
+  int last_left_bin = 0;  // bins 0..last_left_bin go left
+  float cost = kInfinity;
+  Box4 left_bounds;
+  Box4 right_bounds;
+};
+
+// A subtree laid out depth-first in its own vector (see the header).
+struct Chunk {
+  struct Link {
+    uint32_t pair;  // where the linked chunk's root goes: pairs[pair].child[side]
+    int side;
+    std::unique_ptr<Chunk> chunk;
+  };
+  std::vector<BvhNodePair> pairs;
+  BvhNode root;                // its `first` indexes this chunk's pairs until joined
+  std::vector<Link> children;  // chunks started from this one, in depth-first order
+  int depth = 0;               // deepest leaf
+  uint32_t base = 0;           // first pair in the joined tree
+};
+
+class Build {
+ public:
+  Build(const BinnedSahBuilder::Config& config, int depth_limit, std::vector<TriangleRef>& refs,
+        float margin)
+      : config_(config),
+        depth_limit_(depth_limit),
+        bins_(std::clamp(config.bin_count, 2, kMaxBins)),
+        refs_(refs),
+        margin_(margin) {}
+
+  void build_chunk(Chunk& chunk, const NodeInput& input) { chunk.root = build_node(chunk, input); }
+
+ private:
+  BvhNode build_node(Chunk& chunk, const NodeInput& node) {
+    const size_t n = node.size();
+    bool leaf = n <= 1 || node.depth >= depth_limit_;
+    Split split;
+    if (!leaf) {
+      split = find_split(node);
+      const bool may_be_leaf = n <= size_t(std::max(config_.max_leaf_triangles, 1));
+      leaf = may_be_leaf && (!split.valid || config_.triangle_cost * float(n) <= split.cost);
+    }
+    if (leaf) {
+      chunk.depth = std::max(chunk.depth, node.depth);
+      return {node.bounds.to_aabb().padded(margin_), uint32_t(node.begin), uint32_t(n)};
+    }
+    NodeInput children[2];
+    if (split.valid) {
+      partition(node, split, children);
+    } else {
+      split_in_order(node, children);  // every centroid in one bin: no SAH split exists
+    }
+
+    const uint32_t pair = uint32_t(chunk.pairs.size());
+    chunk.pairs.emplace_back();
+    BvhNode built[2];
+    std::future<void> left_task;
+    for (int side = 0; side < 2; ++side) {
+      if (!starts_chunk(children[side])) {
+        built[side] = build_node(chunk, children[side]);
+        continue;
+      }
+      Chunk* linked = chunk.children.emplace_back(pair, side, std::make_unique<Chunk>())
+                          .chunk.get();
+      const NodeInput& input = children[side];
+      // The left chunk on another thread, the right one here: the parent
+      // thread never idles. The tasks write disjoint ranges of refs_.
+      if (side == 0 && config_.build == BuildMode::parallel) {
+        try {
+          left_task = std::async(std::launch::async, [this, linked, input] {
+            build_chunk(*linked, input);
+          });
+          continue;
+        } catch (const std::system_error&) {
+          // the system refused a thread: build it here
+        }
+      }
+      build_chunk(*linked, input);
+    }
+    if (left_task.valid()) left_task.get();
+    chunk.pairs[pair] = {{built[0], built[1]}};  // linked children are filled in when joined
+    return {node.bounds.to_aabb().padded(margin_), pair, 0};
+  }
+
+  bool starts_chunk(const NodeInput& node) const {
+    return node.size() >= config_.min_chunk_triangles && node.depth <= config_.max_chunk_depth;
+  }
+
+  Split find_split(const NodeInput& node) const {
+    const Binning binning(node.centroids, bins_);
+    Box4 bin_bounds[3][kMaxBins];
+    uint32_t bin_counts[3][kMaxBins] = {};
+    for (size_t i = node.begin; i < node.end; ++i) {
+      const TriangleRef& ref = refs_[i];
+      alignas(16) int32_t bin[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(bin), binning.bin_of(ref));
+      const __m128 lo = load_lo(ref), hi = load_hi(ref);
+      for (int axis = 0; axis < 3; ++axis) {
+        bin_bounds[axis][bin[axis]].extend(lo, hi);
+        ++bin_counts[axis][bin[axis]];
+      }
+    }
+    // Sweep each axis from the right, then from the left, and cost every
+    // border: traversal + triangle * (area_L * n_L + area_R * n_R) / area.
+    Split best;
+    const float to_probability = config_.triangle_cost / node.bounds.half_area();
+    for (int axis = 0; axis < 3; ++axis) {
+      float right_area[kMaxBins];
+      uint32_t right_count[kMaxBins];
+      Box4 right_box[kMaxBins];
+      Box4 grow;
+      uint32_t count = 0;
+      for (int b = bins_ - 1; b > 0; --b) {
+        grow.extend(bin_bounds[axis][b]);
+        count += bin_counts[axis][b];
+        right_box[b - 1] = grow;
+        right_area[b - 1] = grow.half_area();
+        right_count[b - 1] = count;
+      }
+      grow = Box4{};
+      count = 0;
+      for (int b = 0; b < bins_ - 1; ++b) {
+        grow.extend(bin_bounds[axis][b]);
+        count += bin_counts[axis][b];
+        if (count == 0 || right_count[b] == 0) continue;
+        const float cost =
+            config_.traversal_cost +
+            to_probability * (grow.half_area() * float(count) + right_area[b] * float(right_count[b]));
+        if (cost < best.cost) {
+          best = {true, axis, b, cost, grow, right_box[b]};
+        }
+      }
+    }
+    // A node of zero area (its triangles on one line or point) costs NaN at
+    // every border, so no split is valid: split_in_order() halves it if it must.
+    return best;
+  }
+
+  // Hoare partition by bin, growing each side's centroid bounds on the way.
+  void partition(const NodeInput& node, const Split& split, NodeInput (&children)[2]) const {
+    const Binning binning(node.centroids, bins_);
+    const auto goes_left = [&](const TriangleRef& ref) {
+      alignas(16) int32_t bin[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(bin), binning.bin_of(ref));
+      return bin[split.axis] <= split.last_left_bin;
+    };
+    Box4 left_centroids, right_centroids;
+    size_t i = node.begin, j = node.end;
+    for (;;) {
+      while (i < j && goes_left(refs_[i])) left_centroids.extend(doubled_centroid(refs_[i++]));
+      while (i < j && !goes_left(refs_[j - 1])) right_centroids.extend(doubled_centroid(refs_[--j]));
+      if (i >= j) break;
+      std::swap(refs_[i], refs_[j - 1]);
+      left_centroids.extend(doubled_centroid(refs_[i++]));
+      right_centroids.extend(doubled_centroid(refs_[--j]));
+    }
+    children[0] = {node.begin, i, split.left_bounds, left_centroids, node.depth + 1};
+    children[1] = {i, node.end, split.right_bounds, right_centroids, node.depth + 1};
+  }
+
+  // Halves in their current order, for triangles SAH cannot tell apart.
+  void split_in_order(const NodeInput& node, NodeInput (&children)[2]) const {
+    const size_t middle = node.begin + node.size() / 2;
+    const size_t ranges[3] = {node.begin, middle, node.end};
+    for (int side = 0; side < 2; ++side) {
+      NodeInput& child = children[side];
+      child = {ranges[side], ranges[side + 1], {}, {}, node.depth + 1};
+      for (size_t i = child.begin; i < child.end; ++i) {
+        child.bounds.extend(load_lo(refs_[i]), load_hi(refs_[i]));
+        child.centroids.extend(doubled_centroid(refs_[i]));
+      }
+    }
+  }
+
+  const BinnedSahBuilder::Config& config_;
+  const int depth_limit_;
+  const int bins_;
+  std::vector<TriangleRef>& refs_;
+  const float margin_;
+};
+
+// Depth-first over the chunk tree: each chunk's first pair in the joined tree.
+void place_chunks(Chunk& chunk, uint32_t& next_pair, std::vector<Chunk*>& order) {
+  chunk.base = next_pair;
+  next_pair += uint32_t(chunk.pairs.size());
+  order.push_back(&chunk);
+  for (Chunk::Link& link : chunk.children) place_chunks(*link.chunk, next_pair, order);
+}
+
+BvhNode rebased(BvhNode node, uint32_t base) {
+  if (!node.is_leaf()) node.first += base;  // leaves index triangles, which never move
+  return node;
+}
+
+}  // namespace
+
+int BinnedSahBuilder::depth_limit() const {
+  return config_.max_depth < 0 ? kMaxBinaryBvhDepth
+                               : std::min(config_.max_depth, kMaxBinaryBvhDepth);
+}
+
+BinaryBvh BinnedSahBuilder::build(const Scene& scene) const {
+  BinaryBvh tree;
+  std::vector<TriangleRef> refs;
+  refs.reserve(scene.triangle_count());
+  NodeInput root;
+  for (uint32_t id = 0; id < scene.triangle_count(); ++id) {
+    const glm::vec3 a = scene.vertex(id, 0), b = scene.vertex(id, 1), c = scene.vertex(id, 2);
+    const glm::vec3 lo = glm::min(glm::min(a, b), c), hi = glm::max(glm::max(a, b), c);
+    if (!(std::isfinite(lo.x) && std::isfinite(lo.y) && std::isfinite(lo.z) &&
+          std::isfinite(hi.x) && std::isfinite(hi.y) && std::isfinite(hi.z)))
+      continue;
+    refs.push_back({{lo.x, lo.y, lo.z}, id, {hi.x, hi.y, hi.z}, 0});
+    const TriangleRef& ref = refs.back();
+    root.bounds.extend(load_lo(ref), load_hi(ref));
+    root.centroids.extend(doubled_centroid(ref));
+  }
+  if (refs.empty()) return tree;
+  root.end = refs.size();
+
+  // Padding relative to both the size and the distance from the origin, as
+  // the octree's, so a box still holds its triangles after the slab test's
+  // rounding (a flat wall would otherwise give a zero-width box).
+  const Aabb bounds = root.bounds.to_aabb();
+  const glm::vec3 magnitude = glm::max(glm::abs(bounds.lo), glm::abs(bounds.hi));
+  const float margin =
+      1e-5f * (glm::length(bounds.extent()) + std::max({magnitude.x, magnitude.y, magnitude.z})) +
+      1e-30f;
+
+  Chunk top;
+  top.pairs.emplace_back();  // pair 0: the root alone
+  Build(config_, depth_limit(), refs, margin).build_chunk(top, root);
+  top.pairs[0].child[0] = top.root;
+  top.pairs[0].child[1] = BvhNode{};
+
+  // Join the chunks depth-first; each chunk's inner nodes move by its base.
+  std::vector<Chunk*> order;
+  uint32_t pair_count = 0;
+  place_chunks(top, pair_count, order);
+  tree.pairs.resize(pair_count);
+  for (Chunk* chunk : order) {
+    BvhNodePair* out = tree.pairs.data() + chunk->base;
+    for (size_t p = 0; p < chunk->pairs.size(); ++p)
+      for (int side = 0; side < 2; ++side)
+        out[p].child[side] = rebased(chunk->pairs[p].child[side], chunk->base);
+    for (const Chunk::Link& link : chunk->children)
+      out[link.pair].child[link.side] = rebased(link.chunk->root, link.chunk->base);
+    tree.depth = std::max(tree.depth, chunk->depth);
+  }
+  tree.triangle_order.resize(refs.size());
+  for (size_t i = 0; i < refs.size(); ++i) tree.triangle_order[i] = refs[i].id;
+  return tree;
+}
+
+}  // namespace tracer

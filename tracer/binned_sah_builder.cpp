@@ -30,9 +30,12 @@ static_assert(sizeof(TriangleRef) == 32);
 
 // A box in SSE registers (the fourth lane is ignored): the build's inner loops
 // do nothing but grow boxes, and glm's vec3 min/max stay scalar.
+// Not initialised by default, so arrays of bins cost nothing to declare.
 struct Box4 {
-  __m128 lo = _mm_set1_ps(kInfinity);
-  __m128 hi = _mm_set1_ps(-kInfinity);
+  __m128 lo;
+  __m128 hi;
+
+  static Box4 empty() { return {_mm_set1_ps(kInfinity), _mm_set1_ps(-kInfinity)}; }
 
   void extend(__m128 point) {
     lo = _mm_min_ps(lo, point);
@@ -70,8 +73,8 @@ inline __m128 doubled_centroid(const TriangleRef& ref) {
 struct NodeInput {
   size_t begin = 0;
   size_t end = 0;
-  Box4 bounds;
-  Box4 centroids;
+  Box4 bounds = Box4::empty();
+  Box4 centroids = Box4::empty();
   int depth = 0;
   size_t size() const { return end - begin; }
 };
@@ -109,8 +112,8 @@ struct Split {
   int axis = 0;
   int last_left_bin = 0;  // bins 0..last_left_bin go left
   float cost = kInfinity;
-  Box4 left_bounds;
-  Box4 right_bounds;
+  Box4 left_bounds = Box4::empty();
+  Box4 right_bounds = Box4::empty();
 };
 
 // A subtree laid out depth-first in its own vector (see the header).
@@ -137,7 +140,10 @@ class Build {
         refs_(refs),
         margin_(margin) {}
 
-  void build_chunk(Chunk& chunk, const NodeInput& input) { chunk.root = build_node(chunk, input); }
+  void build_chunk(Chunk& chunk, const NodeInput& input) {
+    chunk.pairs.reserve(chunk.pairs.size() + input.size() / 4 + 1);  // leaves hold about 4-8
+    chunk.root = build_node(chunk, input);
+  }
 
  private:
   BvhNode build_node(Chunk& chunk, const NodeInput& node) {
@@ -195,10 +201,23 @@ class Build {
     return node.size() >= config_.min_chunk_triangles && node.depth <= config_.max_chunk_depth;
   }
 
+  // Fewer bins for small nodes: a bin per triangle or two already finds
+  // about every useful border, and clearing 3 x 32 bins would cost more than
+  // binning 8 triangles.
+  int bins_for(size_t triangles) const {
+    return std::clamp(int(triangles / 2), std::min(8, bins_), bins_);
+  }
+
   Split find_split(const NodeInput& node) const {
-    const Binning binning(node.centroids, bins_);
+    const int bins = bins_for(node.size());
+    const Binning binning(node.centroids, bins);
     Box4 bin_bounds[3][kMaxBins];
-    uint32_t bin_counts[3][kMaxBins] = {};
+    uint32_t bin_counts[3][kMaxBins];
+    for (int axis = 0; axis < 3; ++axis)
+      for (int b = 0; b < bins; ++b) {
+        bin_bounds[axis][b] = Box4::empty();
+        bin_counts[axis][b] = 0;
+      }
     for (size_t i = node.begin; i < node.end; ++i) {
       const TriangleRef& ref = refs_[i];
       alignas(16) int32_t bin[4];
@@ -217,18 +236,18 @@ class Build {
       float right_area[kMaxBins];
       uint32_t right_count[kMaxBins];
       Box4 right_box[kMaxBins];
-      Box4 grow;
+      Box4 grow = Box4::empty();
       uint32_t count = 0;
-      for (int b = bins_ - 1; b > 0; --b) {
+      for (int b = bins - 1; b > 0; --b) {
         grow.extend(bin_bounds[axis][b]);
         count += bin_counts[axis][b];
         right_box[b - 1] = grow;
         right_area[b - 1] = grow.half_area();
         right_count[b - 1] = count;
       }
-      grow = Box4{};
+      grow = Box4::empty();
       count = 0;
-      for (int b = 0; b < bins_ - 1; ++b) {
+      for (int b = 0; b < bins - 1; ++b) {
         grow.extend(bin_bounds[axis][b]);
         count += bin_counts[axis][b];
         if (count == 0 || right_count[b] == 0) continue;
@@ -247,13 +266,13 @@ class Build {
 
   // Hoare partition by bin, growing each side's centroid bounds on the way.
   void partition(const NodeInput& node, const Split& split, NodeInput (&children)[2]) const {
-    const Binning binning(node.centroids, bins_);
+    const Binning binning(node.centroids, bins_for(node.size()));
     const auto goes_left = [&](const TriangleRef& ref) {
       alignas(16) int32_t bin[4];
       _mm_store_si128(reinterpret_cast<__m128i*>(bin), binning.bin_of(ref));
       return bin[split.axis] <= split.last_left_bin;
     };
-    Box4 left_centroids, right_centroids;
+    Box4 left_centroids = Box4::empty(), right_centroids = Box4::empty();
     size_t i = node.begin, j = node.end;
     for (;;) {
       while (i < j && goes_left(refs_[i])) left_centroids.extend(doubled_centroid(refs_[i++]));
@@ -273,7 +292,7 @@ class Build {
     const size_t ranges[3] = {node.begin, middle, node.end};
     for (int side = 0; side < 2; ++side) {
       NodeInput& child = children[side];
-      child = {ranges[side], ranges[side + 1], {}, {}, node.depth + 1};
+      child = {ranges[side], ranges[side + 1], Box4::empty(), Box4::empty(), node.depth + 1};
       for (size_t i = child.begin; i < child.end; ++i) {
         child.bounds.extend(load_lo(refs_[i]), load_hi(refs_[i]));
         child.centroids.extend(doubled_centroid(refs_[i]));
@@ -346,6 +365,11 @@ BinaryBvh BinnedSahBuilder::build(const Scene& scene) const {
   std::vector<Chunk*> order;
   uint32_t pair_count = 0;
   place_chunks(top, pair_count, order);
+  tree.depth = top.depth;
+  if (order.size() == 1) {  // one chunk: already laid out
+    tree.pairs = std::move(top.pairs);
+    order.clear();
+  }
   tree.pairs.resize(pair_count);
   for (Chunk* chunk : order) {
     BvhNodePair* out = tree.pairs.data() + chunk->base;

@@ -28,11 +28,13 @@ class BinnedSahBuilder {
   struct Config {
     int max_leaf_triangles = 8;  // more than this is split even where SAH says leaf
     int max_depth = -1;          // -1: as deep as SAH wants (up to kMaxBinaryBvhDepth)
-    int bin_count = 16;          // Wald 2007: 16 bins cost little quality against a full sweep
-    // SAH cost of one node visit and of one triangle test. A leaf's triangles
-    // are tested 8 at a time, so a triangle costs less than a box pair.
+    int bin_count = 32;          // Wald 2007 uses 16; 32 gave 5-10% faster frames here
+    // SAH cost of visiting a node (two box tests) and of one triangle test.
+    // A leaf's triangles are tested 8 at a time, so a triangle is cheap: on
+    // CornellBox-Water 0.15 (leaves of about 8) traced 20% faster than 1.0
+    // (leaves of about 2), and 0.05-0.15 measured the same.
     float traversal_cost = 1.0f;
-    float triangle_cost = 1.0f;
+    float triangle_cost = 0.15f;
     BuildMode build = BuildMode::sequential;
     size_t min_chunk_triangles = 1024;  // smaller subtrees stay in their parent's chunk
     int max_chunk_depth = 4;            // no new chunk starts deeper than this

@@ -40,7 +40,7 @@ TriangleLanes8 load_lanes(const float* rows, size_t stride, uint32_t first) {
 inline uint32_t lane_mask(uint32_t lanes) { return lanes >= 8 ? 0xffu : (1u << lanes) - 1u; }
 }  // namespace
 
-void SahBvh::closest_in_leaf(const Ray& ray, const BvhNode& leaf, Hit& best) const {
+inline void SahBvh::closest_in_leaf(const Ray& ray, const BvhNode& leaf, Hit& best) const {
   const uint32_t end = leaf.first + leaf.count;
   for (uint32_t first = leaf.first; first < end; first += 8) {
     TriangleHits8 hits;
@@ -54,7 +54,7 @@ void SahBvh::closest_in_leaf(const Ray& ray, const BvhNode& leaf, Hit& best) con
   }
 }
 
-bool SahBvh::any_in_leaf(const Ray& ray, const BvhNode& leaf) const {
+inline bool SahBvh::any_in_leaf(const Ray& ray, const BvhNode& leaf) const {
   const uint32_t end = leaf.first + leaf.count;
   for (uint32_t first = leaf.first; first < end; first += 8) {
     TriangleHits8 hits;
@@ -76,7 +76,7 @@ bool test_one(const float* rows, size_t stride, const Ray& ray, uint32_t i, Tria
 }
 }  // namespace
 
-void SahBvh::closest_in_leaf(const Ray& ray, const BvhNode& leaf, Hit& best) const {
+inline void SahBvh::closest_in_leaf(const Ray& ray, const BvhNode& leaf, Hit& best) const {
   for (uint32_t i = leaf.first; i < leaf.first + leaf.count; ++i) {
     TriangleHit h;
     const uint32_t id = tree_.triangle_order[i];
@@ -85,7 +85,7 @@ void SahBvh::closest_in_leaf(const Ray& ray, const BvhNode& leaf, Hit& best) con
   }
 }
 
-bool SahBvh::any_in_leaf(const Ray& ray, const BvhNode& leaf) const {
+inline bool SahBvh::any_in_leaf(const Ray& ray, const BvhNode& leaf) const {
   for (uint32_t i = leaf.first; i < leaf.first + leaf.count; ++i) {
     TriangleHit h;
     if (test_one(rows_.data(), stride_, ray, i, h) && h.t < ray.t_max) return true;
@@ -95,6 +95,19 @@ bool SahBvh::any_in_leaf(const Ray& ray, const BvhNode& leaf) const {
 #endif
 
 namespace {
+// Bit i set when child i's box is entered at some t in [t_min, t_max]; t_entry[i]
+// is that entry. Two scalar slab tests, whose sign branches the CPU predicts
+// and runs ahead of: an AVX2 test of both boxes at once (each 32-byte node
+// permuted into near and far planes) measured 1.7x slower on this machine,
+// and a branch-free plane choice (planes indexed by the direction signs) and
+// a branch-free push of the farther child about 5% slower.
+inline uint32_t intersect_children(const BvhNodePair& pair, const RayBoxQuery& query, float t_min,
+                                   float t_max, float (&t_entry)[2]) {
+  const bool hit0 = intersect_box(pair.child[0].box, query, t_min, t_max, t_entry[0]);
+  const bool hit1 = intersect_box(pair.child[1].box, query, t_min, t_max, t_entry[1]);
+  return uint32_t(hit0) | uint32_t(hit1) << 1;
+}
+
 struct StackEntry {
   const BvhNode* node;
   float t_entry;
@@ -119,19 +132,18 @@ Hit SahBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
       // Both children's boxes, up to the best hit: a box entered exactly at
       // best.t may still hold a lower-id triangle at the same distance.
       const BvhNodePair& pair = tree_.pairs[node->first];
-      float t0, t1;
-      const bool hit0 = intersect_box(pair.child[0].box, query, ray.t_min, best.t, t0);
-      const bool hit1 = intersect_box(pair.child[1].box, query, ray.t_min, best.t, t1);
+      float t[2];
+      const uint32_t hits = intersect_children(pair, query, ray.t_min, best.t, t);
       counters.boxes_tested += 2;
-      if (hit0 && hit1) {
+      if (hits == 3) {
         // The nearer first; the farther waits with its entry distance.
-        const bool second_nearer = t1 < t0;
-        stack[top++] = {&pair.child[second_nearer ? 0 : 1], second_nearer ? t0 : t1};
-        node = &pair.child[second_nearer ? 1 : 0];
+        const int nearer = t[1] < t[0] ? 1 : 0;
+        stack[top++] = {&pair.child[1 - nearer], t[1 - nearer]};
+        node = &pair.child[nearer];
         continue;
       }
-      if (hit0 || hit1) {
-        node = &pair.child[hit0 ? 0 : 1];
+      if (hits != 0) {
+        node = &pair.child[hits >> 1];
         continue;
       }
     }
@@ -160,18 +172,17 @@ bool SahBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
     } else {
       // Any hit will do, but the nearer child is likelier to hold one.
       const BvhNodePair& pair = tree_.pairs[node->first];
-      float t0, t1;
-      const bool hit0 = intersect_box(pair.child[0].box, query, ray.t_min, ray.t_max, t0);
-      const bool hit1 = intersect_box(pair.child[1].box, query, ray.t_min, ray.t_max, t1);
+      float t[2];
+      const uint32_t hits = intersect_children(pair, query, ray.t_min, ray.t_max, t);
       counters.boxes_tested += 2;
-      if (hit0 && hit1) {
-        const bool second_nearer = t1 < t0;
-        stack[top++] = &pair.child[second_nearer ? 0 : 1];
-        node = &pair.child[second_nearer ? 1 : 0];
+      if (hits == 3) {
+        const int nearer = t[1] < t[0] ? 1 : 0;
+        stack[top++] = &pair.child[1 - nearer];
+        node = &pair.child[nearer];
         continue;
       }
-      if (hit0 || hit1) {
-        node = &pair.child[hit0 ? 0 : 1];
+      if (hits != 0) {
+        node = &pair.child[hits >> 1];
         continue;
       }
     }

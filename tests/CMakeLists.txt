@@ -1,8 +1,8 @@
 # The GoogleTest suite, as three programs so CI can run each where it belongs:
 #   tracelab_tests         everything on one thread's worth of logic (geometry,
 #                          loader, settings, every stage against the reference)
-#   tracelab_thread_tests  thread pool, schedulers and the parallel octree
-#                          build only: the one CI runs under ThreadSanitizer
+#   tracelab_thread_tests  thread pool, schedulers and the parallel octree and
+#                          SAH builds only: the one CI runs under ThreadSanitizer
 #   tracelab_cli_tests     runs the real `tracelab` executable (when it is built)
 # Each test shows up in ctest on its own through gtest_discover_tests.
 include(GoogleTest)
@@ -19,6 +19,7 @@ add_executable(tracelab_tests
   aabb_test.cpp
   obj_loader_test.cpp
   octree_test.cpp
+  sah_bvh_test.cpp
   settings_test.cpp
   stage_parity_test.cpp
   triangle_box_overlap_test.cpp

@@ -1,5 +1,5 @@
-// The parallel octree build (std::async tasks) must give the sequential tree,
-// every time. Built through the stage table, as the Renderer does, so the
+// The parallel octree and SAH builds (std::async tasks) must give the
+// sequential tree, every time. Built through the stage table, as the Renderer does, so the
 // build mode is seen to reach the octree. In tracelab_thread_tests, which CI
 // runs under ThreadSanitizer.
 #include <memory>
@@ -8,6 +8,7 @@
 
 #include "tests/test_scenes.h"
 #include "tracer/octree_bvh.h"
+#include "tracer/sah_bvh.h"
 #include "tracer/stage_table.h"
 
 namespace tracer {
@@ -30,6 +31,39 @@ TEST(ParallelBuild, RepeatedEqualsSequential) {
     ASSERT_NE(parallel_tree, nullptr);
     ASSERT_TRUE(parallel_tree->same_tree(*sequential_tree)) << "parallel build " << run;
   }
+}
+
+TEST(ParallelBuild, SahRepeatedEqualsSequential) {
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  const AccelerationKind* sah = find_acceleration("sah");
+  ASSERT_NE(sah, nullptr);
+  RenderSettings settings;
+  settings.build = BuildMode::sequential;
+  const std::unique_ptr<Accelerator> sequential = sah->build(*scene, settings);
+  const auto* sequential_tree = dynamic_cast<const SahBvh*>(sequential.get());
+  ASSERT_NE(sequential_tree, nullptr);
+  ASSERT_GT(sequential_tree->tree().pairs.size(), 1u);
+  settings.build = BuildMode::parallel;
+  for (int run = 0; run < 200; ++run) {
+    const std::unique_ptr<Accelerator> parallel = sah->build(*scene, settings);
+    const auto* parallel_tree = dynamic_cast<const SahBvh*>(parallel.get());
+    ASSERT_NE(parallel_tree, nullptr);
+    ASSERT_TRUE(parallel_tree->same_tree(*sequential_tree)) << "parallel build " << run;
+  }
+}
+
+// Small chunks: dozens of tasks at once, nested, each partitioning its own
+// range of the shared triangle array (what ThreadSanitizer should look at).
+TEST(ParallelBuild, SahManySmallChunksEqualSequential) {
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  BinnedSahBuilder::Config config;
+  config.min_chunk_triangles = 32;
+  config.max_chunk_depth = 6;
+  config.max_leaf_triangles = 2;
+  const SahBvh sequential(*scene, config);
+  config.build = BuildMode::parallel;
+  for (int run = 0; run < 50; ++run)
+    ASSERT_TRUE(SahBvh(*scene, config).same_tree(sequential)) << "parallel build " << run;
 }
 
 }  // namespace

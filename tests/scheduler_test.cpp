@@ -2,6 +2,8 @@
 // pixel exactly once, for any thread count, and errors passed back to run().
 // In tracelab_thread_tests, which CI runs under ThreadSanitizer.
 #include <atomic>
+#include <chrono>
+#include <utility>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -14,6 +16,7 @@
 #include "tracer/queue_scheduler.h"
 #include "tracer/row_thread_scheduler.h"
 #include "tracer/sequential_scheduler.h"
+#include "tracer/tile_scheduler.h"
 
 namespace tracer {
 namespace {
@@ -90,6 +93,88 @@ TEST(SequentialScheduler, RowsInOrderOnCallingThread) {
   std::vector<int> expected(12);
   for (int y = 0; y < 12; ++y) expected[size_t(y)] = y;
   EXPECT_EQ(rows, expected);
+}
+
+TEST(TileScheduler, CoversEveryPixelOnce) {
+  for (int threads : {1, 2, 3, 8}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    TileScheduler scheduler(threads);
+    EXPECT_EQ(scheduler.threads(), threads);
+    for (auto [width, height] : {std::pair{1, 1}, {1, 97}, {97, 1}, {33, 31}, {101, 67}, {1024, 768}})
+      expect_covers_once(scheduler, width, height);
+  }
+}
+
+TEST(TileScheduler, MoreThreadsThanTiles) {
+  TileScheduler scheduler(16);
+  for (auto [width, height] : {std::pair{1, 1}, {3, 2}, {5, 9}}) expect_covers_once(scheduler, width, height);
+}
+
+TEST(TileScheduler, EmptyFrame) {
+  TileScheduler scheduler(3);
+  int calls = 0;
+  scheduler.run(0, 10, [&](const PixelRect&) { ++calls; });
+  scheduler.run(10, 0, [&](const PixelRect&) { ++calls; });
+  EXPECT_EQ(calls, 0);
+}
+
+TEST(TileScheduler, SquareTilesAboutEightPerThread) {
+  const TileGrid report_frame = make_tile_grid(1024, 768, 2);
+  EXPECT_EQ(report_frame.edge, 32) << "at most 32 pixels";
+  EXPECT_EQ(report_frame.count(), 32 * 24);
+  const TileGrid small = make_tile_grid(64, 64, 2);
+  EXPECT_EQ(small.edge, 16);
+  EXPECT_EQ(small.count(), 16) << "8 per thread";
+  const TileGrid tiny = make_tile_grid(6, 5, 8);
+  EXPECT_EQ(tiny.edge, 4) << "at least 4 pixels";
+  EXPECT_EQ(tiny.count(), 4);
+  const PixelRect last = tiny.tile(3, 6, 5);
+  EXPECT_EQ(last.x0, 4);
+  EXPECT_EQ(last.y0, 4);
+  EXPECT_EQ(last.x1, 6);
+  EXPECT_EQ(last.y1, 5);
+}
+
+TEST(TileScheduler, CallingThreadWorksToo) {
+  TileScheduler scheduler(2);
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> on_caller{0};
+  std::atomic<int> elsewhere{0};
+  for (int frame = 0; frame < 20; ++frame)
+    scheduler.run(256, 256, [&](const PixelRect&) {
+      (std::this_thread::get_id() == caller ? on_caller : elsewhere).fetch_add(1);
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    });
+  EXPECT_GT(on_caller.load(), 0);
+  EXPECT_GT(elsewhere.load(), 0) << "the pool worker never claimed a tile";
+  EXPECT_EQ(on_caller.load() + elsewhere.load(), 20 * make_tile_grid(256, 256, 2).count());
+}
+
+// Every tile but the failing one runs; the first exception comes back once
+// all have finished, and the scheduler works again on the next frame.
+TEST(TileScheduler, RethrowsAfterTheRestFinish) {
+  for (int threads : {1, 3}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    TileScheduler scheduler(threads);
+    const int width = 70, height = 50;
+    std::vector<std::atomic<int>> done(size_t(width * height));
+    try {
+      scheduler.run(width, height, [&](const PixelRect& r) {
+        if (r.x0 <= 10 && 10 < r.x1 && r.y0 <= 20 && 20 < r.y1) throw std::runtime_error("pixel (10, 20)");
+        for (int y = r.y0; y < r.y1; ++y)
+          for (int x = r.x0; x < r.x1; ++x) done[size_t(y * width + x)].fetch_add(1);
+      });
+      ADD_FAILURE() << "run() did not rethrow";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "pixel (10, 20)");
+    }
+    const TileGrid grid = make_tile_grid(width, height, threads);
+    int missing = 0;
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) missing += done[size_t(y * width + x)].load() == 0;
+    EXPECT_EQ(missing, grid.edge * grid.edge) << "only the failing tile may be missing";
+    expect_covers_once(scheduler, width, height);
+  }
 }
 
 // scheduler.h: run() "rethrows the first exception a job threw (after the rest finish)".

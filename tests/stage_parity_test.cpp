@@ -21,6 +21,7 @@
 #include "tracer/nested_shapes.h"
 #include "tracer/octree_bvh.h"
 #include "tracer/renderer.h"
+#include "tracer/sah_bvh.h"
 #include "tracer/stage_table.h"
 
 namespace tracer {
@@ -271,6 +272,17 @@ std::vector<NamedStructure> structures_under_test(const Scene& scene) {
           {"octree depth " + std::to_string(depth) + " leaf " + std::to_string(leaf),
            std::make_unique<OctreeBvh>(scene, settings)});
     }
+  for (int leaf : {1, 8})
+    for (int depth : {0, 1, 4, -1})
+      for (BuildMode build : kBuildModes) {
+        BinnedSahBuilder::Config config;
+        config.max_depth = depth;
+        config.max_leaf_triangles = leaf;
+        config.build = build;
+        structures.push_back({"sah depth " + std::to_string(depth) + " leaf " +
+                                  std::to_string(leaf) + " " + build_mode_name(build),
+                              std::make_unique<SahBvh>(scene, config)});
+      }
   return structures;
 }
 

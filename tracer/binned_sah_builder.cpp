@@ -334,10 +334,12 @@ BinaryBvh BinnedSahBuilder::build(const Scene& scene) const {
   NodeInput root;
   for (uint32_t id = 0; id < scene.triangle_count(); ++id) {
     const glm::vec3 a = scene.vertex(id, 0), b = scene.vertex(id, 1), c = scene.vertex(id, 2);
+    // Checked on the corners: min and max would drop a NaN silently.
+    const auto finite = [](const glm::vec3& p) {
+      return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    };
+    if (!(finite(a) && finite(b) && finite(c))) continue;
     const glm::vec3 lo = glm::min(glm::min(a, b), c), hi = glm::max(glm::max(a, b), c);
-    if (!(std::isfinite(lo.x) && std::isfinite(lo.y) && std::isfinite(lo.z) &&
-          std::isfinite(hi.x) && std::isfinite(hi.y) && std::isfinite(hi.z)))
-      continue;
     refs.push_back({{lo.x, lo.y, lo.z}, id, {hi.x, hi.y, hi.z}, 0});
     const TriangleRef& ref = refs.back();
     root.bounds.extend(load_lo(ref), load_hi(ref));

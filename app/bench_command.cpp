@@ -163,16 +163,24 @@ int run_bench_command(const BenchCommand& command) {
                                     : std::to_string(row.differing_pixels) + " pixels differ";
       char speedup_text[32] = "-";
       if (sequential) std::snprintf(speedup_text, sizeof speedup_text, "%.2fx", speedup);
-      std::printf("| %s | %s + %s | %d | %d | %.1f | %.1f | %s | %.2f | %s | %.0f | %.2fx |\n",
+      // Stages beyond the report have no report figures.
+      const bool in_report = row.stage->report_ms > 0.0;
+      const double report_speedup = in_report ? report_sequential / row.stage->report_ms : 0.0;
+      char report_ms_text[32] = "-", report_speedup_text[32] = "-";
+      if (in_report) {
+        std::snprintf(report_ms_text, sizeof report_ms_text, "%.0f", row.stage->report_ms);
+        std::snprintf(report_speedup_text, sizeof report_speedup_text, "%.2fx", report_speedup);
+      }
+      std::printf("| %s | %s + %s | %d | %d | %.1f | %.1f | %s | %.2f | %s | %s | %s |\n",
                   row.stage->name, row.stage->acceleration, row.stage->scheduler, row.threads,
                   row.timing.runs, row.timing.best_ms, row.timing.median_ms, speedup_text, mrays,
-                  check.c_str(), row.stage->report_ms, report_sequential / row.stage->report_ms);
+                  check.c_str(), report_ms_text, report_speedup_text);
       csv << "stages," << row.stage->name << "," << row.stage->acceleration << ","
           << row.stage->scheduler << "," << row.threads << "," << base.width << "," << base.height
           << "," << row.timing.runs << "," << row.timing.best_ms << "," << row.timing.median_ms
           << "," << (sequential ? speedup : 0.0) << "," << mrays << "," << row.frame.rays.total()
-          << "," << row.differing_pixels << "," << row.stage->report_ms << ","
-          << report_sequential / row.stage->report_ms << "\n";
+          << "," << row.differing_pixels << "," << row.stage->report_ms << "," << report_speedup
+          << "\n";
     }
     if (!rows.empty()) {
       const tracer::RayCounts& r = rows.front().frame.rays;

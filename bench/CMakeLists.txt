@@ -10,6 +10,7 @@ add_executable(tracelab_microbench
   triangle_box_overlap_benchmark.cpp
   traversal_benchmark.cpp
   octree_build_benchmark.cpp
+  sah_build_benchmark.cpp
 )
 target_link_libraries(tracelab_microbench PRIVATE
   tracer benchmark::benchmark benchmark::benchmark_main)

@@ -1,5 +1,9 @@
 // BM_ClosestHit/<structure>/<scene> and BM_Occluded/<structure>/<scene>: every
 // row of tracer::acceleration_kinds() on a fixed set of primary camera rays.
+// BM_Frame/<structure>+<scheduler>/<scene>/threads:N: whole Whitted frames
+// through tracer::Renderer, for the pooled schedulers side by side on the
+// octree and the SAH BVH; each image must first equal the one the same
+// structure gives with the sequential scheduler.
 // Items are rays. Before any time is taken, each structure's answers on those
 // rays must equal the flat structure's bit for bit (tinybvh's rule, STYLE.md
 // point 5); otherwise the benchmark reports an error instead of a time.
@@ -20,6 +24,7 @@
 #include "tracer/camera.h"
 #include "tracer/flat_triangles.h"
 #include "tracer/render_settings.h"
+#include "tracer/renderer.h"
 #include "tracer/stage_table.h"
 
 namespace tracelab::bench {
@@ -262,7 +267,82 @@ bool register_traversal_benchmarks() {
   return true;
 }
 
+// One (structure, scheduler, threads) on one scene: 256x192 frames with the
+// CLI's defaults (max depth 5, default light unless the scene view sets one).
+class FrameCase {
+ public:
+  FrameCase(std::string acceleration, std::string scheduler, int threads, TraversalScene scene)
+      : scene_(std::move(scene)) {
+    settings_.width = 256;
+    settings_.height = 192;
+    settings_.acceleration = std::move(acceleration);
+    settings_.scheduler = std::move(scheduler);
+    settings_.threads = threads;
+    if (scene_.camera) {
+      settings_.camera = scene_.camera;
+      settings_.lights = {tracer::PointLight{{0.0f, 1.5f, 0.0f}, 1.0f}};  // the report's light
+    }
+  }
+
+  void run(benchmark::State& state) {
+    if (!prepared_) {
+      prepared_ = true;
+      error_ = prepare();
+    }
+    if (!error_.empty()) {
+      state.SkipWithError(error_.c_str());
+      return;
+    }
+    tracer::FrameStats frame;
+    for (auto _ : state) frame = renderer_->render(settings_, image_);
+    state.SetItemsProcessed(state.iterations() * int64_t(frame.rays.total()));
+    state.counters["rays"] = double(frame.rays.total());
+  }
+
+ private:
+  std::string prepare() {
+    std::string error;
+    const auto scene = load_scene(scene_.file, error);
+    if (!scene) return error;
+    renderer_ = std::make_unique<tracer::Renderer>(scene);
+    tracer::RenderSettings reference_settings = settings_;
+    reference_settings.scheduler = "sequential";
+    tracer::Image reference;
+    renderer_->render(reference_settings, reference);
+    renderer_->render(settings_, image_);
+    const long differing = tracer::count_differing_pixels(image_, reference);
+    if (differing == 0) return {};
+    return settings_.acceleration + " + " + settings_.scheduler + " on " + scene_.file.name + ": " +
+           std::to_string(differing) + " pixels differ from the sequential scheduler's image";
+  }
+
+  TraversalScene scene_;
+  tracer::RenderSettings settings_;
+  bool prepared_ = false;
+  std::string error_;
+  std::unique_ptr<tracer::Renderer> renderer_;
+  tracer::Image image_;
+};
+
+bool register_frame_benchmarks() {
+  for (const TraversalScene& scene : traversal_scenes())
+    for (const char* acceleration : {"octree", "sah"})
+      for (const tracer::SchedulerKind& scheduler : tracer::scheduler_kinds()) {
+        if (!scheduler.uses_threads) continue;
+        for (int threads : {1, 2}) {
+          auto c = std::make_shared<FrameCase>(acceleration, scheduler.name, threads, scene);
+          const std::string name = std::string("BM_Frame/") + acceleration + "+" + scheduler.name +
+                                   "/" + scene.file.name + "/threads:" + std::to_string(threads);
+          benchmark::RegisterBenchmark(name.c_str(), [c](benchmark::State& state) { c->run(state); })
+              ->Unit(benchmark::kMillisecond)
+              ->UseRealTime();  // the work is on the scheduler's threads
+        }
+      }
+  return true;
+}
+
 [[maybe_unused]] const bool registered = register_traversal_benchmarks();
+[[maybe_unused]] const bool frames_registered = register_frame_benchmarks();
 
 }  // namespace
 }  // namespace tracelab::bench

@@ -36,8 +36,11 @@ class BinnedSahBuilder {
     float traversal_cost = 1.0f;
     float triangle_cost = 0.15f;
     BuildMode build = BuildMode::sequential;
-    size_t min_chunk_triangles = 1024;  // smaller subtrees stay in their parent's chunk
-    int max_chunk_depth = 4;            // no new chunk starts deeper than this
+    // Smaller subtrees stay in their parent's chunk: a std::async thread costs
+    // tens of microseconds to start, about what binning 16K triangles takes
+    // (CornellBox-Water, 7,088 triangles, built 5x slower with 1K chunks).
+    size_t min_chunk_triangles = 16384;
+    int max_chunk_depth = 4;  // no new chunk starts deeper: 2 + 4 + 8 + 16 chunks at most
   };
 
   explicit BinnedSahBuilder(const Config& config) : config_(config) {}

@@ -3,6 +3,9 @@
 // build mode is seen to reach the octree. In tracelab_thread_tests, which CI
 // runs under ThreadSanitizer.
 #include <memory>
+#include <vector>
+
+#include <glm/vec3.hpp>
 
 #include <gtest/gtest.h>
 
@@ -64,6 +67,27 @@ TEST(ParallelBuild, SahManySmallChunksEqualSequential) {
   config.build = BuildMode::parallel;
   for (int run = 0; run < 50; ++run)
     ASSERT_TRUE(SahBvh(*scene, config).same_tree(sequential)) << "parallel build " << run;
+}
+
+// Big enough that the top nodes are binned by two threads and the leaf
+// arrays are filled by two (binned_sah_builder.cpp, sah_bvh.cpp).
+TEST(ParallelBuild, SahBigSceneEqualsSequential) {
+  std::vector<glm::vec3> corners;
+  const int cells = 270;  // 2 * 270^2 = 145,800 triangles
+  for (int i = 0; i < cells; ++i)
+    for (int j = 0; j < cells; ++j) {
+      const auto height = [](int x, int y) { return 0.01f * float((x * 13 + y * 7) % 11); };
+      const glm::vec3 p00(float(i), height(i, j), float(j)), p10(float(i + 1), height(i + 1, j), float(j));
+      const glm::vec3 p01(float(i), height(i, j + 1), float(j + 1));
+      const glm::vec3 p11(float(i + 1), height(i + 1, j + 1), float(j + 1));
+      corners.insert(corners.end(), {p00, p10, p11, p00, p11, p01});
+    }
+  const Scene scene = make_triangle_scene(corners, "height field");
+  BinnedSahBuilder::Config config;
+  const SahBvh sequential(scene, config);
+  config.build = BuildMode::parallel;
+  for (int run = 0; run < 3; ++run)
+    ASSERT_TRUE(SahBvh(scene, config).same_tree(sequential)) << "parallel build " << run;
 }
 
 }  // namespace

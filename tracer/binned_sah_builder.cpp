@@ -17,6 +17,9 @@ namespace tracer {
 namespace {
 
 inline constexpr int kMaxBins = 32;
+// Nodes this big are binned by two threads in a parallel build (the root
+// alone would otherwise keep one core idle for a tenth of the build).
+inline constexpr size_t kParallelBinningTriangles = 1u << 17;
 
 // One triangle as the build sees it: its bounds and its id, 32 bytes, moved
 // in place as nodes are partitioned (cheaper than chasing ids into the scene).
@@ -208,26 +211,59 @@ class Build {
     return std::clamp(int(triangles / 2), std::min(8, bins_), bins_);
   }
 
-  Split find_split(const NodeInput& node) const {
-    const int bins = bins_for(node.size());
-    const Binning binning(node.centroids, bins);
-    Box4 bin_bounds[3][kMaxBins];
-    uint32_t bin_counts[3][kMaxBins];
+  // Every triangle of refs_[begin, end) grows its bin's box and count on each axis.
+  struct Bins {
+    Box4 bounds[3][kMaxBins];
+    uint32_t counts[3][kMaxBins];
+  };
+  void bin_range(const Binning& binning, int bins, size_t begin, size_t end, Bins& out) const {
     for (int axis = 0; axis < 3; ++axis)
       for (int b = 0; b < bins; ++b) {
-        bin_bounds[axis][b] = Box4::empty();
-        bin_counts[axis][b] = 0;
+        out.bounds[axis][b] = Box4::empty();
+        out.counts[axis][b] = 0;
       }
-    for (size_t i = node.begin; i < node.end; ++i) {
+    for (size_t i = begin; i < end; ++i) {
       const TriangleRef& ref = refs_[i];
       alignas(16) int32_t bin[4];
       _mm_store_si128(reinterpret_cast<__m128i*>(bin), binning.bin_of(ref));
       const __m128 lo = load_lo(ref), hi = load_hi(ref);
       for (int axis = 0; axis < 3; ++axis) {
-        bin_bounds[axis][bin[axis]].extend(lo, hi);
-        ++bin_counts[axis][bin[axis]];
+        out.bounds[axis][bin[axis]].extend(lo, hi);
+        ++out.counts[axis][bin[axis]];
       }
     }
+  }
+
+  Split find_split(const NodeInput& node) const {
+    const int bins = bins_for(node.size());
+    const Binning binning(node.centroids, bins);
+    Bins all;
+    // The top nodes of a big scene are binned by two threads, each half of
+    // the range, then merged: min, max and counts do not depend on the order.
+    std::future<void> first_half;
+    const size_t middle = node.begin + node.size() / 2;
+    Bins second;
+    if (config_.build == BuildMode::parallel && node.size() >= kParallelBinningTriangles) {
+      try {
+        first_half = std::async(std::launch::async,
+                                [&] { bin_range(binning, bins, node.begin, middle, all); });
+      } catch (const std::system_error&) {
+        // the system refused a thread: bin it all here
+      }
+    }
+    if (first_half.valid()) {
+      bin_range(binning, bins, middle, node.end, second);
+      first_half.get();
+      for (int axis = 0; axis < 3; ++axis)
+        for (int b = 0; b < bins; ++b) {
+          all.bounds[axis][b].extend(second.bounds[axis][b]);
+          all.counts[axis][b] += second.counts[axis][b];
+        }
+    } else {
+      bin_range(binning, bins, node.begin, node.end, all);
+    }
+    const auto& bin_bounds = all.bounds;
+    const auto& bin_counts = all.counts;
     // Sweep each axis from the right, then from the left, and cost every
     // border: traversal + triangle * (area_L * n_L + area_R * n_R) / area.
     Split best;

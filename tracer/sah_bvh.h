@@ -3,7 +3,7 @@
 // the two children of a node side by side, depth-first layout. Closest-hit
 // traversal visits the nearer child first and skips any box that starts
 // beyond the best hit so far; occlusion has its own any-hit loop that stops at
-// the first hit. Each triangle is stored once, in leaf order, as v0, e1, e2 in
+// the first hit and visits the farther child first (see occluded()). Each triangle is stored once, in leaf order, as v0, e1, e2 in
 // structure of arrays, so a leaf of up to 8 triangles is one 8-wide test
 // (triangle_intersect8.h) on consecutive lanes.
 #include <cstdint>

@@ -1,6 +1,4 @@
 #include "tracer/stage_table.h"
-#include <cstdlib>
-#include <string>
 
 #include "tracer/flat_triangles.h"
 #include "tracer/nested_shapes.h"
@@ -27,11 +25,6 @@ std::unique_ptr<Accelerator> build_sah(const Scene& scene, const RenderSettings&
   sah.max_depth = s.bvh_depth;
   sah.max_leaf_triangles = s.leaf_size;
   sah.build = s.build;
-#ifdef SAH_TUNE
-  if (const char* e = std::getenv("SAH_TRAV")) sah.traversal_cost = std::stof(e);
-  if (const char* e = std::getenv("SAH_TRI")) sah.triangle_cost = std::stof(e);
-  if (const char* e = std::getenv("SAH_BINS")) sah.bin_count = std::stoi(e);
-#endif
   return std::make_unique<SahBvh>(scene, sah);
 }
 

@@ -2,8 +2,8 @@
 #   tracelab_tests         everything on one thread's worth of logic (geometry,
 #                          loader, settings, every stage against the reference)
 #   tracelab_thread_tests  thread pool, schedulers, the viewer's render thread
-#                          and the parallel octree build only: the one CI runs
-#                          under ThreadSanitizer
+#                          and the parallel octree and SAH builds only: the one
+#                          CI runs under ThreadSanitizer
 #   tracelab_cli_tests     runs the real `tracelab` executable (when it is built)
 # Each test shows up in ctest on its own through gtest_discover_tests.
 include(GoogleTest)
@@ -21,6 +21,7 @@ add_executable(tracelab_tests
   image_error_test.cpp
   obj_loader_test.cpp
   octree_test.cpp
+  sah_bvh_test.cpp
   sampling_test.cpp
   settings_test.cpp
   stage_parity_test.cpp

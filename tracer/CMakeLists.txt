@@ -3,6 +3,7 @@
 add_library(tracer STATIC
   area_lights.cpp
   background_renderer.cpp
+  binned_sah_builder.cpp
   camera.cpp
   flat_triangles.cpp
   float_image.cpp
@@ -15,10 +16,12 @@ add_library(tracer STATIC
   render_settings.cpp
   renderer.cpp
   row_thread_scheduler.cpp
+  sah_bvh.cpp
   scene.cpp
   sequential_scheduler.cpp
   stage_table.cpp
   thread_pool.cpp
+  tile_scheduler.cpp
   triangle_box_overlap.cpp
   whitted_shader.cpp
 )

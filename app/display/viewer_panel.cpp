@@ -113,6 +113,26 @@ void stage_section(ViewerSession& session, const PanelChoices& choices) {
   ImGui::SliderInt("bounces", &s.max_depth, 0, 16, "%d", ImGuiSliderFlags_AlwaysClamp);
 }
 
+// The knobs that trade accuracy for speed (see README, "Speed against accuracy").
+void accuracy_section(ViewerSession& session) {
+  tracer::RenderSettings& s = session.settings;
+  ImGui::SliderInt("samples/pixel", &s.spp, 1, 64, "%d",
+                   ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+  char light_format[48] = "%d";
+  if (s.light_samples == 0) std::snprintf(light_format, sizeof light_format, "point lights");
+  ImGui::SliderInt("light samples", &s.light_samples, 0, 16, light_format,
+                   ImGuiSliderFlags_AlwaysClamp);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("> 0: the emissive triangles are area lights (soft shadows)");
+  int offset = s.offset == tracer::OffsetMethod::robust ? 1 : 0;
+  ImGui::TextUnformatted("offset");
+  ImGui::SameLine();
+  ImGui::RadioButton("epsilon", &offset, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("robust", &offset, 1);
+  s.offset = offset == 1 ? tracer::OffsetMethod::robust : tracer::OffsetMethod::epsilon;
+}
+
 void resolution_section(ViewerSession& session) {
   ImGui::Checkbox("follow window", &session.follow_window);
   if (!session.follow_window) {
@@ -321,6 +341,7 @@ PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
     ImGui::PushItemWidth(-110.0f);
     if (ImGui::CollapsingHeader("Stage", ImGuiTreeNodeFlags_DefaultOpen))
       stage_section(session, choices);
+    if (ImGui::CollapsingHeader("Accuracy")) accuracy_section(session);
     if (ImGui::CollapsingHeader("Resolution")) resolution_section(session);
     if (ImGui::CollapsingHeader("Frame", ImGuiTreeNodeFlags_DefaultOpen)) frame_section(session);
     if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))

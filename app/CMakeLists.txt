@@ -17,11 +17,13 @@ add_library(tracelab_commands STATIC
   reference_images.cpp
   render_command.cpp
   scene_files.cpp
+  stability_bench.cpp
   stats_json.cpp
 )
 target_link_libraries(tracelab_commands PUBLIC tracer CLI11::CLI11)
 target_compile_definitions(tracelab_commands PRIVATE
-  TRACELAB_SOURCE_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+  TRACELAB_SOURCE_SCENES="${PROJECT_SOURCE_DIR}/scenes"
+  TRACELAB_SHARED_SCENES="${PROJECT_SOURCE_DIR}/../shared/scenes")
 
 # shaders/*.vert|frag become string literals in shader_sources.cpp.
 set(TRACELAB_SHADERS

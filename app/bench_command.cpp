@@ -9,6 +9,7 @@
 
 #include "app/accuracy_bench.h"
 #include "app/scene_files.h"
+#include "app/stability_bench.h"
 #include "app/stats_json.h"
 #include "tracer/error.h"
 #include "tracer/octree_bvh.h"
@@ -73,11 +74,15 @@ CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
   sub->add_flag("--accuracy", command.accuracy,
                 "Speed against accuracy: every configuration's ms and error against the "
                 "view's reference (default size 128x96, k 3)");
+  sub->add_flag("--stability", command.stability,
+                "The named scenarios where methods fail, each with its rule (exit 1 if one fails)");
+  sub->add_flag("--quick", command.quick, "With --stability: the smaller cases the tests use");
   command.command = sub;
   return sub;
 }
 
 int run_bench_command(const BenchCommand& command) {
+  if (command.stability) return run_stability_bench(command.csv_path, command.quick);
   if (command.accuracy) {
     RenderOptions options = command.options;
     const bool sized = command.command && (command.command->count("--width") > 0 ||

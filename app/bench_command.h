@@ -18,7 +18,9 @@ struct BenchCommand {
   std::vector<std::string> stages;  // empty: every preset
   std::vector<std::string> tables{"ladder", "build"};
   std::string csv_path;
-  bool accuracy = false;  // speed against accuracy instead (accuracy_bench.h)
+  bool accuracy = false;   // speed against accuracy instead (accuracy_bench.h)
+  bool stability = false;  // the failure scenarios instead (stability_bench.h)
+  bool quick = false;      // --stability: the tests' smaller cases
   CLI::App* command = nullptr;
 };
 

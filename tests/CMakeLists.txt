@@ -24,6 +24,7 @@ add_executable(tracelab_tests
   sah_bvh_test.cpp
   sampling_test.cpp
   settings_test.cpp
+  stability_test.cpp
   stage_parity_test.cpp
   triangle_box_overlap_test.cpp
   triangle_intersect8_test.cpp

@@ -12,6 +12,7 @@
 #include "tests/test_scenes.h"
 #include "tracer/octree_bvh.h"
 #include "tracer/sah_bvh.h"
+#include "tracer/stability_scenarios.h"
 #include "tracer/stage_table.h"
 
 namespace tracer {
@@ -88,6 +89,21 @@ TEST(ParallelBuild, SahBigSceneEqualsSequential) {
   config.build = BuildMode::parallel;
   for (int run = 0; run < 3; ++run)
     ASSERT_TRUE(SahBvh(scene, config).same_tree(sequential)) << "parallel build " << run;
+}
+
+}  // namespace
+}  // namespace tracer
+
+namespace tracer {
+namespace {
+
+// The stability table's parallel-build row, in the thread tests (TSan in CI).
+TEST(ParallelBuild, StabilityScenarioRepeatedBuildsAgree) {
+  StabilityOptions o;
+  o.bundled_scenes = TRACELAB_SCENES_DIR;
+  o.quick = true;
+  for (const StabilityResult& r : run_stability_scenario("parallel-build", o))
+    EXPECT_TRUE(r.pass) << r.method << ": " << r.measured;
 }
 
 }  // namespace

@@ -115,8 +115,12 @@ TEST(RayOffset, RobustOffsetMovesOffTheSurfaceAtAnyScale) {
     EXPECT_LT(below.y, p.y) << scale;
   }
   // The epsilon method is the report's: p + epsilon * n.
-  EXPECT_EQ(offset_origin(OffsetMethod::epsilon, glm::vec3(1.0f), n, 0.25f),
+  EXPECT_EQ(offset_origin(OffsetMethod::epsilon, glm::vec3(1.0f), n, 0.25f, 1.0f),
             glm::vec3(1.0f, 1.25f, 1.0f));
+  // Near the origin the step is a fixed share of the scene's size.
+  const glm::vec3 tiny = robust_offset(glm::vec3(1e-6f), n, 1e-4f);
+  EXPECT_GT(tiny.y, 1e-6f);
+  EXPECT_LT(tiny.y - 1e-6f, 1e-8f);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ add_library(tracer STATIC
   sah_bvh.cpp
   scene.cpp
   sequential_scheduler.cpp
+  stability_scenarios.cpp
   stage_table.cpp
   thread_pool.cpp
   tile_scheduler.cpp

@@ -18,7 +18,9 @@ CameraSettings frame_bounds(const Aabb& bounds, float vertical_fov_degrees, floa
   const float half_size = 0.5f * std::max(extent.y, extent.x / std::max(aspect, 1e-3f));
   const float distance = half_size / half_tan * 1.05f + 0.5f * extent.z;
   camera.target = bounds.center();
-  camera.eye = camera.target + glm::vec3(0.0f, 0.0f, std::max(distance, 1e-3f));
+  // A point-sized scene still needs the eye off the target; any real box keeps
+  // its own distance, however small (a floor of 1e-3 broke scenes 1e-4 in size).
+  camera.eye = camera.target + glm::vec3(0.0f, 0.0f, distance > 0.0f ? distance : 1e-3f);
   return camera;
 }
 

@@ -1,19 +1,20 @@
 // The one ray-triangle test (triangle_intersect.h, Moller-Trumbore): where it
 // hits, and the named robustness cases: degenerate and NaN triangles, rays in
 // the triangle's plane, edges shared by a closed mesh, re-intersection.
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <limits>
 #include <memory>
 #include <vector>
-
-#include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 #include "tests/test_scenes.h"
 #include "tracer/camera.h"
 #include "tracer/flat_triangles.h"
 #include "tracer/renderer.h"
 #include "tracer/triangle_intersect.h"
+#include "tracer/watertight_intersect.h"
 
 namespace tracer {
 namespace {
@@ -106,8 +107,8 @@ TEST(Triangle, ParallelRayMisses) {
 // Rays from the centre of a closed mesh aimed exactly at its shared corners and
 // edge midpoints, where a non-watertight test could let a ray through a crack.
 // Moller-Trumbore is not watertight (576 of 7680 such rays escape sphere.obj),
-// and every stage shares it, so parity holds. Enabled once the watertight test
-// of Woop, Benthin and Wald (--intersector watertight) lands.
+// and every stage shares it, so parity holds: kept disabled as the record of
+// it. The watertight test below passes the same rays.
 TEST(Triangle, DISABLED_ClosedMeshHasNoCracks) {
   const auto scene = tests::load_scene(tests::scene_path("tests/sphere.obj"));
   const FlatTriangles flat(*scene);
@@ -124,6 +125,45 @@ TEST(Triangle, DISABLED_ClosedMeshHasNoCracks) {
     }
   }
   EXPECT_EQ(escaped, 0) << "of " << aimed << " rays";
+}
+
+TEST(Triangle, WatertightTestHasNoCracksInAClosedMesh) {
+  const auto scene = tests::load_scene(tests::scene_path("tests/sphere.obj"));
+  int escaped = 0, aimed = 0;
+  for (uint32_t id = 0; id < scene->triangle_count(); ++id) {
+    const glm::vec3 a = scene->vertex(id, 0), b = scene->vertex(id, 1), c = scene->vertex(id, 2);
+    for (const glm::vec3& target : {a, b, c, 0.5f * (a + b), 0.5f * (b + c), 0.5f * (c + a)}) {
+      ++aimed;
+      const ShearedRay ray(Ray{{0.0f, 0.0f, 0.0f}, target});
+      bool hit = false;
+      for (uint32_t j = 0; j < scene->triangle_count() && !hit; ++j) {
+        TriangleHit h;
+        hit = intersect_triangle_watertight(ray, scene->vertex(j, 0), scene->vertex(j, 1),
+                                            scene->vertex(j, 2), h);
+      }
+      if (!hit && ++escaped <= 5)
+        ADD_FAILURE() << std::hexfloat << "ray towards (" << target.x << ", " << target.y << ", "
+                      << target.z << ") escaped near triangle " << id;
+    }
+  }
+  EXPECT_EQ(escaped, 0) << "of " << aimed << " rays";
+}
+
+// The watertight test finds the same hits as Moller-Trumbore away from edges.
+TEST(Triangle, WatertightAgreesWithMollerTrumboreInside) {
+  const glm::vec3 v0(0, 0, 0), v1(1, 0, 0), v2(0, 1, 0);
+  const Ray ray{{0.25f, 0.25f, 1.0f}, {0.0f, 0.0f, -1.0f}};
+  TriangleHit mt{}, wt{};
+  ASSERT_TRUE(intersect_triangle(ray, v0, v1 - v0, v2 - v0, mt));
+  ASSERT_TRUE(intersect_triangle_watertight(ShearedRay(ray), v0, v1, v2, wt));
+  EXPECT_FLOAT_EQ(wt.t, mt.t);
+  EXPECT_FLOAT_EQ(wt.u, mt.u);
+  EXPECT_FLOAT_EQ(wt.v, mt.v);
+  TriangleHit miss{};
+  EXPECT_FALSE(intersect_triangle_watertight(
+      ShearedRay(Ray{{2.0f, 2.0f, 1.0f}, {0.0f, 0.0f, -1.0f}}), v0, v1, v2, miss));
+  EXPECT_FALSE(intersect_triangle_watertight(
+      ShearedRay(Ray{{0.2f, 0.2f, 1.0f}, {0.0f, 0.0f, 0.0f}}), v0, v1, v2, miss));
 }
 
 // A secondary ray leaves a surface from the hit point pushed out by the

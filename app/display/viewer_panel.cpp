@@ -175,7 +175,13 @@ void frame_section(const ViewerSession& session) {
   const tracer::FrameStats f = complete ? complete->stats : tracer::FrameStats{};
   const bool known = complete.has_value();
   // Two facts per row: name, value, name, value.
-  if (ImGui::BeginTable("timings", 4, ImGuiTableFlags_SizingStretchProp)) {
+  if (ImGui::BeginTable("timings", 4)) {
+    // Fixed name columns, equal value columns: widths must not follow the
+    // first frame's "-" placeholders.
+    ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthFixed, 70.0f);
+    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
+    ImGui::TableSetupColumn("name2", ImGuiTableColumnFlags_WidthFixed, 70.0f);
+    ImGui::TableSetupColumn("value2", ImGuiTableColumnFlags_WidthStretch);
     const auto row = [known](const char* name, const char* format, auto value) {
       ImGui::TableNextColumn();
       ImGui::TextColored(kDimColour, "%s", name);

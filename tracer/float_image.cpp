@@ -7,30 +7,21 @@
 #include <fstream>
 #include <sstream>
 
+#include "tracer/atomic_file.h"
 #include "tracer/error.h"
 
 namespace tracer {
 
 void write_pfm(const FloatImage& image, const std::string& path) {
   static_assert(std::endian::native == std::endian::little, "PFM is written little-endian");
-  const std::string temporary = path + ".partial";
-  {
+  write_file_atomically(path, "PFM", [&](const std::string& temporary) {
     std::ofstream out(temporary, std::ios::binary);
     out << "PF\n" << image.width << " " << image.height << "\n-1.0\n";
     for (int y = image.height - 1; y >= 0; --y)  // PFM stores the bottom row first
       out.write(reinterpret_cast<const char*>(&image.at(0, y)),
                 std::streamsize(sizeof(glm::vec3) * size_t(image.width)));
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw InputError(path + ": cannot write PFM");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::remove(temporary.c_str());
-    throw InputError(path + ": cannot write PFM: " + error.message());
-  }
+    return bool(out);
+  });
 }
 
 FloatImage read_pfm(const std::string& path) {

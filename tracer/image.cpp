@@ -7,23 +7,16 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "tracer/atomic_file.h"
 #include "tracer/error.h"
 
 namespace tracer {
 
 void write_png(const Image& image, const std::string& path) {
-  const std::string temporary = path + ".partial";
-  if (!stbi_write_png(temporary.c_str(), image.width, image.height, 4, image.rgba.data(),
-                      image.width * 4)) {
-    std::remove(temporary.c_str());
-    throw InputError(path + ": cannot write PNG");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::remove(temporary.c_str());
-    throw InputError(path + ": cannot write PNG: " + error.message());
-  }
+  write_file_atomically(path, "PNG", [&](const std::string& temporary) {
+    return stbi_write_png(temporary.c_str(), image.width, image.height, 4, image.rgba.data(),
+                          image.width * 4) != 0;
+  });
 }
 
 Image read_png(const std::string& path) {

@@ -11,6 +11,7 @@
 #include "app/scene_files.h"
 #include "app/stats_json.h"
 #include "tracer/error.h"
+#include "tracer/image_error.h"
 #include "tracer/octree_bvh.h"
 #include "tracer/renderer.h"
 #include "tracer/stage_table.h"
@@ -45,6 +46,8 @@ struct StageRow {
   Timing timing;
   tracer::FrameStats frame;
   long differing_pixels;
+  bool exact = true;                // the structure promises the sequential image
+  tracer::ImageError image_error{};  // against the reference, for a structure that is not exact
 };
 
 }  // namespace
@@ -70,6 +73,10 @@ CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
       ->check(CLI::IsMember({"ladder", "build"}))
       ->capture_default_str();
   sub->add_option("--csv", command.csv_path, "Also write the rows as CSV");
+  sub->add_option("--reference", command.reference_stage,
+                  "The exact stage whose image every stage must equal (sequential takes 100 s "
+                  "a frame at 1024x768; every exact stage gives its image)")
+      ->capture_default_str();
   sub->add_flag("--accuracy", command.accuracy,
                 "Speed against accuracy: every configuration's ms and error against the "
                 "view's reference (default size 128x96, k 3)");
@@ -120,51 +127,75 @@ int run_bench_command(const BenchCommand& command) {
 
   bool all_match = true;
   if (has_table("ladder")) {
-    // The reference image is the sequential stage's. When that stage is timed
-    // too it goes first and its warm-up run is the reference; otherwise it is
+    // The reference image is the reference stage's (sequential unless
+    // --reference names another exact stage). When that stage is timed too
+    // it goes first and its warm-up run is the reference; otherwise it is
     // rendered once, untimed.
-    const auto is_sequential = [](const tracer::StagePreset* stage) {
-      return std::string(stage->name) == "sequential";
+    const tracer::StagePreset* reference_stage = tracer::find_stage(command.reference_stage);
+    if (!reference_stage)
+      throw tracer::InputError("--reference: unknown stage '" + command.reference_stage +
+                               "' (known: " + tracer::stage_names() + ")");
+    if (!tracer::find_acceleration(reference_stage->acceleration)->exact)
+      throw tracer::InputError("--reference: " + command.reference_stage +
+                               " is not bit-exact; pick an exact stage");
+    const auto is_reference = [&](const tracer::StagePreset* stage) {
+      return stage == reference_stage;
     };
-    std::stable_partition(stages.begin(), stages.end(), is_sequential);
+    std::stable_partition(stages.begin(), stages.end(), is_reference);
     tracer::Image reference;
-    if (stages.empty() || !is_sequential(stages.front())) {
+    if (stages.empty() || !is_reference(stages.front())) {
       tracer::RenderSettings s = base;
-      s.acceleration = "nested";
-      s.scheduler = "sequential";
-      std::fprintf(stderr, "bench: reference image (sequential)...\n");
+      s.acceleration = reference_stage->acceleration;
+      s.scheduler = reference_stage->scheduler;
+      std::fprintf(stderr, "bench: reference image (%s)...\n", reference_stage->name);
       tracer::Renderer renderer(scene);
       renderer.render(s, reference);
     }
+    // Every stage keeps its renderer, and the timed runs go round-robin over
+    // the stages: on a shared machine a burst of load then hits every stage
+    // alike instead of one.
+    struct Timed {
+      tracer::RenderSettings settings;
+      std::unique_ptr<tracer::Renderer> renderer;
+      std::vector<double> samples;
+      double spent_ms = 0.0;
+    };
     std::vector<StageRow> rows;
+    std::vector<Timed> timed;
     for (const tracer::StagePreset* stage : stages) {
-      tracer::RenderSettings s = base;
-      s.acceleration = stage->acceleration;
-      s.scheduler = stage->scheduler;
-      tracer::Renderer renderer(scene);
-      renderer.prepare(s);
+      Timed t;
+      t.settings = base;
+      t.settings.acceleration = stage->acceleration;
+      t.settings.scheduler = stage->scheduler;
+      t.renderer = std::make_unique<tracer::Renderer>(scene);
       tracer::Image image;
       StageRow row{stage, 0, {}, {}, 0};
       // Warm-up run, and the check before any time is reported.
       std::fprintf(stderr, "bench: %-12s warm-up and image check\n", stage->name);
-      row.frame = renderer.render(s, image);
-      if (is_sequential(stage)) reference = image;
+      row.frame = t.renderer->render(t.settings, image);
+      if (is_reference(stage)) reference = image;
       row.threads = row.frame.threads;
       row.differing_pixels = tracer::count_differing_pixels(image, reference);
-      all_match = all_match && row.differing_pixels == 0;
-      std::vector<double> samples;
-      const double start = now_ms();
-      for (int run = 0; run < command.k; ++run) {
-        std::fprintf(stderr, "\rbench: %-12s run %d/%d", stage->name, run + 1, command.k);
-        std::fflush(stderr);
-        samples.push_back(renderer.render(s, image).render_ms);
-        if (now_ms() - start > command.budget_seconds * 1e3) break;
-      }
-      std::fprintf(stderr, "\rbench: %-12s %d runs, best %.1f ms\n", stage->name,
-                   int(samples.size()), *std::min_element(samples.begin(), samples.end()));
-      row.timing = summarise(samples);
+      row.exact = tracer::find_acceleration(stage->acceleration)->exact;
+      if (row.exact) all_match = all_match && row.differing_pixels == 0;
+      if (!row.exact) row.image_error = tracer::measure_error(tracer::to_display(image), tracer::to_display(reference));
       rows.push_back(row);
+      timed.push_back(std::move(t));
     }
+    for (int run = 0; run < command.k; ++run)
+      for (size_t i = 0; i < timed.size(); ++i) {
+        Timed& t = timed[i];
+        if (run > 0 && t.spent_ms > command.budget_seconds * 1e3) continue;
+        std::fprintf(stderr, "\rbench: round %d/%d, %-12s", run + 1, command.k,
+                     rows[i].stage->name);
+        std::fflush(stderr);
+        tracer::Image image;
+        const double start = now_ms();
+        t.samples.push_back(t.renderer->render(t.settings, image).render_ms);
+        t.spent_ms += now_ms() - start;
+      }
+    std::fprintf(stderr, "\n");
+    for (size_t i = 0; i < rows.size(); ++i) rows[i].timing = summarise(timed[i].samples);
     const StageRow* sequential = nullptr;
     for (const StageRow& row : rows)
       if (std::string(row.stage->name) == "sequential") sequential = &row;

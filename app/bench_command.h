@@ -18,6 +18,7 @@ struct BenchCommand {
   std::vector<std::string> stages;  // empty: every preset
   std::vector<std::string> tables{"ladder", "build"};
   std::string csv_path;
+  std::string reference_stage = "sequential";  // whose image the others must equal
   bool accuracy = false;  // speed against accuracy instead (accuracy_bench.h)
   CLI::App* command = nullptr;
 };

@@ -28,6 +28,7 @@ add_executable(tracelab_tests
   triangle_box_overlap_test.cpp
   triangle_intersect8_test.cpp
   triangle_test.cpp
+  wide_bvh_test.cpp
 )
 target_link_libraries(tracelab_tests PRIVATE tracelab_test_scenes GTest::gtest_main)
 gtest_discover_tests(tracelab_tests DISCOVERY_TIMEOUT 60)

@@ -13,6 +13,7 @@
 #include "tracer/octree_bvh.h"
 #include "tracer/sah_bvh.h"
 #include "tracer/stage_table.h"
+#include "tracer/wide_bvh.h"
 
 namespace tracer {
 namespace {
@@ -50,6 +51,27 @@ TEST(ParallelBuild, SahRepeatedEqualsSequential) {
   for (int run = 0; run < 200; ++run) {
     const std::unique_ptr<Accelerator> parallel = sah->build(*scene, settings);
     const auto* parallel_tree = dynamic_cast<const SahBvh*>(parallel.get());
+    ASSERT_NE(parallel_tree, nullptr);
+    ASSERT_TRUE(parallel_tree->same_tree(*sequential_tree)) << "parallel build " << run;
+  }
+}
+
+// The wide tree is collapsed from the binary one on one thread: the same
+// binary tree gives the same wide tree, node for node.
+TEST(ParallelBuild, WideRepeatedEqualsSequential) {
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  const AccelerationKind* wide = find_acceleration("wide");
+  ASSERT_NE(wide, nullptr);
+  RenderSettings settings;
+  settings.build = BuildMode::sequential;
+  const std::unique_ptr<Accelerator> sequential = wide->build(*scene, settings);
+  const auto* sequential_tree = dynamic_cast<const WideBvh<kWideBvhWidth>*>(sequential.get());
+  ASSERT_NE(sequential_tree, nullptr);
+  ASSERT_GT(sequential_tree->tree().nodes.size(), 1u);
+  settings.build = BuildMode::parallel;
+  for (int run = 0; run < 200; ++run) {
+    const std::unique_ptr<Accelerator> parallel = wide->build(*scene, settings);
+    const auto* parallel_tree = dynamic_cast<const WideBvh<kWideBvhWidth>*>(parallel.get());
     ASSERT_NE(parallel_tree, nullptr);
     ASSERT_TRUE(parallel_tree->same_tree(*sequential_tree)) << "parallel build " << run;
   }

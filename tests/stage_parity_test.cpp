@@ -23,6 +23,7 @@
 #include "tracer/renderer.h"
 #include "tracer/sah_bvh.h"
 #include "tracer/stage_table.h"
+#include "tracer/wide_bvh.h"
 
 namespace tracer {
 namespace {
@@ -305,6 +306,12 @@ std::vector<NamedStructure> structures_under_test(const Scene& scene) {
         structures.push_back({"sah depth " + std::to_string(depth) + " leaf " +
                                   std::to_string(leaf) + " " + build_mode_name(build),
                               std::make_unique<SahBvh>(scene, config)});
+        structures.push_back({"wide4 depth " + std::to_string(depth) + " leaf " +
+                                  std::to_string(leaf) + " " + build_mode_name(build),
+                              std::make_unique<WideBvh<4>>(scene, config)});
+        structures.push_back({"wide8 depth " + std::to_string(depth) + " leaf " +
+                                  std::to_string(leaf) + " " + build_mode_name(build),
+                              std::make_unique<WideBvh<8>>(scene, config)});
       }
   return structures;
 }

@@ -9,6 +9,7 @@ add_library(tracer STATIC
   float_image.cpp
   image.cpp
   image_error.cpp
+  leaf_triangles.cpp
   nested_shapes.cpp
   obj_loader.cpp
   octree_bvh.cpp
@@ -24,6 +25,8 @@ add_library(tracer STATIC
   tile_scheduler.cpp
   triangle_box_overlap.cpp
   whitted_shader.cpp
+  wide_bvh.cpp
+  wide_bvh_collapse.cpp
 )
 target_include_directories(tracer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tracer PUBLIC glm::glm Threads::Threads

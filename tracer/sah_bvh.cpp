@@ -1,115 +1,13 @@
 #include "tracer/sah_bvh.h"
 
 #include <algorithm>
-#include <future>
-#include <system_error>
-
-#include "tracer/flat_triangles.h"
-#include "tracer/triangle_intersect.h"
-#include "tracer/triangle_intersect8.h"
 
 namespace tracer {
 
 SahBvh::SahBvh(const Scene& scene, const BinnedSahBuilder::Config& config)
     : tree_(BinnedSahBuilder(config).build(scene)),
-      depth_limit_(BinnedSahBuilder(config).depth_limit()) {
-  const size_t n = tree_.triangle_order.size();
-  stride_ = (n + 7 + 7) / 8 * 8;  // 7 lanes of padding, rounded to whole 32-byte rows
-  rows_.assign(kRows * stride_, 0.0f);
-  const auto fill = [&](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i) {
-      const TriangleEdges t = triangle_edges(scene, tree_.triangle_order[i]);
-      for (int axis = 0; axis < 3; ++axis) {
-        rows_[size_t(0 + axis) * stride_ + i] = t.v0[axis];
-        rows_[size_t(3 + axis) * stride_ + i] = t.e1[axis];
-        rows_[size_t(6 + axis) * stride_ + i] = t.e2[axis];
-      }
-    }
-  };
-  // Half each on two threads for a big parallel build: every slot is written
-  // once, from the same triangle, whoever writes it.
-  if (config.build == BuildMode::parallel && n >= (1u << 16)) {
-    try {
-      std::future<void> first_half = std::async(std::launch::async, fill, size_t(0), n / 2);
-      fill(n / 2, n);
-      first_half.get();
-      return;
-    } catch (const std::system_error&) {
-      // the system refused a thread: fill it all here
-    }
-  }
-  fill(0, n);
-}
-
-#if defined(__AVX2__)
-namespace {
-// Lanes first .. first + 7 of the rows, whichever leaf they belong to: the
-// caller masks off the lanes past its leaf.
-TriangleLanes8 load_lanes(const float* rows, size_t stride, uint32_t first) {
-  TriangleLanes8 lanes;
-  for (int axis = 0; axis < 3; ++axis) {
-    lanes.v0[axis] = _mm256_loadu_ps(rows + size_t(0 + axis) * stride + first);
-    lanes.e1[axis] = _mm256_loadu_ps(rows + size_t(3 + axis) * stride + first);
-    lanes.e2[axis] = _mm256_loadu_ps(rows + size_t(6 + axis) * stride + first);
-  }
-  return lanes;
-}
-inline uint32_t lane_mask(uint32_t lanes) { return lanes >= 8 ? 0xffu : (1u << lanes) - 1u; }
-}  // namespace
-
-inline void SahBvh::closest_in_leaf(const Ray& ray, const BvhNode& leaf, Hit& best) const {
-  const uint32_t end = leaf.first + leaf.count;
-  for (uint32_t first = leaf.first; first < end; first += 8) {
-    TriangleHits8 hits;
-    uint32_t mask =
-        intersect_lanes(ray, load_lanes(rows_.data(), stride_, first), hits) & lane_mask(end - first);
-    for (; mask != 0; mask &= mask - 1) {
-      const int lane = __builtin_ctz(mask);
-      const uint32_t id = tree_.triangle_order[first + uint32_t(lane)];
-      if (is_closer(hits.t[lane], id, best)) best = {hits.t[lane], id, hits.u[lane], hits.v[lane]};
-    }
-  }
-}
-
-inline bool SahBvh::any_in_leaf(const Ray& ray, const BvhNode& leaf) const {
-  const uint32_t end = leaf.first + leaf.count;
-  for (uint32_t first = leaf.first; first < end; first += 8) {
-    TriangleHits8 hits;
-    uint32_t mask =
-        intersect_lanes(ray, load_lanes(rows_.data(), stride_, first), hits) & lane_mask(end - first);
-    for (; mask != 0; mask &= mask - 1)
-      if (hits.t[__builtin_ctz(mask)] < ray.t_max) return true;
-  }
-  return false;
-}
-#else
-namespace {
-bool test_one(const float* rows, size_t stride, const Ray& ray, uint32_t i, TriangleHit& hit) {
-  const auto vec = [&](int row0) {
-    return glm::vec3(rows[size_t(row0) * stride + i], rows[size_t(row0 + 1) * stride + i],
-                     rows[size_t(row0 + 2) * stride + i]);
-  };
-  return intersect_triangle(ray, vec(0), vec(3), vec(6), hit);
-}
-}  // namespace
-
-inline void SahBvh::closest_in_leaf(const Ray& ray, const BvhNode& leaf, Hit& best) const {
-  for (uint32_t i = leaf.first; i < leaf.first + leaf.count; ++i) {
-    TriangleHit h;
-    const uint32_t id = tree_.triangle_order[i];
-    if (test_one(rows_.data(), stride_, ray, i, h) && is_closer(h.t, id, best))
-      best = {h.t, id, h.u, h.v};
-  }
-}
-
-inline bool SahBvh::any_in_leaf(const Ray& ray, const BvhNode& leaf) const {
-  for (uint32_t i = leaf.first; i < leaf.first + leaf.count; ++i) {
-    TriangleHit h;
-    if (test_one(rows_.data(), stride_, ray, i, h) && h.t < ray.t_max) return true;
-  }
-  return false;
-}
-#endif
+      triangles_(scene, tree_.triangle_order, config.build),
+      depth_limit_(BinnedSahBuilder(config).depth_limit()) {}
 
 namespace {
 // Bit i set when child i's box is entered at some t in [t_min, t_max]; t_entry[i]
@@ -144,7 +42,7 @@ Hit SahBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   for (;;) {
     if (node->is_leaf()) {
       counters.triangles_tested += node->count;
-      closest_in_leaf(ray, *node, best);
+      triangles_.closest_in_range(ray, node->first, node->count, best);
     } else {
       // Both children's boxes, up to the best hit: a box entered exactly at
       // best.t may still hold a lower-id triangle at the same distance.
@@ -185,7 +83,7 @@ bool SahBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
   for (;;) {
     if (node->is_leaf()) {
       counters.triangles_tested += node->count;
-      if (any_in_leaf(ray, *node)) return true;
+      if (triangles_.any_in_range(ray, node->first, node->count)) return true;
     } else {
       // Any hit will do. The farther child first: a shadow ray starts on a
       // surface, and the nearer child mostly holds that surface's neighbours,
@@ -224,7 +122,8 @@ AccelerationStats SahBvh::stats() const {
   s.triangle_references = tree_.triangle_order.size();
   s.depth = tree_.depth;
   s.depth_limit = depth_limit_;
-  s.bytes = tree_.pairs.size() * sizeof(BvhNodePair) + rows_.size() * sizeof(float) +
+  // The tree's own copy of the triangle order counts too: same_tree() reads it.
+  s.bytes = tree_.pairs.size() * sizeof(BvhNodePair) + triangles_.bytes() +
             tree_.triangle_order.size() * sizeof(uint32_t);
   return s;
 }

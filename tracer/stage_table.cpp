@@ -8,6 +8,7 @@
 #include "tracer/sah_bvh.h"
 #include "tracer/sequential_scheduler.h"
 #include "tracer/tile_scheduler.h"
+#include "tracer/wide_bvh.h"
 
 namespace tracer {
 namespace {
@@ -20,12 +21,20 @@ std::unique_ptr<Accelerator> build_octree(const Scene& scene, const RenderSettin
   return std::make_unique<OctreeBvh>(scene, octree);
 }
 
-std::unique_ptr<Accelerator> build_sah(const Scene& scene, const RenderSettings& s) {
+BinnedSahBuilder::Config sah_config(const RenderSettings& s) {
   BinnedSahBuilder::Config sah;
   sah.max_depth = s.bvh_depth;
   sah.max_leaf_triangles = s.leaf_size;
   sah.build = s.build;
-  return std::make_unique<SahBvh>(scene, sah);
+  return sah;
+}
+
+std::unique_ptr<Accelerator> build_sah(const Scene& scene, const RenderSettings& s) {
+  return std::make_unique<SahBvh>(scene, sah_config(s));
+}
+
+std::unique_ptr<Accelerator> build_wide(const Scene& scene, const RenderSettings& s) {
+  return std::make_unique<WideBvh<kWideBvhWidth>>(scene, sah_config(s));
 }
 
 constexpr AccelerationKind kAccelerations[] = {
@@ -40,6 +49,8 @@ constexpr AccelerationKind kAccelerations[] = {
     {"octree", "the report's BVH: octree of boxes, exact triangle-box overlap", true,
      build_octree},
     {"sah", "binary BVH, binned SAH (Wald 2007), nearer child first", true, build_sah},
+    {"wide", "8-wide BVH collapsed from the SAH tree, all child boxes in one AVX pass", true,
+     build_wide},
 };
 
 constexpr SchedulerKind kSchedulers[] = {
@@ -65,6 +76,7 @@ constexpr StagePreset kStages[] = {
     {"octree", "octree", "queue", "5. BVH: octree of AABBs", 343},
     {"sah", "sah", "queue", "binary BVH built with binned SAH", 0},
     {"sah-tiles", "sah", "tiles", "SAH BVH, lock-free tiles, the calling thread works too", 0},
+    {"wide", "wide", "tiles", "8-wide BVH collapsed from the SAH tree, lock-free tiles", 0},
 };
 
 template <typename Row>

@@ -18,6 +18,11 @@ struct AccelerationKind {
   const char* summary;
   bool uses_tree_settings;  // reads bvh_depth, leaf_size and build
   std::unique_ptr<Accelerator> (*build)(const Scene&, const RenderSettings&);
+  // True when the structure gives the sequential image bit for bit (its own
+  // triangle test is intersect_triangle()'s arithmetic). Only a third-party
+  // kernel (Embree) is not: the parity tests and the bench measure its
+  // difference instead of requiring none.
+  bool exact = true;
 };
 
 struct SchedulerKind {

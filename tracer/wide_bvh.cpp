@@ -1,0 +1,219 @@
+#include "tracer/wide_bvh.h"
+
+#include <algorithm>
+
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
+namespace tracer {
+
+template <int Width>
+WideBvh<Width>::WideBvh(const Scene& scene, const BinnedSahBuilder::Config& config)
+    : depth_limit_(BinnedSahBuilder(config).depth_limit()) {
+  BinaryBvh binary = BinnedSahBuilder(config).build(scene);
+  tree_ = collapse_binary_bvh<Width>(binary);
+  triangles_ = LeafTriangles(scene, std::move(binary.triangle_order), config.build);
+}
+
+namespace {
+
+#if defined(__AVX__)
+// The register holding one float per child lane.
+template <int Width>
+struct ChildLanes;
+template <>
+struct ChildLanes<8> {
+  using type = __m256;
+};
+template <>
+struct ChildLanes<4> {
+  using type = __m128;
+};
+#endif
+
+// Per-ray constants of the child-box test, broadcast once per ray.
+template <int Width>
+struct WideBoxQuery {
+  RayBoxQuery scalar;
+#if defined(__AVX__)
+  using Lanes = typename ChildLanes<Width>::type;
+  Lanes origin[3];
+  Lanes inv_direction[3];
+#endif
+  explicit WideBoxQuery(const Ray& ray) : scalar(ray) {
+#if defined(__AVX__)
+    for (int axis = 0; axis < 3; ++axis) {
+      if constexpr (Width == 8) {
+        origin[axis] = _mm256_set1_ps(scalar.origin[axis]);
+        inv_direction[axis] = _mm256_set1_ps(scalar.inv_direction[axis]);
+      } else {
+        origin[axis] = _mm_set1_ps(scalar.origin[axis]);
+        inv_direction[axis] = _mm_set1_ps(scalar.inv_direction[axis]);
+      }
+    }
+#endif
+  }
+};
+
+// intersect_box() on every lane of the node, with the same operations and the
+// same NaN rule as child_boxes.h (a NaN distance never narrows the interval:
+// max/min return their second operand when either is NaN). Bit i set when
+// child i is entered within [t_min, t_max]; t_entry[i] is its entry then.
+template <int Width>
+inline uint32_t intersect_children(const WideNode<Width>& node, const WideBoxQuery<Width>& q,
+                                   float t_min, float t_max, float (&t_entry)[Width]) {
+#if defined(__AVX__)
+  if constexpr (Width == 8) {
+    __m256 lo = _mm256_set1_ps(t_min);
+    __m256 hi = _mm256_set1_ps(t_max);
+    for (int axis = 0; axis < 3; ++axis) {
+      const bool negative = q.scalar.negative[axis];
+      const __m256 near_plane = _mm256_load_ps(negative ? node.hi[axis] : node.lo[axis]);
+      const __m256 far_plane = _mm256_load_ps(negative ? node.lo[axis] : node.hi[axis]);
+      const __m256 t_near =
+          _mm256_mul_ps(_mm256_sub_ps(near_plane, q.origin[axis]), q.inv_direction[axis]);
+      const __m256 t_far =
+          _mm256_mul_ps(_mm256_sub_ps(far_plane, q.origin[axis]), q.inv_direction[axis]);
+      lo = _mm256_max_ps(t_near, lo);
+      hi = _mm256_min_ps(t_far, hi);
+    }
+    _mm256_storeu_ps(t_entry, lo);
+    return uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(lo, hi, _CMP_LE_OQ)));
+  } else {
+    __m128 lo = _mm_set1_ps(t_min);
+    __m128 hi = _mm_set1_ps(t_max);
+    for (int axis = 0; axis < 3; ++axis) {
+      const bool negative = q.scalar.negative[axis];
+      const __m128 near_plane = _mm_load_ps(negative ? node.hi[axis] : node.lo[axis]);
+      const __m128 far_plane = _mm_load_ps(negative ? node.lo[axis] : node.hi[axis]);
+      const __m128 t_near = _mm_mul_ps(_mm_sub_ps(near_plane, q.origin[axis]), q.inv_direction[axis]);
+      const __m128 t_far = _mm_mul_ps(_mm_sub_ps(far_plane, q.origin[axis]), q.inv_direction[axis]);
+      lo = _mm_max_ps(t_near, lo);
+      hi = _mm_min_ps(t_far, hi);
+    }
+    _mm_storeu_ps(t_entry, lo);
+    return uint32_t(_mm_movemask_ps(_mm_cmp_ps(lo, hi, _CMP_LE_OQ)));
+  }
+#else
+  uint32_t mask = 0;
+  for (int i = 0; i < Width; ++i) {
+    float lo = t_min, hi = t_max;
+    for (int axis = 0; axis < 3; ++axis) {
+      const bool negative = q.scalar.negative[axis];
+      const float t_near = ((negative ? node.hi : node.lo)[axis][i] - q.scalar.origin[axis]) *
+                           q.scalar.inv_direction[axis];
+      const float t_far = ((negative ? node.lo : node.hi)[axis][i] - q.scalar.origin[axis]) *
+                          q.scalar.inv_direction[axis];
+      lo = t_near > lo ? t_near : lo;
+      hi = t_far < hi ? t_far : hi;
+    }
+    t_entry[i] = lo;
+    mask |= uint32_t(lo <= hi) << i;
+  }
+  return mask;
+#endif
+}
+
+// A child waiting on the stack: a node (count 0) or a leaf's triangle range.
+struct StackEntry {
+  uint32_t child;
+  uint32_t count;
+  float t_entry;
+};
+
+// Every wide level may leave Width - 1 siblings behind.
+template <int Width>
+constexpr int kStackSize = kMaxBinaryBvhDepth * (Width - 1) + Width + 1;
+
+}  // namespace
+
+template <int Width>
+Hit WideBvh<Width>::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+  Hit best;
+  if (tree_.nodes.empty()) return best;
+  const WideBoxQuery<Width> query(ray);
+  StackEntry stack[kStackSize<Width>];
+  int top = 0;
+  stack[top++] = {0, 0, ray.t_min};
+  while (top > 0) {
+    const StackEntry entry = stack[--top];
+    // Early exit: a box that starts beyond the best hit holds nothing nearer.
+    // One entered exactly at best.t may still hold a lower id at that t.
+    if (entry.t_entry > best.t) continue;
+    if (entry.count > 0) {
+      counters.triangles_tested += entry.count;
+      triangles_.closest_in_range(ray, entry.child, entry.count, best);
+      continue;
+    }
+    const WideNode<Width>& node = tree_.nodes[entry.child];
+    alignas(32) float t[Width];
+    uint32_t mask = intersect_children(node, query, ray.t_min, best.t, t);
+    counters.boxes_tested += Width;
+    if (mask == 0) continue;
+    if ((mask & (mask - 1)) == 0) {  // one child: no sort
+      const int lane = __builtin_ctz(mask);
+      stack[top++] = {node.child[lane], node.count[lane], t[lane]};
+      continue;
+    }
+    // Insertion sort, farthest first, so the nearest is popped next.
+    int sorted[Width];
+    int n = 0;
+    for (; mask != 0; mask &= mask - 1) {
+      const int lane = __builtin_ctz(mask);
+      int j = n++;
+      for (; j > 0 && t[sorted[j - 1]] < t[lane]; --j) sorted[j] = sorted[j - 1];
+      sorted[j] = lane;
+    }
+    for (int i = 0; i < n; ++i) {
+      const int lane = sorted[i];
+      stack[top++] = {node.child[lane], node.count[lane], t[lane]};
+    }
+  }
+  return best;
+}
+
+template <int Width>
+bool WideBvh<Width>::occluded(const Ray& ray, TraversalCounters& counters) const {
+  if (tree_.nodes.empty()) return false;
+  const WideBoxQuery<Width> query(ray);
+  StackEntry stack[kStackSize<Width>];
+  int top = 0;
+  stack[top++] = {0, 0, ray.t_min};
+  while (top > 0) {
+    const StackEntry entry = stack[--top];
+    if (entry.count > 0) {
+      counters.triangles_tested += entry.count;
+      if (triangles_.any_in_range(ray, entry.child, entry.count)) return true;
+      continue;
+    }
+    // Any hit will do: the hit children in lane order, no sort.
+    const WideNode<Width>& node = tree_.nodes[entry.child];
+    alignas(32) float t[Width];
+    uint32_t mask = intersect_children(node, query, ray.t_min, ray.t_max, t);
+    counters.boxes_tested += Width;
+    for (; mask != 0; mask &= mask - 1) {
+      const int lane = __builtin_ctz(mask);
+      stack[top++] = {node.child[lane], node.count[lane], t[lane]};
+    }
+  }
+  return false;
+}
+
+template <int Width>
+AccelerationStats WideBvh<Width>::stats() const {
+  AccelerationStats s;
+  s.nodes = tree_.nodes.size();
+  s.leaves = tree_.leaves;
+  s.max_leaf_triangles = tree_.max_leaf_triangles;
+  s.triangle_references = triangles_.size();
+  s.depth = tree_.depth;
+  s.depth_limit = depth_limit_;
+  s.bytes = tree_.nodes.size() * sizeof(WideNode<Width>) + triangles_.bytes();
+  return s;
+}
+
+template class WideBvh<4>;
+template class WideBvh<8>;
+
+}  // namespace tracer

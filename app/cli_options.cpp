@@ -58,6 +58,11 @@ void add_render_options(CLI::App& command, RenderOptions& o, OptionSet set) {
   command.add_option("--build", o.build, "Tree build: sequential or parallel (std::async)")
       ->check(CLI::IsMember({"sequential", "parallel"}))
       ->capture_default_str();
+  command
+      .add_option("--packets", o.packets,
+                  "Primary rays in 4x2 packets where the structure has a packet kernel (wide)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   command.add_option("--eye", o.eye, "Camera position x,y,z")->delimiter(',')->expected(3);
   command.add_option("--target", o.target, "Camera target x,y,z")->delimiter(',')->expected(3);
   command.add_option("--up", o.up, "Camera up vector x,y,z")->delimiter(',')->expected(3);
@@ -101,6 +106,7 @@ tracer::RenderSettings resolve_settings(const RenderOptions& o) {
   if (!o.acceleration.empty()) s.acceleration = o.acceleration;
   if (!o.scheduler.empty()) s.scheduler = o.scheduler;
   s.build = o.build == "parallel" ? tracer::BuildMode::parallel : tracer::BuildMode::sequential;
+  s.packets = o.packets == "on";
   s.offset = o.offset == "robust" ? tracer::OffsetMethod::robust : tracer::OffsetMethod::epsilon;
   if (o.fov) s.vertical_fov_degrees = *o.fov;
   if (!o.eye.empty() || !o.target.empty() || !o.up.empty()) {

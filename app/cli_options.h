@@ -16,6 +16,7 @@ struct RenderOptions {
   std::string acceleration;
   std::string scheduler;
   std::string build = "sequential";
+  std::string packets = "on";
   std::string offset = "epsilon";
   std::vector<float> eye, target, up;
   std::optional<float> fov;

@@ -341,7 +341,93 @@ bool register_frame_benchmarks() {
   return true;
 }
 
+// BM_PrimaryRays/<structure>/<single|packets>/<scene>: 1024x768 camera rays
+// in 4x2 blocks, as the renderer gathers them, through closest_hit() one by
+// one or closest_hit_packet() 8 at a time. The packets' hits must first equal
+// the single rays' bit for bit.
+class PrimaryRaysCase {
+ public:
+  PrimaryRaysCase(const tracer::AccelerationKind& kind, TraversalScene scene)
+      : kind_(kind), scene_(std::move(scene)) {}
+
+  void run(benchmark::State& state, bool packets) {
+    if (!prepared_) {
+      prepared_ = true;
+      error_ = prepare();
+    }
+    if (!error_.empty()) {
+      state.SkipWithError(error_.c_str());
+      return;
+    }
+    tracer::TraversalCounters counters;
+    tracer::Hit hits[tracer::RayPacket::kSize];
+    for (auto _ : state) {
+      for (const tracer::RayPacket& packet : packets_) {
+        if (packets) {
+          accel_->closest_hit_packet(packet, hits, counters);
+        } else {
+          for (int i = 0; i < packet.count; ++i) hits[i] = accel_->closest_hit(packet.rays[i], counters);
+        }
+        benchmark::DoNotOptimize(hits);
+      }
+    }
+    state.SetItemsProcessed(state.iterations() * int64_t(packets_.size()) *
+                            int64_t(tracer::RayPacket::kSize));
+  }
+
+ private:
+  std::string prepare() {
+    std::string error;
+    const auto scene = load_scene(scene_.file, error);
+    if (!scene) return error;
+    accel_ = kind_.build(*scene, tracer::RenderSettings{});
+    const RayGrid grid{1024, 768};
+    const CameraRays rays = make_camera_rays(scene_, *scene, grid);
+    for (int y = 0; y < grid.height; y += 2)
+      for (int x = 0; x < grid.width; x += 4) {
+        tracer::RayPacket packet;
+        for (int row = 0; row < 2; ++row)
+          for (int column = 0; column < 4; ++column)
+            packet.rays[packet.count++] = rays.rays[size_t(y + row) * size_t(grid.width) + size_t(x + column)];
+        packets_.push_back(packet);
+      }
+    tracer::TraversalCounters unused;
+    for (const tracer::RayPacket& packet : packets_) {
+      tracer::Hit hits[tracer::RayPacket::kSize];
+      accel_->closest_hit_packet(packet, hits, unused);
+      for (int i = 0; i < packet.count; ++i)
+        if (!same_hit(hits[i], accel_->closest_hit(packet.rays[i], unused)))
+          return std::string(kind_.name) + ": a packet's hit differs from the single ray's";
+    }
+    return {};
+  }
+
+  const tracer::AccelerationKind& kind_;
+  TraversalScene scene_;
+  bool prepared_ = false;
+  std::string error_;
+  std::unique_ptr<tracer::Accelerator> accel_;
+  std::vector<tracer::RayPacket> packets_;
+};
+
+bool register_primary_ray_benchmarks() {
+  for (const TraversalScene& scene : traversal_scenes())
+    for (const tracer::AccelerationKind& kind : tracer::acceleration_kinds()) {
+      if (!kind.uses_tree_settings) continue;  // brute force: minutes per iteration
+      auto c = std::make_shared<PrimaryRaysCase>(kind, scene);
+      for (const bool packets : {false, true}) {
+        const std::string name = std::string("BM_PrimaryRays/") + kind.name + "/" +
+                                 (packets ? "packets" : "single") + "/" + scene.file.name;
+        benchmark::RegisterBenchmark(name.c_str(), [c, packets](benchmark::State& state) {
+          c->run(state, packets);
+        })->Unit(benchmark::kMillisecond);
+      }
+    }
+  return true;
+}
+
 [[maybe_unused]] const bool registered = register_traversal_benchmarks();
+[[maybe_unused]] const bool primary_registered = register_primary_ray_benchmarks();
 [[maybe_unused]] const bool frames_registered = register_frame_benchmarks();
 
 }  // namespace

@@ -339,6 +339,27 @@ void expect_closest_hits_identical(const std::string& path, int width = 40, int 
     }
     EXPECT_EQ(mismatches, 0) << s.name << " differs from flat on " << mismatches << " of "
                              << rays.size() << " rays";
+    if (!s.structure->traces_packets()) continue;
+    // The packet kernel, on packets of 8 consecutive rays (and a short last one).
+    int packet_mismatches = 0;
+    for (size_t first = 0; first < rays.size(); first += RayPacket::kSize) {
+      RayPacket packet;
+      packet.count = int(std::min<size_t>(RayPacket::kSize, rays.size() - first));
+      std::copy(rays.begin() + long(first), rays.begin() + long(first) + packet.count,
+                packet.rays);
+      Hit hits[RayPacket::kSize];
+      TraversalCounters counters;
+      s.structure->closest_hit_packet(packet, hits, counters);
+      for (int i = 0; i < packet.count; ++i) {
+        const Hit expected = flat.closest_hit(packet.rays[i], counters);
+        if (same_bits(hits[i], expected)) continue;
+        if (++packet_mismatches <= 5)
+          ADD_FAILURE() << s.name << " packet lane " << i << ": " << describe(hits[i])
+                        << ", flat: " << describe(expected) << "; " << describe(packet.rays[i]);
+      }
+    }
+    EXPECT_EQ(packet_mismatches, 0) << s.name << " packets differ from flat on "
+                                    << packet_mismatches << " of " << rays.size() << " rays";
   }
 }
 

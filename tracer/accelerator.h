@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "tracer/ray.h"
+#include "tracer/ray_packet.h"
 
 namespace tracer {
 
@@ -27,6 +28,16 @@ class Accelerator {
   // True when some triangle is hit with ray.t_min < t < ray.t_max.
   virtual bool occluded(const Ray& ray, TraversalCounters& counters) const = 0;
   virtual AccelerationStats stats() const = 0;
+
+  // hits[i] = closest_hit(packet.rays[i]) for i < packet.count, bit for bit.
+  // This default traces them one by one; a structure with a packet kernel
+  // overrides it and says so in traces_packets().
+  virtual void closest_hit_packet(const RayPacket& packet, Hit* hits,
+                                  TraversalCounters& counters) const {
+    for (int i = 0; i < packet.count; ++i) hits[i] = closest_hit(packet.rays[i], counters);
+  }
+  // True when gathering rays into packets pays (closest_hit_packet is a real kernel).
+  virtual bool traces_packets() const { return false; }
 };
 
 }  // namespace tracer

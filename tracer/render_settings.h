@@ -32,6 +32,9 @@ struct RenderSettings {
   int light_samples = 0;                        // > 0: emissive triangles are area lights
   OffsetMethod offset = OffsetMethod::epsilon;  // secondary ray origins
   uint32_t seed = 0;                            // the random numbers: f(seed, pixel, sample)
+  // Primary rays in 4x2 packets where the structure has a packet kernel
+  // (wide): the same image either way, only the speed differs.
+  bool packets = true;
 
   int resolved_threads() const;
   // The viewer restarts a frame exactly when this says the settings changed.

@@ -7,6 +7,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <mutex>
+#include <vector>
 
 #include "tracer/camera.h"
 #include "tracer/error.h"
@@ -31,6 +32,27 @@ uint32_t saturate_u32(uint64_t n) { return n > UINT32_MAX ? UINT32_MAX : uint32_
 
 bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// The primary hits of rows y and y + 1 (if inside rect) in 4x2 packets, row
+// by row into band (width rect.x1 - rect.x0).
+void trace_primary_band(const Accelerator& accel, const Camera& camera, const PixelRect& rect,
+                        int y, std::vector<Hit>& band, TraversalCounters& traversal) {
+  const int width = rect.x1 - rect.x0;
+  const int rows = std::min(2, rect.y1 - y);
+  band.resize(size_t(width) * 2);
+  for (int x0 = rect.x0; x0 < rect.x1; x0 += 4) {
+    const int columns = std::min(4, rect.x1 - x0);
+    RayPacket packet;
+    for (int row = 0; row < rows; ++row)
+      for (int column = 0; column < columns; ++column)
+        packet.rays[packet.count++] = camera.primary_ray(x0 + column, y + row);
+    Hit hits[RayPacket::kSize];
+    accel.closest_hit_packet(packet, hits, traversal);
+    for (int row = 0, lane = 0; row < rows; ++row)
+      for (int column = 0; column < columns; ++column)
+        band[size_t(row) * size_t(width) + size_t(x0 - rect.x0 + column)] = hits[lane++];
+  }
 }
 
 }  // namespace
@@ -157,6 +179,10 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
   // with no random number drawn at all.
   const bool sampled = s.spp > 1 || s.light_samples > 0;
   const float inverse_spp = 1.0f / float(s.spp);
+  // Primary rays in 4x2 packets when the structure has a packet kernel: the
+  // same hits (ray_packet.h), traced a band of two rows ahead of shading.
+  // Not with the cost image, which needs each pixel's own traversal work.
+  const bool packets = !sampled && !costs && s.packets && accel_->traces_packets();
 
   std::mutex totals_mutex;
   const auto start = std::chrono::steady_clock::now();
@@ -166,12 +192,21 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
     const auto cancelled = [control] {
       return control && control->cancel.load(std::memory_order_relaxed);
     };
+    std::vector<Hit> band;  // packets: the primary hits of rows band_y, band_y + 1
+    int band_y = rect.y0;
     for (int y = rect.y0; y < rect.y1 && !cancelled(); ++y) {
+      if (packets && (y - rect.y0) % 2 == 0) {
+        band_y = y;
+        trace_primary_band(*accel_, camera, rect, y, band, traversal);
+      }
       int x = rect.x0;
       for (; x < rect.x1 && !cancelled(); ++x) {
         const TraversalCounters before = traversal;
         glm::vec3 colour(0.0f);
-        if (!sampled) {
+        if (packets) {
+          const Hit& hit = band[size_t(y - band_y) * size_t(rect.x1 - rect.x0) + size_t(x - rect.x0)];
+          colour = shader.shade_primary_hit(camera.primary_ray(x, y), hit, rays, traversal);
+        } else if (!sampled) {
           colour = shader.trace_primary(camera.primary_ray(x, y), rays, traversal);
         } else {
           const uint64_t pixel = uint64_t(y) * uint64_t(s.width) + uint64_t(x);

@@ -54,15 +54,35 @@ struct TriangleLanes8 {
   __m256 e2[3];
 };
 
-// The arithmetic of intersect_triangle(), 8 lanes at once. Returns the mask of
-// lanes that hit with t > ray.t_min; writes t, u and v for every lane.
-inline uint32_t intersect_lanes(const Ray& ray, const TriangleLanes8& tri, TriangleHits8& out) {
+// Eight rays in registers, one lane per ray: a packet of rays against one
+// triangle (broadcast into every lane of TriangleLanes8), or one ray
+// broadcast against eight triangles.
+struct RayLanes8 {
+  __m256 origin[3];     // [axis]
+  __m256 direction[3];
+  __m256 t_min;
+};
+
+inline RayLanes8 broadcast_ray(const Ray& ray) {
+  RayLanes8 lanes;
+  for (int axis = 0; axis < 3; ++axis) {
+    lanes.origin[axis] = _mm256_set1_ps(ray.origin[axis]);
+    lanes.direction[axis] = _mm256_set1_ps(ray.direction[axis]);
+  }
+  lanes.t_min = _mm256_set1_ps(ray.t_min);
+  return lanes;
+}
+
+// The arithmetic of intersect_triangle(), 8 (ray, triangle) pairs at once,
+// lane i testing ray lane i against triangle lane i. Returns the mask of
+// lanes that hit with t > t_min; writes t, u and v for every lane.
+inline uint32_t intersect_lanes(const RayLanes8& ray, const TriangleLanes8& tri, TriangleHits8& out) {
   const __m256 v0x = tri.v0[0], v0y = tri.v0[1], v0z = tri.v0[2];
   const __m256 e1x = tri.e1[0], e1y = tri.e1[1], e1z = tri.e1[2];
   const __m256 e2x = tri.e2[0], e2y = tri.e2[1], e2z = tri.e2[2];
-  const __m256 dx = _mm256_set1_ps(ray.direction.x);
-  const __m256 dy = _mm256_set1_ps(ray.direction.y);
-  const __m256 dz = _mm256_set1_ps(ray.direction.z);
+  const __m256 dx = ray.direction[0];
+  const __m256 dy = ray.direction[1];
+  const __m256 dz = ray.direction[2];
   const auto mul = [](__m256 a, __m256 b) { return _mm256_mul_ps(a, b); };
   const auto sub = [](__m256 a, __m256 b) { return _mm256_sub_ps(a, b); };
   const auto add = [](__m256 a, __m256 b) { return _mm256_add_ps(a, b); };
@@ -75,9 +95,9 @@ inline uint32_t intersect_lanes(const Ray& ray, const TriangleLanes8& tri, Trian
   const __m256 sign_bit = _mm256_set1_ps(-0.0f);
   __m256 ok = _mm256_cmp_ps(_mm256_andnot_ps(sign_bit, det), _mm256_setzero_ps(), _CMP_GT_OQ);
   const __m256 inv_det = _mm256_div_ps(_mm256_set1_ps(1.0f), det);
-  const __m256 sx = sub(_mm256_set1_ps(ray.origin.x), v0x);
-  const __m256 sy = sub(_mm256_set1_ps(ray.origin.y), v0y);
-  const __m256 sz = sub(_mm256_set1_ps(ray.origin.z), v0z);
+  const __m256 sx = sub(ray.origin[0], v0x);
+  const __m256 sy = sub(ray.origin[1], v0y);
+  const __m256 sz = sub(ray.origin[2], v0z);
   const __m256 u = mul(add(add(mul(sx, px), mul(sy, py)), mul(sz, pz)), inv_det);
   const __m256 zero = _mm256_setzero_ps();
   const __m256 one = _mm256_set1_ps(1.0f);
@@ -90,7 +110,7 @@ inline uint32_t intersect_lanes(const Ray& ray, const TriangleLanes8& tri, Trian
   ok = _mm256_and_ps(ok, _mm256_cmp_ps(v, zero, _CMP_GE_OQ));
   ok = _mm256_and_ps(ok, _mm256_cmp_ps(add(u, v), one, _CMP_LE_OQ));
   const __m256 t = mul(add(add(mul(e2x, qx), mul(e2y, qy)), mul(e2z, qz)), inv_det);
-  ok = _mm256_and_ps(ok, _mm256_cmp_ps(t, _mm256_set1_ps(ray.t_min), _CMP_GT_OQ));
+  ok = _mm256_and_ps(ok, _mm256_cmp_ps(t, ray.t_min, _CMP_GT_OQ));
   // isfinite(t): |t| < inf, false for NaN too.
   ok = _mm256_and_ps(ok, _mm256_cmp_ps(_mm256_andnot_ps(sign_bit, t),
                                        _mm256_set1_ps(kInfinity), _CMP_LT_OQ));
@@ -98,6 +118,11 @@ inline uint32_t intersect_lanes(const Ray& ray, const TriangleLanes8& tri, Trian
   _mm256_store_ps(out.u, u);
   _mm256_store_ps(out.v, v);
   return uint32_t(_mm256_movemask_ps(ok));
+}
+
+// One ray against eight triangles.
+inline uint32_t intersect_lanes(const Ray& ray, const TriangleLanes8& tri, TriangleHits8& out) {
+  return intersect_lanes(broadcast_ray(ray), tri, out);
 }
 
 inline void intersect_packet(const Ray& ray, const TrianglePacket& packet, TriangleHits8& out) {

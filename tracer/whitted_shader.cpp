@@ -21,6 +21,13 @@ glm::vec3 WhittedShader::trace_primary(const Ray& ray, RayCounts& rays,
   return hit.found() ? shade(ray, hit, 0, path) : glm::vec3(0.0f);
 }
 
+glm::vec3 WhittedShader::shade_primary_hit(const Ray& ray, const Hit& hit, RayCounts& rays,
+                                           TraversalCounters& traversal) const {
+  ++rays.primary;
+  Path path{rays, traversal, nullptr};
+  return hit.found() ? shade(ray, hit, 0, path) : glm::vec3(0.0f);
+}
+
 glm::vec3 WhittedShader::trace(const Ray& ray, int depth, Path& path) const {
   ++path.rays.secondary;
   const Hit hit = accel_.closest_hit(ray, path.traversal);

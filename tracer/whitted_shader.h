@@ -52,6 +52,10 @@ class WhittedShader {
   // numbers (area lights); without them only the point-light model runs.
   glm::vec3 trace_primary(const Ray& ray, RayCounts& rays, TraversalCounters& traversal,
                           SampleStream* samples = nullptr) const;
+  // The same, for a primary ray whose closest hit was already traced (a ray
+  // packet): hit must be accel.closest_hit(ray).
+  glm::vec3 shade_primary_hit(const Ray& ray, const Hit& hit, RayCounts& rays,
+                              TraversalCounters& traversal) const;
 
  private:
   struct Path {  // what every bounce of one primary ray shares

@@ -200,6 +200,153 @@ bool WideBvh<Width>::occluded(const Ray& ray, TraversalCounters& counters) const
   return false;
 }
 
+#if defined(__AVX2__)
+namespace {
+
+// A child waiting on the packet's stack: which rays entered it, and where.
+struct PacketEntry {
+  alignas(32) float t_entry[8];  // per ray; valid in `rays`
+  uint32_t child;
+  uint32_t count;
+  uint32_t rays;  // bit per ray
+};
+
+}  // namespace
+
+// Packet traversal of 8 rays, one per lane: each node's child boxes are tested
+// one child at a time against all rays (the slab test of intersect_box, its
+// near plane picked per ray by the sign of that ray's inverse direction), and
+// each leaf triangle once against all rays that reached the leaf, with the
+// arithmetic of intersect_triangle() lane for lane. A ray is culled exactly
+// where its single-ray traversal would cull it (entry beyond its own best
+// hit), so its hit is the single ray's.
+template <int Width>
+void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
+                                        TraversalCounters& counters) const {
+  if constexpr (Width != 8) {
+    Accelerator::closest_hit_packet(packet, hits, counters);
+  } else {
+    const int n = packet.count;
+    for (int i = 0; i < n; ++i) hits[i] = Hit{};
+    if (tree_.nodes.empty() || n <= 0) return;
+    alignas(32) float origin[3][8], direction[3][8], inv_direction[3][8], t_min[8];
+    alignas(32) float best_t[8];
+    for (int lane = 0; lane < 8; ++lane) {
+      const Ray& ray = packet.rays[lane < n ? lane : 0];  // spare lanes repeat ray 0, masked off
+      const RayBoxQuery query(ray);
+      for (int axis = 0; axis < 3; ++axis) {
+        origin[axis][lane] = ray.origin[axis];
+        direction[axis][lane] = ray.direction[axis];
+        inv_direction[axis][lane] = query.inv_direction[axis];
+      }
+      t_min[lane] = ray.t_min;
+      best_t[lane] = kInfinity;
+    }
+    RayLanes8 rays;
+    __m256 inv[3];
+    for (int axis = 0; axis < 3; ++axis) {
+      rays.origin[axis] = _mm256_load_ps(origin[axis]);
+      rays.direction[axis] = _mm256_load_ps(direction[axis]);
+      inv[axis] = _mm256_load_ps(inv_direction[axis]);
+    }
+    rays.t_min = _mm256_load_ps(t_min);
+    __m256 best = _mm256_set1_ps(kInfinity);
+
+    PacketEntry stack[kStackSize<Width>];
+    int top = 0;
+    stack[top] = {{}, 0, 0, n >= 8 ? 0xffu : (1u << n) - 1u};
+    _mm256_store_ps(stack[top].t_entry, rays.t_min);
+    ++top;
+    while (top > 0) {
+      const PacketEntry& entry = stack[--top];
+      // The rays whose own best hit is not nearer than their entry.
+      const uint32_t active =
+          entry.rays & uint32_t(_mm256_movemask_ps(
+                           _mm256_cmp_ps(_mm256_load_ps(entry.t_entry), best, _CMP_LE_OQ)));
+      if (active == 0) continue;
+      if (entry.count > 0) {
+        counters.triangles_tested += uint64_t(entry.count) * uint64_t(__builtin_popcount(active));
+        for (uint32_t i = entry.child; i < entry.child + entry.count; ++i) {
+          TriangleLanes8 triangle;
+          for (int axis = 0; axis < 3; ++axis) {
+            triangle.v0[axis] = _mm256_broadcast_ss(triangles_.row(0 + axis) + i);
+            triangle.e1[axis] = _mm256_broadcast_ss(triangles_.row(3 + axis) + i);
+            triangle.e2[axis] = _mm256_broadcast_ss(triangles_.row(6 + axis) + i);
+          }
+          TriangleHits8 h;
+          uint32_t mask = intersect_lanes(rays, triangle, h) & active;
+          if (mask == 0) continue;
+          const uint32_t id = triangles_.id(i);
+          for (; mask != 0; mask &= mask - 1) {
+            const int lane = __builtin_ctz(mask);
+            if (is_closer(h.t[lane], id, hits[lane])) {
+              hits[lane] = {h.t[lane], id, h.u[lane], h.v[lane]};
+              best_t[lane] = h.t[lane];
+            }
+          }
+          best = _mm256_load_ps(best_t);
+        }
+        continue;
+      }
+      const WideNode<Width>& node = tree_.nodes[entry.child];
+      counters.boxes_tested += uint64_t(Width) * uint64_t(__builtin_popcount(active));
+      alignas(32) float t[Width][8];
+      uint32_t child_rays[Width];
+      float order_key[Width];
+      int sorted[Width];
+      int hit_children = 0;
+      for (int lane = 0; lane < Width && node.lo[0][lane] != kInfinity; ++lane) {
+        __m256 lo = rays.t_min;
+        __m256 hi = best;
+        for (int axis = 0; axis < 3; ++axis) {
+          const __m256 box_lo = _mm256_broadcast_ss(&node.lo[axis][lane]);
+          const __m256 box_hi = _mm256_broadcast_ss(&node.hi[axis][lane]);
+          // blendv picks by the sign bit: hi is the near plane where inv < 0 (-0.0 too).
+          const __m256 near_plane = _mm256_blendv_ps(box_lo, box_hi, inv[axis]);
+          const __m256 far_plane = _mm256_blendv_ps(box_hi, box_lo, inv[axis]);
+          const __m256 t_near = _mm256_mul_ps(_mm256_sub_ps(near_plane, rays.origin[axis]), inv[axis]);
+          const __m256 t_far = _mm256_mul_ps(_mm256_sub_ps(far_plane, rays.origin[axis]), inv[axis]);
+          lo = _mm256_max_ps(t_near, lo);
+          hi = _mm256_min_ps(t_far, hi);
+        }
+        const uint32_t entered =
+            active & uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(lo, hi, _CMP_LE_OQ)));
+        if (entered == 0) continue;
+        _mm256_store_ps(t[lane], lo);
+        child_rays[lane] = entered;
+        order_key[lane] = t[lane][__builtin_ctz(entered)];  // the first ray's entry orders them
+        int j = hit_children++;
+        for (; j > 0 && order_key[sorted[j - 1]] < order_key[lane]; --j) sorted[j] = sorted[j - 1];
+        sorted[j] = lane;
+      }
+      for (int k = 0; k < hit_children; ++k) {  // farthest first: the nearest is popped next
+        const int lane = sorted[k];
+        PacketEntry& pushed = stack[top++];
+        std::copy(t[lane], t[lane] + 8, pushed.t_entry);
+        pushed.child = node.child[lane];
+        pushed.count = node.count[lane];
+        pushed.rays = child_rays[lane];
+      }
+    }
+  }
+}
+
+template <int Width>
+bool WideBvh<Width>::traces_packets() const {
+  return Width == 8;
+}
+#else
+template <int Width>
+void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
+                                        TraversalCounters& counters) const {
+  Accelerator::closest_hit_packet(packet, hits, counters);
+}
+template <int Width>
+bool WideBvh<Width>::traces_packets() const {
+  return false;
+}
+#endif
+
 template <int Width>
 AccelerationStats WideBvh<Width>::stats() const {
   AccelerationStats s;

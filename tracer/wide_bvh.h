@@ -33,6 +33,11 @@ class WideBvh final : public Accelerator {
   Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
   bool occluded(const Ray& ray, TraversalCounters& counters) const override;
   AccelerationStats stats() const override;
+  // Width 8 with AVX2: a packet kernel (rays in lanes, see closest_hit_packet
+  // in wide_bvh.cpp); otherwise the rays one by one.
+  void closest_hit_packet(const RayPacket& packet, Hit* hits,
+                          TraversalCounters& counters) const override;
+  bool traces_packets() const override;
 
   const WideTree<Width>& tree() const { return tree_; }
   const LeafTriangles& triangles() const { return triangles_; }

@@ -8,6 +8,8 @@ set(TRACELAB_ARCH "x86-64-v3" CACHE STRING "Target for -march ('' for the compil
 option(TRACELAB_TESTS "Build the GoogleTest suite" ON)
 option(TRACELAB_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(TRACELAB_APP "Build the tracelab command-line program" ON)
+option(TRACELAB_TBB "Build the tbb scheduler when oneTBB is found" ON)
+option(TRACELAB_EMBREE "Build the embree structure when Embree 3 is found" ON)
 set(TRACELAB_SANITIZE "" CACHE STRING "Sanitizers for every target: '', 'address,undefined' or 'thread'")
 
 set(CMAKE_CXX_STANDARD 20)

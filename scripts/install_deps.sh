@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libglfw3-dev libgl-dev libosmesa6-dev libimgui-dev  # the viewer and its headless test
   xvfb xauth                                          # the viewer's smoke test in CI
+  libtbb-dev libembree-dev                            # optional references: tbb scheduler, embree structure
 )
 packages+=("$@")  # extra packages a caller needs (e.g. python3-matplotlib)
 

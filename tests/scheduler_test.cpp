@@ -16,6 +16,9 @@
 #include "tracer/queue_scheduler.h"
 #include "tracer/row_thread_scheduler.h"
 #include "tracer/sequential_scheduler.h"
+#if defined(TRACELAB_HAS_TBB)
+#include "tracer/tbb_scheduler.h"
+#endif
 #include "tracer/tile_scheduler.h"
 
 namespace tracer {
@@ -205,6 +208,57 @@ TEST(Scheduler, RethrowsAfterTheRestFinish) {
     EXPECT_GE(finished, height - 6 - 1) << "rows after the failing one were abandoned";
   }
 }
+
+#if defined(TRACELAB_HAS_TBB)
+TEST(TbbScheduler, CoversEveryPixelOnce) {
+  for (int threads : {1, 2, 3, 8}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    TbbScheduler scheduler(threads);
+    EXPECT_EQ(scheduler.threads(), threads);
+    for (auto [width, height] : {std::pair{1, 1}, {1, 97}, {97, 1}, {33, 31}, {101, 67}, {1024, 768}})
+      expect_covers_once(scheduler, width, height);
+  }
+}
+
+TEST(TbbScheduler, TheTileSchedulersTiles) {
+  TbbScheduler scheduler(2);
+  std::mutex mutex;
+  int calls = 0;
+  scheduler.run(1024, 768, [&](const PixelRect& r) {
+    std::lock_guard lock(mutex);
+    ++calls;
+    EXPECT_LE(r.x1 - r.x0, make_tile_grid(1024, 768, 2).edge);
+  });
+  EXPECT_EQ(calls, make_tile_grid(1024, 768, 2).count());
+}
+
+TEST(TbbScheduler, EmptyFrame) {
+  TbbScheduler scheduler(3);
+  int calls = 0;
+  scheduler.run(0, 10, [&](const PixelRect&) { ++calls; });
+  scheduler.run(10, 0, [&](const PixelRect&) { ++calls; });
+  EXPECT_EQ(calls, 0);
+}
+
+TEST(TbbScheduler, RethrowsAfterTheRestFinish) {
+  TbbScheduler scheduler(2);
+  const int width = 70, height = 50;
+  std::vector<std::atomic<int>> done(size_t(width * height));
+  EXPECT_THROW(scheduler.run(width, height,
+                             [&](const PixelRect& r) {
+                               if (r.x0 <= 10 && 10 < r.x1 && r.y0 <= 20 && 20 < r.y1)
+                                 throw std::runtime_error("pixel (10, 20)");
+                               for (int y = r.y0; y < r.y1; ++y)
+                                 for (int x = r.x0; x < r.x1; ++x)
+                                   done[size_t(y * width + x)].fetch_add(1);
+                             }),
+               std::runtime_error);
+  int rendered = 0;
+  for (const auto& d : done) rendered += d.load();
+  const TileGrid grid = make_tile_grid(width, height, 2);
+  EXPECT_EQ(rendered, width * height - grid.edge * grid.edge) << "every other tile still ran";
+}
+#endif
 
 }  // namespace
 }  // namespace tracer

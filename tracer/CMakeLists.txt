@@ -31,3 +31,18 @@ add_library(tracer STATIC
 target_include_directories(tracer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tracer PUBLIC glm::glm Threads::Threads
   PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB)
+
+# Optional third-party references, each behind a compile definition so the
+# build works without them: oneTBB (the `tbb` scheduler) and Embree 3 (the
+# `embree` structure). The stage table has their rows only when found.
+if(TRACELAB_TBB)
+  find_package(TBB CONFIG QUIET)
+endif()
+if(TBB_FOUND)
+  target_sources(tracer PRIVATE tbb_scheduler.cpp)
+  target_link_libraries(tracer PRIVATE TBB::tbb)
+  target_compile_definitions(tracer PUBLIC TRACELAB_HAS_TBB=1)
+  message(STATUS "tracelab: oneTBB ${TBB_VERSION}: the tbb scheduler is built")
+else()
+  message(STATUS "tracelab: no oneTBB (libtbb-dev): no tbb scheduler")
+endif()

@@ -8,6 +8,9 @@
 #include "tracer/sah_bvh.h"
 #include "tracer/sequential_scheduler.h"
 #include "tracer/tile_scheduler.h"
+#if defined(TRACELAB_HAS_TBB)
+#include "tracer/tbb_scheduler.h"
+#endif
 #include "tracer/wide_bvh.h"
 
 namespace tracer {
@@ -66,6 +69,12 @@ constexpr SchedulerKind kSchedulers[] = {
      [](int threads) -> std::unique_ptr<Scheduler> {
        return std::make_unique<TileScheduler>(threads);
      }},
+#if defined(TRACELAB_HAS_TBB)
+    {"tbb", "oneTBB parallel_for over the same tiles, in a task_arena of N threads", true,
+     [](int threads) -> std::unique_ptr<Scheduler> {
+       return std::make_unique<TbbScheduler>(threads);
+     }},
+#endif
 };
 
 constexpr StagePreset kStages[] = {

@@ -30,6 +30,9 @@ add_executable(tracelab_tests
   triangle_test.cpp
   wide_bvh_test.cpp
 )
+if(TRACELAB_WITH_EMBREE)
+  target_sources(tracelab_tests PRIVATE embree_scene_test.cpp)
+endif()
 target_link_libraries(tracelab_tests PRIVATE tracelab_test_scenes GTest::gtest_main)
 gtest_discover_tests(tracelab_tests DISCOVERY_TIMEOUT 60)
 

@@ -54,9 +54,13 @@ std::vector<std::pair<std::string, std::string>> pairs_to_check() {
     const std::pair<std::string, std::string> pair{acceleration, scheduler};
     if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
   };
-  for (const StagePreset& stage : stage_presets()) add(stage.acceleration, stage.scheduler);
+  // A structure that is not exact (Embree) has its own agreement test instead.
+  const auto exact = [](const char* name) { return find_acceleration(name)->exact; };
+  for (const StagePreset& stage : stage_presets())
+    if (exact(stage.acceleration)) add(stage.acceleration, stage.scheduler);
   for (const AccelerationKind& acceleration : acceleration_kinds())
-    for (const SchedulerKind& scheduler : scheduler_kinds()) add(acceleration.name, scheduler.name);
+    for (const SchedulerKind& scheduler : scheduler_kinds())
+      if (acceleration.exact) add(acceleration.name, scheduler.name);
   return pairs;
 }
 

@@ -1,5 +1,8 @@
 #include "tracer/stage_table.h"
 
+#if defined(TRACELAB_HAS_EMBREE)
+#include "tracer/embree_scene.h"
+#endif
 #include "tracer/flat_triangles.h"
 #include "tracer/nested_shapes.h"
 #include "tracer/octree_bvh.h"
@@ -54,6 +57,14 @@ constexpr AccelerationKind kAccelerations[] = {
     {"sah", "binary BVH, binned SAH (Wald 2007), nearer child first", true, build_sah},
     {"wide", "8-wide BVH collapsed from the SAH tree, all child boxes in one AVX pass", true,
      build_wide},
+#if defined(TRACELAB_HAS_EMBREE)
+    {"embree", "Intel Embree 3 (rtcIntersect1/8, rtcOccluded1): the reference, not bit-exact",
+     false,
+     [](const Scene& scene, const RenderSettings&) -> std::unique_ptr<Accelerator> {
+       return std::make_unique<EmbreeScene>(scene);
+     },
+     false},
+#endif
 };
 
 constexpr SchedulerKind kSchedulers[] = {
@@ -86,6 +97,9 @@ constexpr StagePreset kStages[] = {
     {"sah", "sah", "queue", "binary BVH built with binned SAH", 0},
     {"sah-tiles", "sah", "tiles", "SAH BVH, lock-free tiles, the calling thread works too", 0},
     {"wide", "wide", "tiles", "8-wide BVH collapsed from the SAH tree, lock-free tiles", 0},
+#if defined(TRACELAB_HAS_EMBREE)
+    {"embree", "embree", "tiles", "Intel Embree 3 on the same tiles and shading (not bit-exact)", 0},
+#endif
 };
 
 template <typename Row>

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -13,6 +15,8 @@
 #include "tracer/error.h"
 #include "tracer/image_error.h"
 #include "tracer/octree_bvh.h"
+#include "tracer/sah_bvh.h"
+#include "tracer/wide_bvh.h"
 #include "tracer/renderer.h"
 #include "tracer/stage_table.h"
 
@@ -50,6 +54,19 @@ struct StageRow {
   tracer::ImageError image_error{};  // against the reference, for a structure that is not exact
 };
 
+// Whether two builds of one structure are the same tree; empty when the
+// structure has no such notion (Embree's build is its own).
+std::optional<bool> same_tree(const tracer::Accelerator& a, const tracer::Accelerator& b) {
+  if (const auto* octree = dynamic_cast<const tracer::OctreeBvh*>(&a))
+    return octree->same_tree(dynamic_cast<const tracer::OctreeBvh&>(b));
+  if (const auto* sah = dynamic_cast<const tracer::SahBvh*>(&a))
+    return sah->same_tree(dynamic_cast<const tracer::SahBvh&>(b));
+  using Wide = tracer::WideBvh<tracer::kWideBvhWidth>;
+  if (const auto* wide = dynamic_cast<const Wide*>(&a))
+    return wide->same_tree(dynamic_cast<const Wide&>(b));
+  return std::nullopt;
+}
+
 }  // namespace
 
 CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
@@ -68,14 +85,17 @@ CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   sub->add_option("--stages", command.stages, "Stages to time (default: all)")->delimiter(',');
-  sub->add_option("--tables", command.tables, "Tables to print: ladder, build")
+  sub->add_option("--tables", command.tables, "Tables to print: ladder, schedulers, build")
       ->delimiter(',')
-      ->check(CLI::IsMember({"ladder", "build"}))
+      ->check(CLI::IsMember({"ladder", "schedulers", "build"}))
       ->capture_default_str();
   sub->add_option("--csv", command.csv_path, "Also write the rows as CSV");
   sub->add_option("--reference", command.reference_stage,
                   "The exact stage whose image every stage must equal (sequential takes 100 s "
                   "a frame at 1024x768; every exact stage gives its image)")
+      ->capture_default_str();
+  sub->add_option("--scheduler-structure", command.scheduler_structure,
+                  "The structure the schedulers table runs on")
       ->capture_default_str();
   sub->add_flag("--accuracy", command.accuracy,
                 "Speed against accuracy: every configuration's ms and error against the "
@@ -120,7 +140,8 @@ int run_bench_command(const BenchCommand& command) {
   const int threads = base.resolved_threads();
   std::ostringstream csv;
   csv << "table,stage,acceleration,scheduler,threads,width,height,runs,best_ms,median_ms,"
-         "speedup,mrays_per_s,rays,differing_pixels,report_ms,report_speedup\n";
+         "speedup,mrays_per_s,rays,differing_pixels,report_ms,report_speedup,bytes_per_triangle,"
+         "ratio_to_embree\n";
   std::printf("# tracelab bench: %s (%zu triangles), %dx%d, %d thread%s, k = %d, %u cores\n\n",
               scene->source.c_str(), scene->triangle_count(), base.width, base.height, threads,
               threads == 1 ? "" : "s", command.k, std::thread::hardware_concurrency());
@@ -201,20 +222,34 @@ int run_bench_command(const BenchCommand& command) {
       if (std::string(row.stage->name) == "sequential") sequential = &row;
     const double report_sequential = tracer::find_stage("sequential")->report_ms;
 
-    std::printf("## Table 3.1: stages (k-best of %d, %dx%d)\n\n", command.k, base.width,
-                base.height);
+    const StageRow* embree = nullptr;
+    for (const StageRow& row : rows)
+      if (std::string(row.stage->acceleration) == "embree") embree = &row;
+
+    std::printf("## Table 3.1: stages (k-best of %d, %dx%d, timed round-robin)\n\n", command.k,
+                base.width, base.height);
     std::printf(
         "| stage | structure + scheduler | threads | runs | best ms | median ms | "
-        "speed-up | Mrays/s | image vs sequential | report ms | report speed-up |\n");
-    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---|---:|---:|\n");
+        "speed-up | Mrays/s | bytes/triangle | vs embree | image vs %s | report ms | "
+        "report speed-up |\n",
+        reference_stage->name);
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|\n");
+    const double triangles = double(std::max<size_t>(scene->triangle_count(), 1));
     for (const StageRow& row : rows) {
       const double speedup = sequential ? sequential->timing.best_ms / row.timing.best_ms : 0.0;
       const double mrays = double(row.frame.rays.total()) / (row.timing.best_ms * 1e3);
-      const std::string check = row.differing_pixels == 0
-                                    ? "identical"
-                                    : std::to_string(row.differing_pixels) + " pixels differ";
-      char speedup_text[32] = "-";
+      const double per_triangle = double(row.frame.acceleration.bytes) / triangles;
+      const double to_embree = embree ? row.timing.best_ms / embree->timing.best_ms : 0.0;
+      char check[96] = "identical";
+      if (!row.exact) {
+        std::snprintf(check, sizeof check, "%ld pixels differ (not exact), PSNR %.1f dB",
+                      row.image_error.differing_pixels, row.image_error.psnr_db);
+      } else if (row.differing_pixels != 0) {
+        std::snprintf(check, sizeof check, "%ld pixels DIFFER", row.differing_pixels);
+      }
+      char speedup_text[32] = "-", embree_text[32] = "-";
       if (sequential) std::snprintf(speedup_text, sizeof speedup_text, "%.2fx", speedup);
+      if (embree) std::snprintf(embree_text, sizeof embree_text, "%.2f", to_embree);
       // Stages beyond the report have no report figures.
       const bool in_report = row.stage->report_ms > 0.0;
       const double report_speedup = in_report ? report_sequential / row.stage->report_ms : 0.0;
@@ -223,16 +258,16 @@ int run_bench_command(const BenchCommand& command) {
         std::snprintf(report_ms_text, sizeof report_ms_text, "%.0f", row.stage->report_ms);
         std::snprintf(report_speedup_text, sizeof report_speedup_text, "%.2fx", report_speedup);
       }
-      std::printf("| %s | %s + %s | %d | %d | %.1f | %.1f | %s | %.2f | %s | %s | %s |\n",
+      std::printf("| %s | %s + %s | %d | %d | %.1f | %.1f | %s | %.2f | %.1f | %s | %s | %s | %s |\n",
                   row.stage->name, row.stage->acceleration, row.stage->scheduler, row.threads,
                   row.timing.runs, row.timing.best_ms, row.timing.median_ms, speedup_text, mrays,
-                  check.c_str(), report_ms_text, report_speedup_text);
+                  per_triangle, embree_text, check, report_ms_text, report_speedup_text);
       csv << "stages," << row.stage->name << "," << row.stage->acceleration << ","
           << row.stage->scheduler << "," << row.threads << "," << base.width << "," << base.height
           << "," << row.timing.runs << "," << row.timing.best_ms << "," << row.timing.median_ms
           << "," << (sequential ? speedup : 0.0) << "," << mrays << "," << row.frame.rays.total()
           << "," << row.differing_pixels << "," << row.stage->report_ms << "," << report_speedup
-          << "\n";
+          << "," << per_triangle << "," << to_embree << "\n";
     }
     if (!rows.empty()) {
       const tracer::RayCounts& r = rows.front().frame.rays;
@@ -244,47 +279,108 @@ int run_bench_command(const BenchCommand& command) {
     std::printf("\n");
   }
 
-  if (has_table("build")) {
-    std::printf("## Table 3.2: octree build (k-best of %d)\n\n", command.k);
-    std::printf(
-        "| build | threads | runs | best ms | median ms | depth limit | nodes | leaves | "
-        "bytes/triangle | same tree as sequential |\n");
-    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
-    tracer::OctreeSettings octree;
-    octree.max_depth = base.bvh_depth;
-    octree.max_leaf_triangles = base.leaf_size;
-    const tracer::OctreeBvh sequential_tree(*scene, octree);
-    for (tracer::BuildMode mode : {tracer::BuildMode::sequential, tracer::BuildMode::parallel}) {
-      octree.build = mode;
+  if (has_table("schedulers")) {
+    // The pooled schedulers side by side on one structure, at 1 and at the
+    // bench's thread count, timed round-robin like the ladder.
+    struct Timed {
+      std::string label;
+      tracer::RenderSettings settings;
+      std::unique_ptr<tracer::Renderer> renderer;
       std::vector<double> samples;
-      bool same = true;
-      tracer::AccelerationStats stats;
-      const double start = now_ms();
-      for (int run = 0; run < command.k; ++run) {
-        std::fprintf(stderr, "\rbench: %s build run %d/%d", tracer::build_mode_name(mode), run + 1,
-                     command.k);
-        const double t0 = now_ms();
-        const tracer::OctreeBvh tree(*scene, octree);
-        samples.push_back(now_ms() - t0);
-        same = same && tree.same_tree(sequential_tree);
-        stats = tree.stats();
-        if (now_ms() - start > command.budget_seconds * 1e3) break;
+    };
+    std::vector<Timed> timed;
+    tracer::Image first_image;
+    for (const tracer::SchedulerKind& kind : tracer::scheduler_kinds()) {
+      if (!kind.uses_threads) continue;
+      std::vector<int> thread_counts{1};
+      if (threads > 1) thread_counts.push_back(threads);
+      for (int count : thread_counts) {
+        Timed t;
+        t.settings = base;
+        t.settings.acceleration = command.scheduler_structure;
+        t.settings.scheduler = kind.name;
+        t.settings.threads = count;
+        t.label = kind.name;
+        t.renderer = std::make_unique<tracer::Renderer>(scene);
+        tracer::Image image;
+        t.renderer->render(t.settings, image);  // warm-up and the check
+        if (first_image.rgba.empty()) first_image = image;
+        if (tracer::count_differing_pixels(image, first_image) != 0) {
+          std::fprintf(stderr, "bench: %s + %s on %d threads changed the image\n",
+                       command.scheduler_structure.c_str(), kind.name, count);
+          all_match = false;
+        }
+        timed.push_back(std::move(t));
       }
-      std::fprintf(stderr, "\n");
-      all_match = all_match && same;
-      const Timing t = summarise(samples);
-      const double per_triangle =
-          double(stats.bytes) / double(std::max<size_t>(scene->triangle_count(), 1));
-      std::printf("| %s | %s | %d | %.2f | %.2f | %d | %zu | %zu | %.1f | %s |\n",
-                  tracer::build_mode_name(mode),
-                  mode == tracer::BuildMode::parallel ? "async" : "1", t.runs, t.best_ms,
-                  t.median_ms, stats.depth_limit, stats.nodes, stats.leaves, per_triangle,
-                  same ? "yes" : "NO");
-      csv << "build," << tracer::build_mode_name(mode) << ",octree,,"
-          << (mode == tracer::BuildMode::parallel ? "async" : "1") << ",,," << t.runs << ","
-          << t.best_ms << "," << t.median_ms << ",,,,," << (same ? 0 : 1) << ",,\n";
     }
-    std::printf("\nThe report: 22 ms sequential; its parallel build lost a box.\n");
+    for (int run = 0; run < command.k; ++run)
+      for (Timed& t : timed) {
+        std::fprintf(stderr, "\rbench: schedulers round %d/%d", run + 1, command.k);
+        tracer::Image image;
+        t.samples.push_back(t.renderer->render(t.settings, image).render_ms);
+      }
+    std::fprintf(stderr, "\n");
+    std::printf("## Schedulers on %s (k-best of %d, %dx%d, timed round-robin)\n\n",
+                command.scheduler_structure.c_str(), command.k, base.width, base.height);
+    std::printf("| scheduler | threads | best ms | median ms | scaling |\n|---|---:|---:|---:|---:|\n");
+    for (const Timed& t : timed) {
+      const Timing timing = summarise(t.samples);
+      double one_thread_ms = 0.0;
+      for (const Timed& u : timed)
+        if (u.label == t.label && u.settings.threads == 1) one_thread_ms = summarise(u.samples).best_ms;
+      std::printf("| %s | %d | %.1f | %.1f | %.2fx |\n", t.label.c_str(), t.settings.threads,
+                  timing.best_ms, timing.median_ms, one_thread_ms / timing.best_ms);
+      csv << "schedulers," << t.label << "," << command.scheduler_structure << "," << t.label << ","
+          << t.settings.threads << "," << base.width << "," << base.height << "," << timing.runs
+          << "," << timing.best_ms << "," << timing.median_ms << ",,,,,,,,\n";
+    }
+    std::printf("\n");
+  }
+
+  if (has_table("build")) {
+    std::printf("## Table 3.2: builds (k-best of %d)\n\n", command.k);
+    std::printf(
+        "| structure | build | runs | best ms | median ms | depth limit | nodes | leaves | "
+        "bytes/triangle | same tree as sequential |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n");
+    for (const tracer::AccelerationKind& kind : tracer::acceleration_kinds()) {
+      if (!kind.uses_tree_settings && kind.exact) continue;  // the brute-force lists build nothing
+      tracer::RenderSettings settings = base;
+      settings.build = tracer::BuildMode::sequential;
+      const std::unique_ptr<tracer::Accelerator> sequential_tree = kind.build(*scene, settings);
+      for (tracer::BuildMode mode : {tracer::BuildMode::sequential, tracer::BuildMode::parallel}) {
+        if (!kind.uses_tree_settings && mode == tracer::BuildMode::parallel) continue;
+        settings.build = mode;
+        std::vector<double> samples;
+        std::optional<bool> same;
+        tracer::AccelerationStats stats;
+        const double start = now_ms();
+        for (int run = 0; run < command.k; ++run) {
+          std::fprintf(stderr, "\rbench: %s %s build run %d/%d", kind.name,
+                       tracer::build_mode_name(mode), run + 1, command.k);
+          const double t0 = now_ms();
+          const std::unique_ptr<tracer::Accelerator> tree = kind.build(*scene, settings);
+          samples.push_back(now_ms() - t0);
+          const std::optional<bool> equal = same_tree(*tree, *sequential_tree);
+          if (equal) same = same.value_or(true) && *equal;
+          stats = tree->stats();
+          if (now_ms() - start > command.budget_seconds * 1e3) break;
+        }
+        std::fprintf(stderr, "\n");
+        all_match = all_match && same.value_or(true);
+        const Timing t = summarise(samples);
+        const double per_triangle =
+            double(stats.bytes) / double(std::max<size_t>(scene->triangle_count(), 1));
+        std::printf("| %s | %s | %d | %.2f | %.2f | %d | %zu | %zu | %.1f | %s |\n", kind.name,
+                    kind.uses_tree_settings ? tracer::build_mode_name(mode) : "its own", t.runs,
+                    t.best_ms, t.median_ms, stats.depth_limit, stats.nodes, stats.leaves,
+                    per_triangle, !same ? "-" : *same ? "yes" : "NO");
+        csv << "build," << tracer::build_mode_name(mode) << "," << kind.name << ",,,,,"
+            << t.runs << "," << t.best_ms << "," << t.median_ms << ",,,,,"
+            << (same.value_or(true) ? 0 : 1) << ",,," << per_triangle << ",\n";
+      }
+    }
+    std::printf("\nThe report: 22 ms sequential for its octree; its parallel build lost a box.\n");
   }
   if (!command.csv_path.empty()) write_text_file(command.csv_path, csv.str());
   if (!all_match) {

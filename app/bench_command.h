@@ -16,7 +16,8 @@ struct BenchCommand {
   int k = 8;                        // k-best: the report's k
   double budget_seconds = 120.0;    // stop repeating a stage after this long (at least one run)
   std::vector<std::string> stages;  // empty: every preset
-  std::vector<std::string> tables{"ladder", "build"};
+  std::vector<std::string> tables{"ladder", "schedulers", "build"};
+  std::string scheduler_structure = "wide";  // the schedulers table's structure
   std::string csv_path;
   std::string reference_stage = "sequential";  // whose image the others must equal
   bool accuracy = false;  // speed against accuracy instead (accuracy_bench.h)

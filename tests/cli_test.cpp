@@ -248,31 +248,47 @@ TEST(Cli, BenchChecksEveryStage) {
                                            "16", "--height", "12", "--k", "1"});
   ASSERT_EQ(run.exit_code, 0) << "stderr: " << run.err;
   const size_t ladder = run.out.find("Table 3.1");
+  const size_t schedulers = run.out.find("## Schedulers");
   const size_t build = run.out.find("Table 3.2");
   ASSERT_NE(ladder, std::string::npos) << run.out;
+  ASSERT_NE(schedulers, std::string::npos) << run.out;
   ASSERT_NE(build, std::string::npos) << run.out;
-  ASSERT_LT(ladder, build);
-  std::istringstream lines(run.out.substr(ladder, build - ladder));
+  ASSERT_LT(ladder, schedulers);
+  ASSERT_LT(schedulers, build);
+  std::istringstream lines(run.out.substr(ladder, schedulers - ladder));
   std::vector<std::string> rows;
   for (std::string line; std::getline(lines, line);)
     if (line.rfind("| ", 0) == 0 && !contains(line, "| stage |")) rows.push_back(line);
   for (const StagePreset& stage : stage_presets()) {
     bool found = false;
+    // Embree is not bit-exact: its row gives its difference instead.
+    const bool exact = find_acceleration(stage.acceleration)->exact;
     for (const std::string& row : rows)
       if (row.rfind("| " + std::string(stage.name) + " |", 0) == 0) {
         found = true;
-        EXPECT_TRUE(contains(row, "| identical |")) << row;
+        EXPECT_TRUE(contains(row, exact ? "| identical |" : "(not exact)")) << row;
       }
     EXPECT_TRUE(found) << "no Table 3.1 row for " << stage.name << " in\n" << run.out;
   }
+  // Every pooled scheduler at 1 and 2 threads.
+  int scheduler_rows = 0;
+  std::istringstream scheduler_lines(run.out.substr(schedulers, build - schedulers));
+  for (std::string line; std::getline(scheduler_lines, line);)
+    for (const SchedulerKind& kind : scheduler_kinds())
+      if (kind.uses_threads && line.rfind("| " + std::string(kind.name) + " |", 0) == 0)
+        ++scheduler_rows;
+  int pooled = 0;
+  for (const SchedulerKind& kind : scheduler_kinds()) pooled += kind.uses_threads;
+  EXPECT_EQ(scheduler_rows, 2 * pooled) << run.out;
+  // Sequential and parallel builds of octree, sah and wide: the same tree.
   int same_tree_rows = 0;
   std::istringstream build_lines(run.out.substr(build));
   for (std::string line; std::getline(build_lines, line);)
-    if (line.rfind("| sequential |", 0) == 0 || line.rfind("| parallel |", 0) == 0) {
+    if (contains(line, "| sequential |") || contains(line, "| parallel |")) {
       ++same_tree_rows;
       EXPECT_TRUE(contains(line, "| yes |")) << line;
     }
-  EXPECT_EQ(same_tree_rows, 2) << run.out;
+  EXPECT_EQ(same_tree_rows, 6) << run.out;
 }
 
 }  // namespace

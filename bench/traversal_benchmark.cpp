@@ -2,7 +2,7 @@
 // row of tracer::acceleration_kinds() on a fixed set of primary camera rays.
 // BM_Frame/<structure>+<scheduler>/<scene>/threads:N: whole Whitted frames
 // through tracer::Renderer, for the pooled schedulers side by side on the
-// octree and the SAH BVH; each image must first equal the one the same
+// octree, the SAH BVH, the wide BVH and Embree (when built); each image must first equal the one the same
 // structure gives with the sequential scheduler.
 // Items are rays. Before any time is taken, each structure's answers on those
 // rays must equal the flat structure's bit for bit (tinybvh's rule, STYLE.md
@@ -45,7 +45,7 @@ std::vector<TraversalScene> traversal_scenes() {
           {shared_scene("CornellBox-Water"), report_view}};
 }
 
-// Brute-force structures (stats().nodes == 0) test every triangle for every
+// Brute-force structures (nested, flat) test every triangle for every
 // ray, so they get a coarser grid. Both grids are 4:3 and see the same view.
 struct RayGrid {
   int width = 0;
@@ -164,7 +164,7 @@ class TraversalCase {
     if (!scene) return error;
     const tracer::RenderSettings settings;  // the CLI's defaults: auto depth, leaf size 8
     accel_ = kind_.build(*scene, settings);
-    const bool brute_force = accel_->stats().nodes == 0;
+    const bool brute_force = !kind_.uses_tree_settings && kind_.exact;  // nested, flat
     rays_ = make_camera_rays(scene_, *scene, brute_force ? kBruteForceGrid : kTreeGrid);
     const Reference& reference = flat_reference(scene_.file, *scene, rays_);
 
@@ -181,6 +181,19 @@ class TraversalCase {
       if (occluded != reference.occluded[i] && occluded_mismatches++ == 0) first_occluded = i;
     }
     const std::string what = std::string(kind_.name) + " on " + scene_.file.name + ": ";
+    if (!kind_.exact) {
+      // Embree: its own triangle test, so the same triangle (not the same
+      // bits) on at least 99.99% of the rays, as tests/embree_scene_test.cpp.
+      size_t other_triangle = 0;
+      tracer::TraversalCounters unused;
+      for (size_t i = 0; i < rays_.rays.size(); ++i)
+        other_triangle +=
+            accel_->closest_hit(rays_.rays[i], unused).triangle != reference.closest[i].triangle;
+      if (double(other_triangle) > 1e-4 * double(rays_.rays.size()))
+        return what + std::to_string(other_triangle) + " of " +
+               std::to_string(rays_.rays.size()) + " rays hit another triangle than flat";
+      return {};
+    }
     if (closest_mismatches > 0) {
       return what + std::to_string(closest_mismatches) + " of " +
              std::to_string(rays_.rays.size()) + " closest hits differ from flat; first at " +
@@ -326,9 +339,9 @@ class FrameCase {
 
 bool register_frame_benchmarks() {
   for (const TraversalScene& scene : traversal_scenes())
-    for (const char* acceleration : {"octree", "sah"})
+    for (const char* acceleration : {"octree", "sah", "wide", "embree"})
       for (const tracer::SchedulerKind& scheduler : tracer::scheduler_kinds()) {
-        if (!scheduler.uses_threads) continue;
+        if (!scheduler.uses_threads || !tracer::find_acceleration(acceleration)) continue;
         for (int threads : {1, 2}) {
           auto c = std::make_shared<FrameCase>(acceleration, scheduler.name, threads, scene);
           const std::string name = std::string("BM_Frame/") + acceleration + "+" + scheduler.name +
@@ -395,9 +408,12 @@ class PrimaryRaysCase {
     for (const tracer::RayPacket& packet : packets_) {
       tracer::Hit hits[tracer::RayPacket::kSize];
       accel_->closest_hit_packet(packet, hits, unused);
-      for (int i = 0; i < packet.count; ++i)
-        if (!same_hit(hits[i], accel_->closest_hit(packet.rays[i], unused)))
+      for (int i = 0; i < packet.count; ++i) {
+        const tracer::Hit single = accel_->closest_hit(packet.rays[i], unused);
+        // Exact structures: bit for bit. Embree: the same triangle.
+        if (kind_.exact ? !same_hit(hits[i], single) : hits[i].triangle != single.triangle)
           return std::string(kind_.name) + ": a packet's hit differs from the single ray's";
+      }
     }
     return {};
   }
@@ -413,7 +429,7 @@ class PrimaryRaysCase {
 bool register_primary_ray_benchmarks() {
   for (const TraversalScene& scene : traversal_scenes())
     for (const tracer::AccelerationKind& kind : tracer::acceleration_kinds()) {
-      if (!kind.uses_tree_settings) continue;  // brute force: minutes per iteration
+      if (!kind.uses_tree_settings && kind.exact) continue;  // brute force: minutes per iteration
       auto c = std::make_shared<PrimaryRaysCase>(kind, scene);
       for (const bool packets : {false, true}) {
         const std::string name = std::string("BM_PrimaryRays/") + kind.name + "/" +

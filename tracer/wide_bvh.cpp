@@ -243,11 +243,12 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
       best_t[lane] = kInfinity;
     }
     RayLanes8 rays;
-    __m256 inv[3];
+    __m256 inv[3], origin_scaled[3];
     for (int axis = 0; axis < 3; ++axis) {
       rays.origin[axis] = _mm256_load_ps(origin[axis]);
       rays.direction[axis] = _mm256_load_ps(direction[axis]);
       inv[axis] = _mm256_load_ps(inv_direction[axis]);
+      origin_scaled[axis] = _mm256_mul_ps(rays.origin[axis], inv[axis]);
     }
     rays.t_min = _mm256_load_ps(t_min);
     __m256 best = _mm256_set1_ps(kInfinity);
@@ -266,6 +267,17 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
       if (active == 0) continue;
       if (entry.count > 0) {
         counters.triangles_tested += uint64_t(entry.count) * uint64_t(__builtin_popcount(active));
+        // Fewer rays than triangles: each ray against the leaf 8 triangles
+        // at a time, as closest_hit() does (the same arithmetic either way).
+        if (uint32_t(__builtin_popcount(active)) < entry.count) {
+          for (uint32_t mask = active; mask != 0; mask &= mask - 1) {
+            const int lane = __builtin_ctz(mask);
+            triangles_.closest_in_range(packet.rays[lane], entry.child, entry.count, hits[lane]);
+            best_t[lane] = hits[lane].t;
+          }
+          best = _mm256_load_ps(best_t);
+          continue;
+        }
         for (uint32_t i = entry.child; i < entry.child + entry.count; ++i) {
           TriangleLanes8 triangle;
           for (int axis = 0; axis < 3; ++axis) {
@@ -304,8 +316,13 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
           // blendv picks by the sign bit: hi is the near plane where inv < 0 (-0.0 too).
           const __m256 near_plane = _mm256_blendv_ps(box_lo, box_hi, inv[axis]);
           const __m256 far_plane = _mm256_blendv_ps(box_hi, box_lo, inv[axis]);
-          const __m256 t_near = _mm256_mul_ps(_mm256_sub_ps(near_plane, rays.origin[axis]), inv[axis]);
-          const __m256 t_far = _mm256_mul_ps(_mm256_sub_ps(far_plane, rays.origin[axis]), inv[axis]);
+          // plane * inv - origin * inv in one fused step (as Embree does):
+          // other rounding than intersect_box(), but boxes only cull, and
+          // the padding of every box (binned_sah_builder.cpp) is far wider
+          // than either rounding. Where inv is infinite both forms give NaN
+          // or the right infinity, and NaN never narrows the interval.
+          const __m256 t_near = _mm256_fmsub_ps(near_plane, inv[axis], origin_scaled[axis]);
+          const __m256 t_far = _mm256_fmsub_ps(far_plane, inv[axis], origin_scaled[axis]);
           lo = _mm256_max_ps(t_near, lo);
           hi = _mm256_min_ps(t_far, hi);
         }

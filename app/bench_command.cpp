@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -12,7 +14,10 @@
 #include "app/stability_bench.h"
 #include "app/stats_json.h"
 #include "tracer/error.h"
+#include "tracer/image_error.h"
 #include "tracer/octree_bvh.h"
+#include "tracer/sah_bvh.h"
+#include "tracer/wide_bvh.h"
 #include "tracer/renderer.h"
 #include "tracer/stage_table.h"
 
@@ -46,7 +51,22 @@ struct StageRow {
   Timing timing;
   tracer::FrameStats frame;
   long differing_pixels;
+  bool exact = true;                // the structure promises the sequential image
+  tracer::ImageError image_error{};  // against the reference, for a structure that is not exact
 };
+
+// Whether two builds of one structure are the same tree; empty when the
+// structure has no such notion (Embree's build is its own).
+std::optional<bool> same_tree(const tracer::Accelerator& a, const tracer::Accelerator& b) {
+  if (const auto* octree = dynamic_cast<const tracer::OctreeBvh*>(&a))
+    return octree->same_tree(dynamic_cast<const tracer::OctreeBvh&>(b));
+  if (const auto* sah = dynamic_cast<const tracer::SahBvh*>(&a))
+    return sah->same_tree(dynamic_cast<const tracer::SahBvh&>(b));
+  using Wide = tracer::WideBvh<tracer::kWideBvhWidth>;
+  if (const auto* wide = dynamic_cast<const Wide*>(&a))
+    return wide->same_tree(dynamic_cast<const Wide&>(b));
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -66,11 +86,18 @@ CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   sub->add_option("--stages", command.stages, "Stages to time (default: all)")->delimiter(',');
-  sub->add_option("--tables", command.tables, "Tables to print: ladder, build")
+  sub->add_option("--tables", command.tables, "Tables to print: ladder, schedulers, build")
       ->delimiter(',')
-      ->check(CLI::IsMember({"ladder", "build"}))
+      ->check(CLI::IsMember({"ladder", "schedulers", "build"}))
       ->capture_default_str();
   sub->add_option("--csv", command.csv_path, "Also write the rows as CSV");
+  sub->add_option("--reference", command.reference_stage,
+                  "The exact stage whose image every stage must equal (sequential takes 100 s "
+                  "a frame at 1024x768; every exact stage gives its image)")
+      ->capture_default_str();
+  sub->add_option("--scheduler-structure", command.scheduler_structure,
+                  "The structure the schedulers table runs on")
+      ->capture_default_str();
   sub->add_flag("--accuracy", command.accuracy,
                 "Speed against accuracy: every configuration's ms and error against the "
                 "view's reference (default size 128x96, k 3)");
@@ -118,77 +145,116 @@ int run_bench_command(const BenchCommand& command) {
   const int threads = base.resolved_threads();
   std::ostringstream csv;
   csv << "table,stage,acceleration,scheduler,threads,width,height,runs,best_ms,median_ms,"
-         "speedup,mrays_per_s,rays,differing_pixels,report_ms,report_speedup\n";
+         "speedup,mrays_per_s,rays,differing_pixels,report_ms,report_speedup,bytes_per_triangle,"
+         "ratio_to_embree\n";
   std::printf("# tracelab bench: %s (%zu triangles), %dx%d, %d thread%s, k = %d, %u cores\n\n",
               scene->source.c_str(), scene->triangle_count(), base.width, base.height, threads,
               threads == 1 ? "" : "s", command.k, std::thread::hardware_concurrency());
 
   bool all_match = true;
   if (has_table("ladder")) {
-    // The reference image is the sequential stage's. When that stage is timed
-    // too it goes first and its warm-up run is the reference; otherwise it is
+    // The reference image is the reference stage's (sequential unless
+    // --reference names another exact stage). When that stage is timed too
+    // it goes first and its warm-up run is the reference; otherwise it is
     // rendered once, untimed.
-    const auto is_sequential = [](const tracer::StagePreset* stage) {
-      return std::string(stage->name) == "sequential";
+    const tracer::StagePreset* reference_stage = tracer::find_stage(command.reference_stage);
+    if (!reference_stage)
+      throw tracer::InputError("--reference: unknown stage '" + command.reference_stage +
+                               "' (known: " + tracer::stage_names() + ")");
+    if (!tracer::find_acceleration(reference_stage->acceleration)->exact)
+      throw tracer::InputError("--reference: " + command.reference_stage +
+                               " is not bit-exact; pick an exact stage");
+    const auto is_reference = [&](const tracer::StagePreset* stage) {
+      return stage == reference_stage;
     };
-    std::stable_partition(stages.begin(), stages.end(), is_sequential);
+    std::stable_partition(stages.begin(), stages.end(), is_reference);
     tracer::Image reference;
-    if (stages.empty() || !is_sequential(stages.front())) {
+    if (stages.empty() || !is_reference(stages.front())) {
       tracer::RenderSettings s = base;
-      s.acceleration = "nested";
-      s.scheduler = "sequential";
-      std::fprintf(stderr, "bench: reference image (sequential)...\n");
+      s.acceleration = reference_stage->acceleration;
+      s.scheduler = reference_stage->scheduler;
+      std::fprintf(stderr, "bench: reference image (%s)...\n", reference_stage->name);
       tracer::Renderer renderer(scene);
       renderer.render(s, reference);
     }
+    // Every stage keeps its renderer, and the timed runs go round-robin over
+    // the stages: on a shared machine a burst of load then hits every stage
+    // alike instead of one.
+    struct Timed {
+      tracer::RenderSettings settings;
+      std::unique_ptr<tracer::Renderer> renderer;
+      std::vector<double> samples;
+      double spent_ms = 0.0;
+    };
     std::vector<StageRow> rows;
+    std::vector<Timed> timed;
     for (const tracer::StagePreset* stage : stages) {
-      tracer::RenderSettings s = base;
-      s.acceleration = stage->acceleration;
-      s.scheduler = stage->scheduler;
-      tracer::Renderer renderer(scene);
-      renderer.prepare(s);
+      Timed t;
+      t.settings = base;
+      t.settings.acceleration = stage->acceleration;
+      t.settings.scheduler = stage->scheduler;
+      t.renderer = std::make_unique<tracer::Renderer>(scene);
       tracer::Image image;
       StageRow row{stage, 0, {}, {}, 0};
       // Warm-up run, and the check before any time is reported.
       std::fprintf(stderr, "bench: %-12s warm-up and image check\n", stage->name);
-      row.frame = renderer.render(s, image);
-      if (is_sequential(stage)) reference = image;
+      row.frame = t.renderer->render(t.settings, image);
+      if (is_reference(stage)) reference = image;
       row.threads = row.frame.threads;
       row.differing_pixels = tracer::count_differing_pixels(image, reference);
-      all_match = all_match && row.differing_pixels == 0;
-      std::vector<double> samples;
-      const double start = now_ms();
-      for (int run = 0; run < command.k; ++run) {
-        std::fprintf(stderr, "\rbench: %-12s run %d/%d", stage->name, run + 1, command.k);
-        std::fflush(stderr);
-        samples.push_back(renderer.render(s, image).render_ms);
-        if (now_ms() - start > command.budget_seconds * 1e3) break;
-      }
-      std::fprintf(stderr, "\rbench: %-12s %d runs, best %.1f ms\n", stage->name,
-                   int(samples.size()), *std::min_element(samples.begin(), samples.end()));
-      row.timing = summarise(samples);
+      row.exact = tracer::find_acceleration(stage->acceleration)->exact;
+      if (row.exact) all_match = all_match && row.differing_pixels == 0;
+      if (!row.exact) row.image_error = tracer::measure_error(tracer::to_display(image), tracer::to_display(reference));
       rows.push_back(row);
+      timed.push_back(std::move(t));
     }
+    for (int run = 0; run < command.k; ++run)
+      for (size_t i = 0; i < timed.size(); ++i) {
+        Timed& t = timed[i];
+        if (run > 0 && t.spent_ms > command.budget_seconds * 1e3) continue;
+        std::fprintf(stderr, "\rbench: round %d/%d, %-12s", run + 1, command.k,
+                     rows[i].stage->name);
+        std::fflush(stderr);
+        tracer::Image image;
+        const double start = now_ms();
+        t.samples.push_back(t.renderer->render(t.settings, image).render_ms);
+        t.spent_ms += now_ms() - start;
+      }
+    std::fprintf(stderr, "\n");
+    for (size_t i = 0; i < rows.size(); ++i) rows[i].timing = summarise(timed[i].samples);
     const StageRow* sequential = nullptr;
     for (const StageRow& row : rows)
       if (std::string(row.stage->name) == "sequential") sequential = &row;
     const double report_sequential = tracer::find_stage("sequential")->report_ms;
 
-    std::printf("## Table 3.1: stages (k-best of %d, %dx%d)\n\n", command.k, base.width,
-                base.height);
+    const StageRow* embree = nullptr;
+    for (const StageRow& row : rows)
+      if (std::string(row.stage->acceleration) == "embree") embree = &row;
+
+    std::printf("## Table 3.1: stages (k-best of %d, %dx%d, timed round-robin)\n\n", command.k,
+                base.width, base.height);
     std::printf(
         "| stage | structure + scheduler | threads | runs | best ms | median ms | "
-        "speed-up | Mrays/s | image vs sequential | report ms | report speed-up |\n");
-    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---|---:|---:|\n");
+        "speed-up | Mrays/s | bytes/triangle | vs embree | image vs %s | report ms | "
+        "report speed-up |\n",
+        reference_stage->name);
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|\n");
+    const double triangles = double(std::max<size_t>(scene->triangle_count(), 1));
     for (const StageRow& row : rows) {
       const double speedup = sequential ? sequential->timing.best_ms / row.timing.best_ms : 0.0;
       const double mrays = double(row.frame.rays.total()) / (row.timing.best_ms * 1e3);
-      const std::string check = row.differing_pixels == 0
-                                    ? "identical"
-                                    : std::to_string(row.differing_pixels) + " pixels differ";
-      char speedup_text[32] = "-";
+      const double per_triangle = double(row.frame.acceleration.bytes) / triangles;
+      const double to_embree = embree ? row.timing.best_ms / embree->timing.best_ms : 0.0;
+      char check[96] = "identical";
+      if (!row.exact) {
+        std::snprintf(check, sizeof check, "%ld pixels differ (not exact), PSNR %.1f dB",
+                      row.image_error.differing_pixels, row.image_error.psnr_db);
+      } else if (row.differing_pixels != 0) {
+        std::snprintf(check, sizeof check, "%ld pixels DIFFER", row.differing_pixels);
+      }
+      char speedup_text[32] = "-", embree_text[32] = "-";
       if (sequential) std::snprintf(speedup_text, sizeof speedup_text, "%.2fx", speedup);
+      if (embree) std::snprintf(embree_text, sizeof embree_text, "%.2f", to_embree);
       // Stages beyond the report have no report figures.
       const bool in_report = row.stage->report_ms > 0.0;
       const double report_speedup = in_report ? report_sequential / row.stage->report_ms : 0.0;
@@ -197,16 +263,16 @@ int run_bench_command(const BenchCommand& command) {
         std::snprintf(report_ms_text, sizeof report_ms_text, "%.0f", row.stage->report_ms);
         std::snprintf(report_speedup_text, sizeof report_speedup_text, "%.2fx", report_speedup);
       }
-      std::printf("| %s | %s + %s | %d | %d | %.1f | %.1f | %s | %.2f | %s | %s | %s |\n",
+      std::printf("| %s | %s + %s | %d | %d | %.1f | %.1f | %s | %.2f | %.1f | %s | %s | %s | %s |\n",
                   row.stage->name, row.stage->acceleration, row.stage->scheduler, row.threads,
                   row.timing.runs, row.timing.best_ms, row.timing.median_ms, speedup_text, mrays,
-                  check.c_str(), report_ms_text, report_speedup_text);
+                  per_triangle, embree_text, check, report_ms_text, report_speedup_text);
       csv << "stages," << row.stage->name << "," << row.stage->acceleration << ","
           << row.stage->scheduler << "," << row.threads << "," << base.width << "," << base.height
           << "," << row.timing.runs << "," << row.timing.best_ms << "," << row.timing.median_ms
           << "," << (sequential ? speedup : 0.0) << "," << mrays << "," << row.frame.rays.total()
           << "," << row.differing_pixels << "," << row.stage->report_ms << "," << report_speedup
-          << "\n";
+          << "," << per_triangle << "," << to_embree << "\n";
     }
     if (!rows.empty()) {
       const tracer::RayCounts& r = rows.front().frame.rays;
@@ -218,47 +284,108 @@ int run_bench_command(const BenchCommand& command) {
     std::printf("\n");
   }
 
-  if (has_table("build")) {
-    std::printf("## Table 3.2: octree build (k-best of %d)\n\n", command.k);
-    std::printf(
-        "| build | threads | runs | best ms | median ms | depth limit | nodes | leaves | "
-        "bytes/triangle | same tree as sequential |\n");
-    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
-    tracer::OctreeSettings octree;
-    octree.max_depth = base.bvh_depth;
-    octree.max_leaf_triangles = base.leaf_size;
-    const tracer::OctreeBvh sequential_tree(*scene, octree);
-    for (tracer::BuildMode mode : {tracer::BuildMode::sequential, tracer::BuildMode::parallel}) {
-      octree.build = mode;
+  if (has_table("schedulers")) {
+    // The pooled schedulers side by side on one structure, at 1 and at the
+    // bench's thread count, timed round-robin like the ladder.
+    struct Timed {
+      std::string label;
+      tracer::RenderSettings settings;
+      std::unique_ptr<tracer::Renderer> renderer;
       std::vector<double> samples;
-      bool same = true;
-      tracer::AccelerationStats stats;
-      const double start = now_ms();
-      for (int run = 0; run < command.k; ++run) {
-        std::fprintf(stderr, "\rbench: %s build run %d/%d", tracer::build_mode_name(mode), run + 1,
-                     command.k);
-        const double t0 = now_ms();
-        const tracer::OctreeBvh tree(*scene, octree);
-        samples.push_back(now_ms() - t0);
-        same = same && tree.same_tree(sequential_tree);
-        stats = tree.stats();
-        if (now_ms() - start > command.budget_seconds * 1e3) break;
+    };
+    std::vector<Timed> timed;
+    tracer::Image first_image;
+    for (const tracer::SchedulerKind& kind : tracer::scheduler_kinds()) {
+      if (!kind.uses_threads) continue;
+      std::vector<int> thread_counts{1};
+      if (threads > 1) thread_counts.push_back(threads);
+      for (int count : thread_counts) {
+        Timed t;
+        t.settings = base;
+        t.settings.acceleration = command.scheduler_structure;
+        t.settings.scheduler = kind.name;
+        t.settings.threads = count;
+        t.label = kind.name;
+        t.renderer = std::make_unique<tracer::Renderer>(scene);
+        tracer::Image image;
+        t.renderer->render(t.settings, image);  // warm-up and the check
+        if (first_image.rgba.empty()) first_image = image;
+        if (tracer::count_differing_pixels(image, first_image) != 0) {
+          std::fprintf(stderr, "bench: %s + %s on %d threads changed the image\n",
+                       command.scheduler_structure.c_str(), kind.name, count);
+          all_match = false;
+        }
+        timed.push_back(std::move(t));
       }
-      std::fprintf(stderr, "\n");
-      all_match = all_match && same;
-      const Timing t = summarise(samples);
-      const double per_triangle =
-          double(stats.bytes) / double(std::max<size_t>(scene->triangle_count(), 1));
-      std::printf("| %s | %s | %d | %.2f | %.2f | %d | %zu | %zu | %.1f | %s |\n",
-                  tracer::build_mode_name(mode),
-                  mode == tracer::BuildMode::parallel ? "async" : "1", t.runs, t.best_ms,
-                  t.median_ms, stats.depth_limit, stats.nodes, stats.leaves, per_triangle,
-                  same ? "yes" : "NO");
-      csv << "build," << tracer::build_mode_name(mode) << ",octree,,"
-          << (mode == tracer::BuildMode::parallel ? "async" : "1") << ",,," << t.runs << ","
-          << t.best_ms << "," << t.median_ms << ",,,,," << (same ? 0 : 1) << ",,\n";
     }
-    std::printf("\nThe report: 22 ms sequential; its parallel build lost a box.\n");
+    for (int run = 0; run < command.k; ++run)
+      for (Timed& t : timed) {
+        std::fprintf(stderr, "\rbench: schedulers round %d/%d", run + 1, command.k);
+        tracer::Image image;
+        t.samples.push_back(t.renderer->render(t.settings, image).render_ms);
+      }
+    std::fprintf(stderr, "\n");
+    std::printf("## Schedulers on %s (k-best of %d, %dx%d, timed round-robin)\n\n",
+                command.scheduler_structure.c_str(), command.k, base.width, base.height);
+    std::printf("| scheduler | threads | best ms | median ms | scaling |\n|---|---:|---:|---:|---:|\n");
+    for (const Timed& t : timed) {
+      const Timing timing = summarise(t.samples);
+      double one_thread_ms = 0.0;
+      for (const Timed& u : timed)
+        if (u.label == t.label && u.settings.threads == 1) one_thread_ms = summarise(u.samples).best_ms;
+      std::printf("| %s | %d | %.1f | %.1f | %.2fx |\n", t.label.c_str(), t.settings.threads,
+                  timing.best_ms, timing.median_ms, one_thread_ms / timing.best_ms);
+      csv << "schedulers," << t.label << "," << command.scheduler_structure << "," << t.label << ","
+          << t.settings.threads << "," << base.width << "," << base.height << "," << timing.runs
+          << "," << timing.best_ms << "," << timing.median_ms << ",,,,,,,,\n";
+    }
+    std::printf("\n");
+  }
+
+  if (has_table("build")) {
+    std::printf("## Table 3.2: builds (k-best of %d)\n\n", command.k);
+    std::printf(
+        "| structure | build | runs | best ms | median ms | depth limit | nodes | leaves | "
+        "bytes/triangle | same tree as sequential |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n");
+    for (const tracer::AccelerationKind& kind : tracer::acceleration_kinds()) {
+      if (!kind.uses_tree_settings && kind.exact) continue;  // the brute-force lists build nothing
+      tracer::RenderSettings settings = base;
+      settings.build = tracer::BuildMode::sequential;
+      const std::unique_ptr<tracer::Accelerator> sequential_tree = kind.build(*scene, settings);
+      for (tracer::BuildMode mode : {tracer::BuildMode::sequential, tracer::BuildMode::parallel}) {
+        if (!kind.uses_tree_settings && mode == tracer::BuildMode::parallel) continue;
+        settings.build = mode;
+        std::vector<double> samples;
+        std::optional<bool> same;
+        tracer::AccelerationStats stats;
+        const double start = now_ms();
+        for (int run = 0; run < command.k; ++run) {
+          std::fprintf(stderr, "\rbench: %s %s build run %d/%d", kind.name,
+                       tracer::build_mode_name(mode), run + 1, command.k);
+          const double t0 = now_ms();
+          const std::unique_ptr<tracer::Accelerator> tree = kind.build(*scene, settings);
+          samples.push_back(now_ms() - t0);
+          const std::optional<bool> equal = same_tree(*tree, *sequential_tree);
+          if (equal) same = same.value_or(true) && *equal;
+          stats = tree->stats();
+          if (now_ms() - start > command.budget_seconds * 1e3) break;
+        }
+        std::fprintf(stderr, "\n");
+        all_match = all_match && same.value_or(true);
+        const Timing t = summarise(samples);
+        const double per_triangle =
+            double(stats.bytes) / double(std::max<size_t>(scene->triangle_count(), 1));
+        std::printf("| %s | %s | %d | %.2f | %.2f | %d | %zu | %zu | %.1f | %s |\n", kind.name,
+                    kind.uses_tree_settings ? tracer::build_mode_name(mode) : "its own", t.runs,
+                    t.best_ms, t.median_ms, stats.depth_limit, stats.nodes, stats.leaves,
+                    per_triangle, !same ? "-" : *same ? "yes" : "NO");
+        csv << "build," << tracer::build_mode_name(mode) << "," << kind.name << ",,,,,"
+            << t.runs << "," << t.best_ms << "," << t.median_ms << ",,,,,"
+            << (same.value_or(true) ? 0 : 1) << ",,," << per_triangle << ",\n";
+      }
+    }
+    std::printf("\nThe report: 22 ms sequential for its octree; its parallel build lost a box.\n");
   }
   if (!command.csv_path.empty()) write_text_file(command.csv_path, csv.str());
   if (!all_match) {

@@ -23,6 +23,7 @@
 #include "tracer/renderer.h"
 #include "tracer/sah_bvh.h"
 #include "tracer/stage_table.h"
+#include "tracer/wide_bvh.h"
 
 namespace tracer {
 namespace {
@@ -53,9 +54,13 @@ std::vector<std::pair<std::string, std::string>> pairs_to_check() {
     const std::pair<std::string, std::string> pair{acceleration, scheduler};
     if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
   };
-  for (const StagePreset& stage : stage_presets()) add(stage.acceleration, stage.scheduler);
+  // A structure that is not exact (Embree) has its own agreement test instead.
+  const auto exact = [](const char* name) { return find_acceleration(name)->exact; };
+  for (const StagePreset& stage : stage_presets())
+    if (exact(stage.acceleration)) add(stage.acceleration, stage.scheduler);
   for (const AccelerationKind& acceleration : acceleration_kinds())
-    for (const SchedulerKind& scheduler : scheduler_kinds()) add(acceleration.name, scheduler.name);
+    for (const SchedulerKind& scheduler : scheduler_kinds())
+      if (acceleration.exact) add(acceleration.name, scheduler.name);
   return pairs;
 }
 
@@ -305,6 +310,12 @@ std::vector<NamedStructure> structures_under_test(const Scene& scene) {
         structures.push_back({"sah depth " + std::to_string(depth) + " leaf " +
                                   std::to_string(leaf) + " " + build_mode_name(build),
                               std::make_unique<SahBvh>(scene, config)});
+        structures.push_back({"wide4 depth " + std::to_string(depth) + " leaf " +
+                                  std::to_string(leaf) + " " + build_mode_name(build),
+                              std::make_unique<WideBvh<4>>(scene, config)});
+        structures.push_back({"wide8 depth " + std::to_string(depth) + " leaf " +
+                                  std::to_string(leaf) + " " + build_mode_name(build),
+                              std::make_unique<WideBvh<8>>(scene, config)});
       }
   return structures;
 }
@@ -332,6 +343,27 @@ void expect_closest_hits_identical(const std::string& path, int width = 40, int 
     }
     EXPECT_EQ(mismatches, 0) << s.name << " differs from flat on " << mismatches << " of "
                              << rays.size() << " rays";
+    if (!s.structure->traces_packets()) continue;
+    // The packet kernel, on packets of 8 consecutive rays (and a short last one).
+    int packet_mismatches = 0;
+    for (size_t first = 0; first < rays.size(); first += RayPacket::kSize) {
+      RayPacket packet;
+      packet.count = int(std::min<size_t>(RayPacket::kSize, rays.size() - first));
+      std::copy(rays.begin() + long(first), rays.begin() + long(first) + packet.count,
+                packet.rays);
+      Hit hits[RayPacket::kSize];
+      TraversalCounters counters;
+      s.structure->closest_hit_packet(packet, hits, counters);
+      for (int i = 0; i < packet.count; ++i) {
+        const Hit expected = flat.closest_hit(packet.rays[i], counters);
+        if (same_bits(hits[i], expected)) continue;
+        if (++packet_mismatches <= 5)
+          ADD_FAILURE() << s.name << " packet lane " << i << ": " << describe(hits[i])
+                        << ", flat: " << describe(expected) << "; " << describe(packet.rays[i]);
+      }
+    }
+    EXPECT_EQ(packet_mismatches, 0) << s.name << " packets differ from flat on "
+                                    << packet_mismatches << " of " << rays.size() << " rays";
   }
 }
 

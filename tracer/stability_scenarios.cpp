@@ -43,11 +43,13 @@ RenderSettings small_frame(bool quick) {
   return s;
 }
 
-// Every preset's pair, the stages the report and the project define.
+// Every exact preset's pair: the stages that promise sequential's image bit
+// for bit. Embree, with its own triangle test, is measured in the bench.
 std::vector<std::pair<std::string, std::string>> stage_pairs() {
   std::vector<std::pair<std::string, std::string>> pairs;
   for (const StagePreset& stage : stage_presets())
-    pairs.emplace_back(stage.acceleration, stage.scheduler);
+    if (find_acceleration(stage.acceleration)->exact)
+      pairs.emplace_back(stage.acceleration, stage.scheduler);
   return pairs;
 }
 
@@ -255,10 +257,13 @@ Results axis_rays(const StabilityOptions& o) {
       shadow.t_max = want.found() ? want.t * 0.5f : 1e30f;
       if (structure->occluded(shadow, c) != flat.occluded(shadow, c)) ++disagree;
     }
+    // A non-exact kernel may round a hit differently; it must still not
+    // produce NaN, and its differences are reported.
     results.push_back({"axis-rays", "default.obj", kind.name,
                        count_text(disagree, long(rays.size()) * 2, "answers differ from flat") +
                            ", " + std::to_string(hits) + " hits, " + std::to_string(nan) + " NaN",
-                       double(disagree + nan), "0 differ, no NaN", disagree == 0 && nan == 0});
+                       double(disagree + nan), kind.exact ? "0 differ, no NaN" : "no NaN",
+                       (disagree == 0 || !kind.exact) && nan == 0});
   }
   return results;
 }

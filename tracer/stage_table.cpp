@@ -1,5 +1,8 @@
 #include "tracer/stage_table.h"
 
+#if defined(TRACELAB_HAS_EMBREE)
+#include "tracer/embree_scene.h"
+#endif
 #include "tracer/flat_triangles.h"
 #include "tracer/nested_shapes.h"
 #include "tracer/octree_bvh.h"
@@ -8,6 +11,10 @@
 #include "tracer/sah_bvh.h"
 #include "tracer/sequential_scheduler.h"
 #include "tracer/tile_scheduler.h"
+#if defined(TRACELAB_HAS_TBB)
+#include "tracer/tbb_scheduler.h"
+#endif
+#include "tracer/wide_bvh.h"
 
 namespace tracer {
 namespace {
@@ -20,12 +27,20 @@ std::unique_ptr<Accelerator> build_octree(const Scene& scene, const RenderSettin
   return std::make_unique<OctreeBvh>(scene, octree);
 }
 
-std::unique_ptr<Accelerator> build_sah(const Scene& scene, const RenderSettings& s) {
+BinnedSahBuilder::Config sah_config(const RenderSettings& s) {
   BinnedSahBuilder::Config sah;
   sah.max_depth = s.bvh_depth;
   sah.max_leaf_triangles = s.leaf_size;
   sah.build = s.build;
-  return std::make_unique<SahBvh>(scene, sah);
+  return sah;
+}
+
+std::unique_ptr<Accelerator> build_sah(const Scene& scene, const RenderSettings& s) {
+  return std::make_unique<SahBvh>(scene, sah_config(s));
+}
+
+std::unique_ptr<Accelerator> build_wide(const Scene& scene, const RenderSettings& s) {
+  return std::make_unique<WideBvh<kWideBvhWidth>>(scene, sah_config(s));
 }
 
 constexpr AccelerationKind kAccelerations[] = {
@@ -40,6 +55,16 @@ constexpr AccelerationKind kAccelerations[] = {
     {"octree", "the report's BVH: octree of boxes, exact triangle-box overlap", true,
      build_octree},
     {"sah", "binary BVH, binned SAH (Wald 2007), nearer child first", true, build_sah},
+    {"wide", "8-wide BVH collapsed from the SAH tree, all child boxes in one AVX pass", true,
+     build_wide},
+#if defined(TRACELAB_HAS_EMBREE)
+    {"embree", "Intel Embree 3 (rtcIntersect1/8, rtcOccluded1): the reference, not bit-exact",
+     false,
+     [](const Scene& scene, const RenderSettings&) -> std::unique_ptr<Accelerator> {
+       return std::make_unique<EmbreeScene>(scene);
+     },
+     false},
+#endif
 };
 
 constexpr SchedulerKind kSchedulers[] = {
@@ -55,6 +80,12 @@ constexpr SchedulerKind kSchedulers[] = {
      [](int threads) -> std::unique_ptr<Scheduler> {
        return std::make_unique<TileScheduler>(threads);
      }},
+#if defined(TRACELAB_HAS_TBB)
+    {"tbb", "oneTBB parallel_for over the same tiles, in a task_arena of N threads", true,
+     [](int threads) -> std::unique_ptr<Scheduler> {
+       return std::make_unique<TbbScheduler>(threads);
+     }},
+#endif
 };
 
 constexpr StagePreset kStages[] = {
@@ -65,6 +96,10 @@ constexpr StagePreset kStages[] = {
     {"octree", "octree", "queue", "5. BVH: octree of AABBs", 343},
     {"sah", "sah", "queue", "binary BVH built with binned SAH", 0},
     {"sah-tiles", "sah", "tiles", "SAH BVH, lock-free tiles, the calling thread works too", 0},
+    {"wide", "wide", "tiles", "8-wide BVH collapsed from the SAH tree, lock-free tiles", 0},
+#if defined(TRACELAB_HAS_EMBREE)
+    {"embree", "embree", "tiles", "Intel Embree 3 on the same tiles and shading (not bit-exact)", 0},
+#endif
 };
 
 template <typename Row>

@@ -33,6 +33,7 @@ std::string knobs_label(const tracer::RenderSettings& s) {
     label << " point";
   label << " d" << s.max_depth;
   if (s.offset == tracer::OffsetMethod::robust) label << " robust";
+  if (s.intersector == tracer::Intersector::watertight) label << " watertight";
   return label.str();
 }
 
@@ -82,6 +83,13 @@ std::vector<Configuration> configurations(const tracer::RenderSettings& base, bo
     s.light_samples = area_lights ? 4 : 0;
     s.offset = tracer::OffsetMethod::robust;
     add(knobs_label(s), s);
+    s.intersector = tracer::Intersector::watertight;
+    add(knobs_label(s), s);
+  }
+  {
+    tracer::RenderSettings s = base;
+    s.intersector = tracer::Intersector::watertight;
+    add(knobs_label(s), s);
   }
   return list;
 }
@@ -105,7 +113,8 @@ int run_accuracy_bench(const RenderOptions& options, const AccuracyBenchOptions&
 
   std::printf("# tracelab bench --accuracy: %s (%zu triangles), %dx%d, k = %d\n\n",
               scene->source.c_str(), scene->triangle_count(), base.width, base.height, bench.k);
-  std::printf("Reference: %d spp, %d light samples, depth %d, robust offsets (%s, %s).\n\n",
+  std::printf(
+      "Reference: %d spp, %d light samples, depth %d, robust offsets, watertight test (%s, %s).\n\n",
               ref.spp, ref.light_samples, ref.max_depth, reference.path.c_str(),
               reference.cached ? "cached" : "rendered now");
   std::printf(
@@ -114,6 +123,7 @@ int run_accuracy_bench(const RenderOptions& options, const AccuracyBenchOptions&
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   std::ostringstream csv;
   csv << "label,stage,acceleration,scheduler,threads,bvh_depth,spp,light_samples,max_depth,offset,"
+         "intersector,"
          "width,height,runs,best_ms,median_ms,mrays_per_s,rmse,psnr_db,mean_abs,max_abs,"
          "differing_pixels,pixels\n";
   for (const Configuration& c : configurations(base, area_lights)) {
@@ -141,7 +151,8 @@ int run_accuracy_bench(const RenderOptions& options, const AccuracyBenchOptions&
                 error.psnr_db, error.mean_absolute, error.max_absolute, error.differing_pixels);
     csv << '"' << c.label << "\"," << stage_name << "," << s.acceleration << "," << s.scheduler
         << "," << frame.threads << "," << s.bvh_depth << "," << s.spp << "," << s.light_samples
-        << "," << s.max_depth << "," << tracer::offset_method_name(s.offset) << "," << s.width
+        << "," << s.max_depth << "," << tracer::offset_method_name(s.offset) << ","
+        << tracer::intersector_name(s.intersector) << "," << s.width
         << "," << s.height << "," << samples.size() << "," << best << "," << median << "," << mrays
         << "," << error.rmse << "," << error.psnr_db << "," << error.mean_absolute << ","
         << error.max_absolute << "," << error.differing_pixels << "," << error.pixels << "\n";

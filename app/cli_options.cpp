@@ -83,6 +83,11 @@ void add_render_options(CLI::App& command, RenderOptions& o, OptionSet set) {
       .add_option("--offset", o.offset, "Secondary ray origins: epsilon or robust (Wächter-Binder)")
       ->check(CLI::IsMember({"epsilon", "robust"}))
       ->capture_default_str();
+  command
+      .add_option("--intersector", o.intersector,
+                  "Triangle test: mt (Moller-Trumbore) or watertight (Woop-Benthin-Wald)")
+      ->check(CLI::IsMember({"mt", "watertight"}))
+      ->capture_default_str();
   command.add_option("--seed", s.seed, "Seed of the sample pattern")->capture_default_str();
   if (set == OptionSet::render) {
     command.add_option("--stage", o.stage, "Optimisation stage: " + tracer::stage_names())
@@ -108,6 +113,7 @@ tracer::RenderSettings resolve_settings(const RenderOptions& o) {
   s.build = o.build == "parallel" ? tracer::BuildMode::parallel : tracer::BuildMode::sequential;
   s.packets = o.packets == "on";
   s.offset = o.offset == "robust" ? tracer::OffsetMethod::robust : tracer::OffsetMethod::epsilon;
+  s.intersector = *tracer::parse_intersector(o.intersector);  // CLI checked the name
   if (o.fov) s.vertical_fov_degrees = *o.fov;
   if (!o.eye.empty() || !o.target.empty() || !o.up.empty()) {
     if (o.eye.empty() || o.target.empty())

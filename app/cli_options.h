@@ -18,6 +18,7 @@ struct RenderOptions {
   std::string build = "sequential";
   std::string packets = "on";
   std::string offset = "epsilon";
+  std::string intersector = "mt";
   std::vector<float> eye, target, up;
   std::optional<float> fov;
   std::vector<std::string> lights;  // "x,y,z[,intensity]"

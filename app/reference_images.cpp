@@ -41,9 +41,11 @@ tracer::RenderSettings reference_settings(const tracer::RenderSettings& view,
   r.light_samples = tracer::AreaLights(scene).empty() ? 0 : kReferenceLightSamples;
   r.max_depth = kReferenceMaxDepth;
   r.offset = tracer::OffsetMethod::robust;
+  r.intersector = tracer::Intersector::watertight;
   r.seed = 0x7ef;  // not the default seed: the reference's noise is independent of the images'
-  r.acceleration = "octree";
-  r.scheduler = "queue";
+  // Any exact stage gives the same image: the fastest one.
+  r.acceleration = "wide";
+  r.scheduler = "tiles";
   r.threads = 0;
   r.bvh_depth = -1;
   r.build = tracer::BuildMode::parallel;
@@ -61,7 +63,7 @@ std::string cache_directory() {
 
 std::string reference_path(const std::string& scene_file, const tracer::RenderSettings& r) {
   KeyHash key;
-  const std::string version = "tracelab-reference-1";
+  const std::string version = "tracelab-reference-2";
   key.add(version.data(), version.size());
   std::ifstream in(scene_file, std::ios::binary);
   std::ostringstream bytes;
@@ -69,7 +71,8 @@ std::string reference_path(const std::string& scene_file, const tracer::RenderSe
   const std::string text = bytes.str();
   key.add(text.data(), text.size());
   // What changes the picture; the structure and scheduler cannot (exact stages).
-  for (int v : {r.width, r.height, r.spp, r.light_samples, r.max_depth, int(r.offset), int(r.seed)})
+  for (int v : {r.width, r.height, r.spp, r.light_samples, r.max_depth, int(r.offset),
+                int(r.intersector), int(r.seed)})
     key.add_value(v);
   key.add_value(r.ambient);
   key.add_value(r.vertical_fov_degrees);
@@ -110,7 +113,7 @@ Reference load_or_render_reference(const std::string& scene_file,
   }
   std::fprintf(stderr,
                "tracelab: rendering the reference (%dx%d, %d spp, %d light samples, "
-               "depth %d, robust offsets) for %s\n",
+               "depth %d, robust offsets, watertight test) for %s\n",
                settings.width, settings.height, settings.spp, settings.light_samples,
                settings.max_depth, reference.path.c_str());
   tracer::Renderer renderer(std::move(scene));

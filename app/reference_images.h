@@ -9,7 +9,8 @@
 // far below every configuration the accuracy bench sweeps):
 //   256 samples per pixel, 16 area-light samples per shading point where the
 //   scene has emissive triangles (4096 light paths per pixel), 16 bounces,
-//   robust ray offsets.
+//   robust ray offsets, the watertight triangle test (no ray slips through an
+//   edge).
 #include <memory>
 #include <string>
 

@@ -74,6 +74,8 @@ std::string replay_command(const ParityScene& parity, const RenderSettings& s) {
   if (s.spp != 1) out << " --spp " << s.spp;
   if (s.light_samples != 0) out << " --light-samples " << s.light_samples;
   if (s.offset != OffsetMethod::epsilon) out << " --offset " << offset_method_name(s.offset);
+  if (s.intersector != Intersector::moller_trumbore)
+    out << " --intersector " << intersector_name(s.intersector);
   if (s.seed != 0) out << " --seed " << s.seed;
   if (find_scheduler(s.scheduler)->uses_threads) out << " --threads " << s.threads;
   if (find_acceleration(s.acceleration)->uses_tree_settings) {
@@ -178,6 +180,24 @@ TEST(StageParity, DefaultSceneWithSamplesAndAreaLights) {
                                    tests::render_image(tests::load_scene(parity.path), centre)),
             48 * 36 / 4)
       << "samples and area lights should change the picture";
+}
+
+// The watertight test in every structure: the stages still agree bit for bit
+// (one test, one set of corners, the same tie rule).
+TEST(StageParity, DefaultSceneWatertight) {
+  ParityScene parity = bundled("default.obj");
+  parity.settings.intersector = Intersector::watertight;
+  const Image reference = expect_every_stage_matches_reference(parity);
+  EXPECT_GT(tests::count_lit_pixels(reference), 48 * 36 / 2);
+}
+
+TEST(StageParity, SphereWatertightWithSamples) {
+  ParityScene parity = bundled("tests/sphere.obj");
+  parity.settings.intersector = Intersector::watertight;
+  parity.settings.spp = 2;
+  parity.settings.offset = OffsetMethod::robust;
+  const Image reference = expect_every_stage_matches_reference(parity);
+  EXPECT_GT(tests::count_lit_pixels(reference), 0);
 }
 
 TEST(StageParity, Cube) {

@@ -19,13 +19,15 @@ bool EmbreeScene::monitor_memory(void* self, ssize_t bytes, bool) {
   return true;
 }
 
-EmbreeScene::EmbreeScene(const Scene& scene) : handles_(new Handles) {
+EmbreeScene::EmbreeScene(const Scene& scene, Intersector intersector) : handles_(new Handles) {
   handles_->device = rtcNewDevice(nullptr);
   if (!handles_->device)
     throw RenderError("embree: rtcNewDevice failed (error " +
                       std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
   rtcSetDeviceMemoryMonitorFunction(handles_->device, monitor_memory, this);
   handles_->scene = rtcNewScene(handles_->device);
+  if (intersector == Intersector::watertight)
+    rtcSetSceneFlags(handles_->scene, RTC_SCENE_FLAG_ROBUST);
   // Triangles with a non-finite corner are left out, as tracelab's builders do.
   const auto finite = [](const glm::vec3& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);

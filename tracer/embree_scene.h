@@ -15,13 +15,16 @@
 #include <vector>
 
 #include "tracer/accelerator.h"
+#include "tracer/intersector.h"
 #include "tracer/scene.h"
 
 namespace tracer {
 
 class EmbreeScene final : public Accelerator {
  public:
-  explicit EmbreeScene(const Scene& scene);
+  // watertight: Embree's robust mode (RTC_SCENE_FLAG_ROBUST), its own
+  // watertight test; Moller-Trumbore: its default, faster mode.
+  explicit EmbreeScene(const Scene& scene, Intersector intersector = Intersector::moller_trumbore);
   ~EmbreeScene() override;
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;

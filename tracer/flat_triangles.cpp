@@ -1,5 +1,6 @@
 #include "tracer/flat_triangles.h"
 
+
 namespace tracer {
 
 FlatTriangleArrays::FlatTriangleArrays(const Scene& scene) {
@@ -15,26 +16,39 @@ FlatTriangleArrays::FlatTriangleArrays(const Scene& scene) {
   }
 }
 
+FlatTriangles::FlatTriangles(const Scene& scene, Intersector intersector) : triangles_(scene) {
+  if (intersector == Intersector::watertight)
+    watertight_ = std::make_unique<WatertightTriangles>(scene);
+}
+
 Hit FlatTriangles::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   Hit best;
   const uint32_t n = uint32_t(triangles_.size());
   counters.triangles_tested += n;
-  for (uint32_t id = 0; id < n; ++id) triangles_.test_closest(ray, id, best);
+  if (watertight_) {
+    const ShearedRay sheared(ray);
+    for (uint32_t id = 0; id < n; ++id) watertight_->test_closest(sheared, id, best);
+  } else {
+    for (uint32_t id = 0; id < n; ++id) triangles_.test_closest(ray, id, best);
+  }
   return best;
 }
 
 bool FlatTriangles::occluded(const Ray& ray, TraversalCounters& counters) const {
   const uint32_t n = uint32_t(triangles_.size());
+  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
   for (uint32_t id = 0; id < n; ++id) {
     ++counters.triangles_tested;
-    if (triangles_.test_occluded(ray, id)) return true;
+    if (watertight_ ? watertight_->test_occluded(sheared, id, ray.t_max)
+                : triangles_.test_occluded(ray, id))
+      return true;
   }
   return false;
 }
 
 AccelerationStats FlatTriangles::stats() const {
   AccelerationStats s;
-  s.bytes = triangles_.bytes();
+  s.bytes = triangles_.bytes() + (watertight_ ? watertight_->bytes() : 0);
   s.triangle_references = triangles_.size();
   return s;
 }

@@ -7,9 +7,13 @@
 
 #include <glm/vec3.hpp>
 
+#include <memory>
+
 #include "tracer/accelerator.h"
+#include "tracer/intersector.h"
 #include "tracer/scene.h"
 #include "tracer/triangle_intersect.h"
+#include "tracer/watertight_triangles.h"
 
 namespace tracer {
 
@@ -47,13 +51,14 @@ struct FlatTriangleArrays {
 
 class FlatTriangles final : public Accelerator {
  public:
-  explicit FlatTriangles(const Scene& scene) : triangles_(scene) {}
+  explicit FlatTriangles(const Scene& scene, Intersector intersector = Intersector::moller_trumbore);
   Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
   bool occluded(const Ray& ray, TraversalCounters& counters) const override;
   AccelerationStats stats() const override;
 
  private:
   FlatTriangleArrays triangles_;
+  std::unique_ptr<const WatertightTriangles> watertight_;  // null: Moller-Trumbore
 };
 
 }  // namespace tracer

@@ -1,10 +1,13 @@
 #include "tracer/nested_shapes.h"
 
+
 #include "tracer/triangle_intersect.h"
+#include "tracer/watertight_intersect.h"
 
 namespace tracer {
 
-NestedShapes::NestedShapes(const Scene& scene) {
+NestedShapes::NestedShapes(const Scene& scene, Intersector intersector)
+    : watertight_(intersector == Intersector::watertight) {
   shapes_.reserve(scene.shapes.size());
   for (const Shape& shape : scene.shapes) {
     ShapeTriangles& out = shapes_.emplace_back();
@@ -16,14 +19,16 @@ NestedShapes::NestedShapes(const Scene& scene) {
 
 Hit NestedShapes::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   Hit best;
+  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
   for (const ShapeTriangles& shape : shapes_) {
     counters.triangles_tested += shape.triangles.size();
     for (const Triangle& tri : shape.triangles) {
       // The edges are formed here, as the report did, with the same float
       // subtraction the flat layout does once at build time.
       TriangleHit h;
-      if (intersect_triangle(ray, tri.v0, tri.v1 - tri.v0, tri.v2 - tri.v0, h) &&
-          is_closer(h.t, tri.id, best))
+      const bool hit = watertight_ ? intersect_triangle_watertight(sheared, tri.v0, tri.v1, tri.v2, h)
+                               : intersect_triangle(ray, tri.v0, tri.v1 - tri.v0, tri.v2 - tri.v0, h);
+      if (hit && is_closer(h.t, tri.id, best))
         best = {h.t, tri.id, h.u, h.v};
     }
   }
@@ -31,12 +36,14 @@ Hit NestedShapes::closest_hit(const Ray& ray, TraversalCounters& counters) const
 }
 
 bool NestedShapes::occluded(const Ray& ray, TraversalCounters& counters) const {
+  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
   for (const ShapeTriangles& shape : shapes_) {
     for (const Triangle& tri : shape.triangles) {
       ++counters.triangles_tested;
       TriangleHit h;
-      if (intersect_triangle(ray, tri.v0, tri.v1 - tri.v0, tri.v2 - tri.v0, h) && h.t < ray.t_max)
-        return true;
+      const bool hit = watertight_ ? intersect_triangle_watertight(sheared, tri.v0, tri.v1, tri.v2, h)
+                               : intersect_triangle(ray, tri.v0, tri.v1 - tri.v0, tri.v2 - tri.v0, h);
+      if (hit && h.t < ray.t_max) return true;
     }
   }
   return false;

@@ -7,13 +7,14 @@
 #include <glm/vec3.hpp>
 
 #include "tracer/accelerator.h"
+#include "tracer/intersector.h"
 #include "tracer/scene.h"
 
 namespace tracer {
 
 class NestedShapes final : public Accelerator {
  public:
-  explicit NestedShapes(const Scene& scene);
+  explicit NestedShapes(const Scene& scene, Intersector intersector = Intersector::moller_trumbore);
   Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
   bool occluded(const Ray& ray, TraversalCounters& counters) const override;
   AccelerationStats stats() const override;
@@ -27,6 +28,7 @@ class NestedShapes final : public Accelerator {
     std::vector<Triangle> triangles;
   };
   std::vector<ShapeTriangles> shapes_;
+  bool watertight_;  // the corners are here already: no second copy
 };
 
 }  // namespace tracer

@@ -159,7 +159,9 @@ void subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
 
 }  // namespace
 
-OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings) {
+OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings, Intersector intersector) {
+  if (intersector == Intersector::watertight)
+    watertight_ = std::make_unique<WatertightTriangles>(scene);
   // The same v0, e1, e2 as every other structure, copied into the packets.
   const FlatTriangleArrays triangles(scene);
   depth_limit_ = settings.max_depth < 0
@@ -262,6 +264,7 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   float t_root;
   ++counters.boxes_tested;
   if (!intersect_box(root_bounds_, query, ray.t_min, kInfinity, t_root)) return best;
+  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
   const int sign_octant = query.sign_octant;
   StackEntry stack[kStackSize];
   int top = 0;
@@ -277,6 +280,10 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
       const uint32_t packet_count = (node.count + 7) / 8;
       for (uint32_t p = node.block; p < node.block + packet_count; ++p) {
         const TrianglePacket& packet = packets_[p];
+        if (watertight_) {
+          watertight_->closest_of(sheared, packet.id, packet.count, best);
+          continue;
+        }
         TriangleHits8 hits;
         intersect_packet(ray, packet, hits);
         for (uint32_t mask = hits.mask; mask != 0; mask &= mask - 1) {
@@ -311,6 +318,7 @@ bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
   float t_root;
   ++counters.boxes_tested;
   if (!intersect_box(root_bounds_, query, ray.t_min, ray.t_max, t_root)) return false;
+  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
   uint32_t stack[kStackSize];
   int top = 0;
   stack[top++] = 0;
@@ -320,6 +328,11 @@ bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
       counters.triangles_tested += node.count;
       const uint32_t packet_count = (node.count + 7) / 8;
       for (uint32_t p = node.block; p < node.block + packet_count; ++p) {
+        if (watertight_) {
+          if (watertight_->any_of(sheared, packets_[p].id, packets_[p].count, ray.t_max))
+            return true;
+          continue;
+        }
         TriangleHits8 hits;
         intersect_packet(ray, packets_[p], hits);
         for (uint32_t mask = hits.mask; mask != 0; mask &= mask - 1)
@@ -351,7 +364,8 @@ AccelerationStats OctreeBvh::stats() const {
   s.depth = depth_;
   s.depth_limit = depth_limit_;
   s.bytes = nodes_.size() * sizeof(Node) + child_boxes_.size() * sizeof(ChildBoxes) +
-            leaf_triangles_.size() * sizeof(uint32_t) + packets_.size() * sizeof(TrianglePacket);
+            leaf_triangles_.size() * sizeof(uint32_t) + packets_.size() * sizeof(TrianglePacket) +
+            (watertight_ ? watertight_->bytes() : 0);
   return s;
 }
 

@@ -6,6 +6,7 @@
 // two levels further would not part any of its triangles (copies of one
 // triangle would otherwise fill 8^depth cells).
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "tracer/aabb.h"
@@ -13,8 +14,10 @@
 #include "tracer/build_mode.h"
 #include "tracer/child_boxes.h"
 #include "tracer/flat_triangles.h"
+#include "tracer/intersector.h"
 #include "tracer/scene.h"
 #include "tracer/triangle_intersect8.h"
+#include "tracer/watertight_triangles.h"
 
 namespace tracer {
 
@@ -44,7 +47,8 @@ class OctreeBvh final : public Accelerator {
     bool operator==(const Node&) const = default;
   };
 
-  OctreeBvh(const Scene& scene, const OctreeSettings& settings);
+  OctreeBvh(const Scene& scene, const OctreeSettings& settings,
+            Intersector intersector = Intersector::moller_trumbore);
   Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
   bool occluded(const Ray& ray, TraversalCounters& counters) const override;
   AccelerationStats stats() const override;
@@ -66,6 +70,7 @@ class OctreeBvh final : public Accelerator {
   // Each leaf's triangles again, 8 to a packet, so one load-only 8-wide test
   // covers them (a gather from the flat arrays costs more than the test).
   std::vector<TrianglePacket> packets_;
+  std::unique_ptr<const WatertightTriangles> watertight_;  // null: Moller-Trumbore (packets_)
   int depth_limit_ = 0;
   int depth_ = 0;
 };

@@ -8,6 +8,7 @@
 
 #include "tracer/build_mode.h"
 #include "tracer/camera.h"
+#include "tracer/intersector.h"
 #include "tracer/ray_offset.h"
 #include "tracer/scene.h"
 
@@ -31,6 +32,7 @@ struct RenderSettings {
   int spp = 1;                                  // samples per pixel, correlated multi-jittered
   int light_samples = 0;                        // > 0: emissive triangles are area lights
   OffsetMethod offset = OffsetMethod::epsilon;  // secondary ray origins
+  Intersector intersector = Intersector::moller_trumbore;  // the triangle test of every structure
   uint32_t seed = 0;                            // the random numbers: f(seed, pixel, sample)
   // Primary rays in 4x2 packets where the structure has a packet kernel
   // (wide): the same image either way, only the speed differs.

@@ -123,7 +123,7 @@ double Renderer::prepare(const RenderSettings& s) {
         "--light-samples: " + scene_->source +
         " has no emissive triangles (Ke) to sample; use point lights (--light-samples 0)");
   const AccelerationKind& accel = *find_acceleration(s.acceleration);
-  std::string accel_key = s.acceleration;
+  std::string accel_key = s.acceleration + "/" + intersector_name(s.intersector);
   if (accel.uses_tree_settings)
     accel_key += "/" + std::to_string(s.bvh_depth) + "/" + std::to_string(s.leaf_size) + "/" +
                  build_mode_name(s.build);

@@ -7,19 +7,23 @@
 // triangle is stored once, in leaf order (leaf_triangles.h), so a leaf of up
 // to 8 triangles is one 8-wide test on consecutive lanes.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "tracer/accelerator.h"
 #include "tracer/binned_sah_builder.h"
 #include "tracer/bvh_node.h"
+#include "tracer/intersector.h"
 #include "tracer/leaf_triangles.h"
 #include "tracer/scene.h"
+#include "tracer/watertight_triangles.h"
 
 namespace tracer {
 
 class SahBvh final : public Accelerator {
  public:
-  SahBvh(const Scene& scene, const BinnedSahBuilder::Config& config);
+  SahBvh(const Scene& scene, const BinnedSahBuilder::Config& config,
+         Intersector intersector = Intersector::moller_trumbore);
   Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
   bool occluded(const Ray& ray, TraversalCounters& counters) const override;
   AccelerationStats stats() const override;
@@ -30,6 +34,7 @@ class SahBvh final : public Accelerator {
  private:
   BinaryBvh tree_;
   LeafTriangles triangles_;
+  std::unique_ptr<const WatertightTriangles> watertight_;  // null: Moller-Trumbore (triangles_)
   int depth_limit_ = 0;
 };
 

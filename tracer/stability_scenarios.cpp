@@ -122,6 +122,7 @@ Results watertight(const StabilityOptions& o) {
         edges[{std::min(a, b), std::max(a, b)}].push_back(id);
       }
     long rays = 0, mt_leaks = 0, wt_leaks = 0;
+    std::vector<Ray> edge_rays;
     for (const auto& [edge, triangles] : edges) {
       if (triangles.size() != 2) continue;  // a border or a non-manifold edge: no crack to find
       const glm::vec3 p = scene->positions[edge.first], q = scene->positions[edge.second];
@@ -173,6 +174,7 @@ Results watertight(const StabilityOptions& o) {
             wt |= intersect_triangle_watertight(sheared, v0, v1, v2, hit);
           }
           ++rays;
+          edge_rays.push_back(ray);
           mt_leaks += mt ? 0 : 1;
           wt_leaks += wt ? 0 : 1;
         }
@@ -184,6 +186,26 @@ Results watertight(const StabilityOptions& o) {
     results.push_back({"watertight", mesh, "watertight (Woop et al.)",
                        count_text(wt_leaks, rays, "edge rays passed through"), double(wt_leaks),
                        "0 leaks", wt_leaks == 0});
+    // The same rays through every exact structure built with the watertight
+    // test: the first hit must be the edge (t = 1) or nearer; a ray that
+    // slipped through meets the far side of the closed mesh, or nothing.
+    RenderSettings watertight_settings;
+    watertight_settings.intersector = Intersector::watertight;
+    for (const AccelerationKind& kind : acceleration_kinds()) {
+      if (!kind.exact) continue;
+      // The brute-force lists test every triangle per ray: the small meshes only.
+      if (!kind.uses_tree_settings && scene->triangle_count() > 5000) continue;
+      const auto structure = kind.build(*scene, watertight_settings);
+      long leaks = 0;
+      for (const Ray& ray : edge_rays) {
+        TraversalCounters c;
+        const Hit hit = structure->closest_hit(ray, c);
+        leaks += hit.found() && hit.t <= 1.0001f ? 0 : 1;
+      }
+      results.push_back({"watertight", mesh, std::string("--intersector watertight, ") + kind.name,
+                         count_text(leaks, rays, "edge rays passed through"), double(leaks),
+                         "0 leaks", leaks == 0});
+    }
   }
   return results;
 }

@@ -24,7 +24,7 @@ std::unique_ptr<Accelerator> build_octree(const Scene& scene, const RenderSettin
   octree.max_depth = s.bvh_depth;
   octree.max_leaf_triangles = s.leaf_size;
   octree.build = s.build;
-  return std::make_unique<OctreeBvh>(scene, octree);
+  return std::make_unique<OctreeBvh>(scene, octree, s.intersector);
 }
 
 BinnedSahBuilder::Config sah_config(const RenderSettings& s) {
@@ -36,21 +36,21 @@ BinnedSahBuilder::Config sah_config(const RenderSettings& s) {
 }
 
 std::unique_ptr<Accelerator> build_sah(const Scene& scene, const RenderSettings& s) {
-  return std::make_unique<SahBvh>(scene, sah_config(s));
+  return std::make_unique<SahBvh>(scene, sah_config(s), s.intersector);
 }
 
 std::unique_ptr<Accelerator> build_wide(const Scene& scene, const RenderSettings& s) {
-  return std::make_unique<WideBvh<kWideBvhWidth>>(scene, sah_config(s));
+  return std::make_unique<WideBvh<kWideBvhWidth>>(scene, sah_config(s), s.intersector);
 }
 
 constexpr AccelerationKind kAccelerations[] = {
     {"nested", "the report's list of shapes, each a list of triangles; every ray tests all",
-     false, [](const Scene& scene, const RenderSettings&) -> std::unique_ptr<Accelerator> {
-       return std::make_unique<NestedShapes>(scene);
+     false, [](const Scene& scene, const RenderSettings& s) -> std::unique_ptr<Accelerator> {
+       return std::make_unique<NestedShapes>(scene, s.intersector);
      }},
     {"flat", "one flat triangle array (structure of arrays); every ray tests all", false,
-     [](const Scene& scene, const RenderSettings&) -> std::unique_ptr<Accelerator> {
-       return std::make_unique<FlatTriangles>(scene);
+     [](const Scene& scene, const RenderSettings& s) -> std::unique_ptr<Accelerator> {
+       return std::make_unique<FlatTriangles>(scene, s.intersector);
      }},
     {"octree", "the report's BVH: octree of boxes, exact triangle-box overlap", true,
      build_octree},
@@ -60,8 +60,8 @@ constexpr AccelerationKind kAccelerations[] = {
 #if defined(TRACELAB_HAS_EMBREE)
     {"embree", "Intel Embree 3 (rtcIntersect1/8, rtcOccluded1): the reference, not bit-exact",
      false,
-     [](const Scene& scene, const RenderSettings&) -> std::unique_ptr<Accelerator> {
-       return std::make_unique<EmbreeScene>(scene);
+     [](const Scene& scene, const RenderSettings& s) -> std::unique_ptr<Accelerator> {
+       return std::make_unique<EmbreeScene>(scene, s.intersector);
      },
      false},
 #endif

@@ -21,12 +21,13 @@ namespace tracer {
 
 // What the test precomputes once per ray.
 struct ShearedRay {
-  int kx, ky, kz;    // the axes, kz where the direction is largest
-  float sx, sy, sz;  // the shear
-  glm::vec3 origin;
-  float t_min;
-  bool valid;  // false for a zero or NaN direction
+  int kx = 0, ky = 1, kz = 2;          // the axes, kz where the direction is largest
+  float sx = 0.0f, sy = 0.0f, sz = 0.0f;  // the shear
+  glm::vec3 origin{0.0f};
+  float t_min = 0.0f;
+  bool valid = false;  // false for a zero or NaN direction (and the default: hits nothing)
 
+  ShearedRay() = default;
   explicit ShearedRay(const Ray& ray) : origin(ray.origin), t_min(ray.t_min) {
     const glm::vec3 a = glm::abs(ray.direction);
     kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);

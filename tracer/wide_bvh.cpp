@@ -9,8 +9,11 @@
 namespace tracer {
 
 template <int Width>
-WideBvh<Width>::WideBvh(const Scene& scene, const BinnedSahBuilder::Config& config)
+WideBvh<Width>::WideBvh(const Scene& scene, const BinnedSahBuilder::Config& config,
+                        Intersector intersector)
     : depth_limit_(BinnedSahBuilder(config).depth_limit()) {
+  if (intersector == Intersector::watertight)
+    watertight_ = std::make_unique<WatertightTriangles>(scene);
   BinaryBvh binary = BinnedSahBuilder(config).build(scene);
   tree_ = collapse_binary_bvh<Width>(binary);
   triangles_ = LeafTriangles(scene, std::move(binary.triangle_order), config.build);
@@ -133,6 +136,7 @@ Hit WideBvh<Width>::closest_hit(const Ray& ray, TraversalCounters& counters) con
   Hit best;
   if (tree_.nodes.empty()) return best;
   const WideBoxQuery<Width> query(ray);
+  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
   StackEntry stack[kStackSize<Width>];
   int top = 0;
   stack[top++] = {0, 0, ray.t_min};
@@ -143,7 +147,10 @@ Hit WideBvh<Width>::closest_hit(const Ray& ray, TraversalCounters& counters) con
     if (entry.t_entry > best.t) continue;
     if (entry.count > 0) {
       counters.triangles_tested += entry.count;
-      triangles_.closest_in_range(ray, entry.child, entry.count, best);
+      if (watertight_)
+        watertight_->closest_of(sheared, &triangles_.order()[entry.child], entry.count, best);
+      else
+        triangles_.closest_in_range(ray, entry.child, entry.count, best);
       continue;
     }
     const WideNode<Width>& node = tree_.nodes[entry.child];
@@ -177,6 +184,7 @@ template <int Width>
 bool WideBvh<Width>::occluded(const Ray& ray, TraversalCounters& counters) const {
   if (tree_.nodes.empty()) return false;
   const WideBoxQuery<Width> query(ray);
+  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
   StackEntry stack[kStackSize<Width>];
   int top = 0;
   stack[top++] = {0, 0, ray.t_min};
@@ -184,7 +192,10 @@ bool WideBvh<Width>::occluded(const Ray& ray, TraversalCounters& counters) const
     const StackEntry entry = stack[--top];
     if (entry.count > 0) {
       counters.triangles_tested += entry.count;
-      if (triangles_.any_in_range(ray, entry.child, entry.count)) return true;
+      if (watertight_ ? watertight_->any_of(sheared, &triangles_.order()[entry.child], entry.count,
+                                        ray.t_max)
+                  : triangles_.any_in_range(ray, entry.child, entry.count))
+        return true;
       continue;
     }
     // Any hit will do: the hit children in lane order, no sort.
@@ -226,6 +237,10 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
   if constexpr (Width != 8) {
     Accelerator::closest_hit_packet(packet, hits, counters);
   } else {
+    if (watertight_) {  // the packet kernel is Moller-Trumbore's lanes
+      Accelerator::closest_hit_packet(packet, hits, counters);
+      return;
+    }
     const int n = packet.count;
     for (int i = 0; i < n; ++i) hits[i] = Hit{};
     if (tree_.nodes.empty() || n <= 0) return;
@@ -350,7 +365,7 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
 
 template <int Width>
 bool WideBvh<Width>::traces_packets() const {
-  return Width == 8;
+  return Width == 8 && !watertight_;
 }
 #else
 template <int Width>
@@ -373,7 +388,8 @@ AccelerationStats WideBvh<Width>::stats() const {
   s.triangle_references = triangles_.size();
   s.depth = tree_.depth;
   s.depth_limit = depth_limit_;
-  s.bytes = tree_.nodes.size() * sizeof(WideNode<Width>) + triangles_.bytes();
+  s.bytes = tree_.nodes.size() * sizeof(WideNode<Width>) + triangles_.bytes() +
+            (watertight_ ? watertight_->bytes() : 0);
   return s;
 }
 

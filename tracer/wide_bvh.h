@@ -14,12 +14,15 @@
 // cores) it traced CornellBox-Water's Whitted frame faster than width 4
 // (README, "wide: 4 or 8").
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "tracer/accelerator.h"
 #include "tracer/binned_sah_builder.h"
+#include "tracer/intersector.h"
 #include "tracer/leaf_triangles.h"
 #include "tracer/scene.h"
+#include "tracer/watertight_triangles.h"
 #include "tracer/wide_bvh_collapse.h"
 
 namespace tracer {
@@ -29,12 +32,13 @@ inline constexpr int kWideBvhWidth = 8;
 template <int Width>
 class WideBvh final : public Accelerator {
  public:
-  WideBvh(const Scene& scene, const BinnedSahBuilder::Config& config);
+  WideBvh(const Scene& scene, const BinnedSahBuilder::Config& config,
+          Intersector intersector = Intersector::moller_trumbore);
   Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
   bool occluded(const Ray& ray, TraversalCounters& counters) const override;
   AccelerationStats stats() const override;
-  // Width 8 with AVX2: a packet kernel (rays in lanes, see closest_hit_packet
-  // in wide_bvh.cpp); otherwise the rays one by one.
+  // Width 8 with AVX2 and Moller-Trumbore: a packet kernel (rays in lanes,
+  // see closest_hit_packet in wide_bvh.cpp); otherwise the rays one by one.
   void closest_hit_packet(const RayPacket& packet, Hit* hits,
                           TraversalCounters& counters) const override;
   bool traces_packets() const override;
@@ -48,6 +52,7 @@ class WideBvh final : public Accelerator {
  private:
   WideTree<Width> tree_;
   LeafTriangles triangles_;
+  std::unique_ptr<const WatertightTriangles> watertight_;  // null: Moller-Trumbore (triangles_)
   int depth_limit_ = 0;
 };
 

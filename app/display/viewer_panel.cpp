@@ -131,6 +131,16 @@ void accuracy_section(ViewerSession& session) {
   ImGui::SameLine();
   ImGui::RadioButton("robust", &offset, 1);
   s.offset = offset == 1 ? tracer::OffsetMethod::robust : tracer::OffsetMethod::epsilon;
+  int watertight = s.intersector == tracer::Intersector::watertight ? 1 : 0;
+  ImGui::TextUnformatted("triangle test");
+  ImGui::SameLine();
+  ImGui::RadioButton("mt", &watertight, 0);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Moller-Trumbore: fast; leaks along shared edges");
+  ImGui::SameLine();
+  ImGui::RadioButton("watertight", &watertight, 1);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Woop, Benthin & Wald 2013: no ray slips through");
+  s.intersector =
+      watertight == 1 ? tracer::Intersector::watertight : tracer::Intersector::moller_trumbore;
 }
 
 void resolution_section(ViewerSession& session) {

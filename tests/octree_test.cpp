@@ -223,6 +223,12 @@ TEST(Octree, LeafSizeRespected) {
     const float root_edge = largest_edge(test_case.scene->bounds());
     const float tiny = root_edge * test_case.settings.min_box_fraction;
     const int limit = tree.stats().depth_limit;
+    // A tree that met its size budget (SizeBudgetBoundsDeepTrees) stops
+    // early by design; it must stay within it.
+    const size_t used = tree.stats().nodes + tree.stats().triangle_references;
+    const size_t budget = kOctreeBudgetPerTriangle * (test_case.scene->triangle_count() + 1);
+    ASSERT_LE(used, budget);
+    if (used > budget / 2) continue;
     for (size_t i = 0; i < nodes.size(); ++i) {
       const Node& node = nodes[i];
       if (!node.is_leaf || node.count <= uint32_t(test_case.settings.max_leaf_triangles)) continue;
@@ -371,6 +377,37 @@ TEST(Octree, DuplicateTrianglesStayBounded) {
         << stats.leaves << " leaves at depth " << stats.depth << " (limit " << stats.depth_limit
         << ") hold " << stats.triangle_references << " references to " << scene.triangle_count()
         << " triangles";
+  }
+}
+
+// Deep trees with leaves of one triangle outgrow any scene (default.obj at
+// depth 16 grew to 36 M nodes and references without the budget): the size
+// budget stops them, the sequential and parallel builds still agree, and every
+// hit is still flat's.
+TEST(Octree, SizeBudgetBoundsDeepTrees) {
+  const auto scene = tests::load_scene(tests::scene_path("tests/sphere.obj"));
+  const size_t budget = kOctreeBudgetPerTriangle * (scene->triangle_count() + 1);
+  OctreeSettings settings = octree_settings(kMaxOctreeDepth, 1);
+  const OctreeBvh tree(*scene, settings);
+  const AccelerationStats stats = tree.stats();
+  EXPECT_LE(stats.nodes + stats.triangle_references, budget);
+  EXPECT_GT(stats.nodes + stats.triangle_references, budget / 2)
+      << "this tree should use most of its budget, or the test checks nothing";
+  settings.build = BuildMode::parallel;
+  EXPECT_TRUE(tree.same_tree(OctreeBvh(*scene, settings)));
+  const FlatTriangles flat(*scene);
+  const glm::vec3 centre = scene->bounds().center();
+  for (int i = 0; i < 2000; ++i) {
+    const float a = 0.01f * float(i), b = 0.0137f * float(i);
+    const glm::vec3 origin = centre + 3.0f * glm::vec3(std::cos(a) * std::sin(b), std::cos(b),
+                                                       std::sin(a) * std::sin(b));
+    const Ray ray{origin, centre - origin + 0.1f * glm::vec3(std::sin(b), 0.0f, std::cos(a)),
+                  0.0f, kInfinity};
+    TraversalCounters counters;
+    const Hit want = flat.closest_hit(ray, counters);
+    const Hit got = tree.closest_hit(ray, counters);
+    ASSERT_EQ(got.triangle, want.triangle) << "ray " << i;
+    ASSERT_EQ(got.t, want.t) << "ray " << i;
   }
 }
 

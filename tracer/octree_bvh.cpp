@@ -32,6 +32,8 @@ struct BuildNode {
   std::vector<uint32_t> triangles;
   std::vector<std::unique_ptr<BuildNode>> children;  // octant order, empty ones dropped
   int octant = 0;  // which octant of its parent's cell this is
+  // Nodes plus leaf triangle references this subtree may hold (see subdivide()).
+  size_t budget = 0;
 };
 
 struct BuildContext {
@@ -133,8 +135,14 @@ bool separates_within(const BuildContext& ctx, const BuildNode& node,
   return false;
 }
 
-void subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
-  if (is_leaf(ctx, node, depth)) return tighten(ctx, node);
+// Builds node's subtree; returns its cost (nodes plus leaf triangle
+// references), which stays within node.budget.
+size_t subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
+  const auto as_leaf = [&] {
+    tighten(ctx, node);
+    return 1 + node.triangles.size();
+  };
+  if (is_leaf(ctx, node, depth)) return as_leaf();
   const bool parallel =
       ctx.settings.build == BuildMode::parallel && depth < ctx.settings.parallel_task_depth;
   std::unique_ptr<BuildNode> children[8];
@@ -144,17 +152,53 @@ void subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
   // copy the whole list into every child, level after level. Look one level
   // further before giving up: triangles crossing at a cell's centre (a
   // diagonal, a fan) often part there.
-  if (!separates_within(ctx, node, children, 2)) return tighten(ctx, node);
+  if (!separates_within(ctx, node, children, 2)) return as_leaf();
 
-  for_each_octant(parallel, [&](int i) {
-    if (children[i]) subdivide(ctx, *children[i], depth + 1);
-  });
+  // The size budget: a subtree costs one per node plus one per triangle
+  // reference in its leaves, and the whole tree at most the root's budget
+  // (kOctreeBudgetPerTriangle per triangle). A split whose children, each
+  // left a leaf, would cost more than this node's budget leaves it a leaf.
+  // Each child in octant order may use what its elder siblings left, less
+  // what its younger ones need as leaves; so a tree that fits its budget is
+  // built exactly as if there were none, and only trees that would grow far
+  // beyond their triangles meet it (a fan's apex keeps every triangle at
+  // every level).
+  size_t as_leaves[8] = {};  // each child's cost as a leaf
+  size_t least = 0;
+  for (int i = 0; i < 8; ++i)
+    if (children[i]) least += as_leaves[i] = 1 + children[i]->triangles.size();
+  if (least > node.budget - 1) return as_leaf();
+  size_t spare = node.budget - 1 - least;
+  size_t costs[8] = {};
+  if (parallel) {
+    // Every child at once, each as if its elder siblings stayed leaves. A
+    // subtree whose cost fits a smaller budget is the same tree under that
+    // budget, so only a child that took more than its elders left must be
+    // built again, in order: the same tree as the sequential build's.
+    for (int i = 0; i < 8; ++i)
+      if (children[i]) children[i]->budget = as_leaves[i] + spare;
+    for_each_octant(true, [&](int i) {
+      if (children[i]) costs[i] = subdivide(ctx, *children[i], depth + 1);
+    });
+  }
+  size_t cost = 1;
+  for (int i = 0; i < 8; ++i) {
+    if (!children[i]) continue;
+    if (!parallel || costs[i] > as_leaves[i] + spare) {
+      if (parallel) children[i] = classify(ctx, node, i);  // its triangles were moved down
+      children[i]->budget = as_leaves[i] + spare;
+      costs[i] = subdivide(ctx, *children[i], depth + 1);
+    }
+    spare -= costs[i] - as_leaves[i];
+    cost += costs[i];
+  }
   for (auto& child : children)
     if (child) node.children.push_back(std::move(child));
   tighten(ctx, node);
   // An inner node keeps no triangles: they all live in the leaves below.
   node.triangles.clear();
   node.triangles.shrink_to_fit();
+  return cost;
 }
 
 }  // namespace
@@ -179,6 +223,7 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings, Interse
         1e-5f * (glm::length(e) + std::max({magnitude.x, magnitude.y, magnitude.z})) + 1e-30f;
     const BuildContext ctx{scene, settings, depth_limit_,
                            std::max({e.x, e.y, e.z}) * settings.min_box_fraction, margin};
+    root.budget = kOctreeBudgetPerTriangle * (scene.triangle_count() + 1);
     root.triangles.resize(scene.triangle_count());
     for (uint32_t id = 0; id < root.triangles.size(); ++id) root.triangles[id] = id;
     subdivide(ctx, root, 0);

@@ -2,9 +2,10 @@
 // The report's BVH (stage 5): an octree of axis-aligned boxes. Each box splits
 // into 8 equal children; a triangle goes to every child it really overlaps;
 // empty children are dropped. Subdivision stops at the depth limit, at
-// max_leaf_triangles or fewer, when a box gets too small, or when splitting
+// max_leaf_triangles or fewer, when a box gets too small, when splitting
 // two levels further would not part any of its triangles (copies of one
-// triangle would otherwise fill 8^depth cells).
+// triangle would otherwise fill 8^depth cells), or when the split would pass
+// the tree's size budget (kOctreeBudgetPerTriangle).
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -30,6 +31,12 @@ struct OctreeSettings {
 };
 
 inline constexpr int kMaxOctreeDepth = 16;
+// Nodes plus leaf triangle references, at most, per triangle of the scene.
+// CornellBox-Water at depth 16 uses 8, default.obj at depth 8 with leaves of
+// 2 uses 45; without the budget, default.obj at depth 16 with leaves of 1
+// grew to 7,000 (36 M nodes and references) and a 10,000-triangle fan at
+// depth 16 passed 7 GB (the stability bench's octree-pathological).
+inline constexpr size_t kOctreeBudgetPerTriangle = 64;
 
 // No deeper than the scene needs: surfaces (what meshes are) fill about 4^d
 // cells at depth d, so d = log4(triangles / leaf size), rounded up, plus one.

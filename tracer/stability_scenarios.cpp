@@ -390,14 +390,10 @@ Results octree_pathological(const StabilityOptions& o) {
     RenderSettings s = small_frame(true);
     s.acceleration = "flat";
     const Image brute = render_frame(scene, s).image;
-    // Quick runs skip the deep limits: the fan takes seconds there. Depth 16
-    // is left out for the fan: 2,000 fan triangles built 1.4 M nodes (305 KB
-    // a triangle) in 15 s, and 10,000 passed 7 GB before the run was stopped.
-    // That is the open octree problem this scenario found.
-    const bool fan = name.find("sharing a vertex") != std::string::npos;
-    const std::vector<int> depths = o.quick ? std::vector<int>{0, 4, -1}
-                                    : fan   ? std::vector<int>{0, 4, 8, -1}
-                                            : std::vector<int>{0, 4, 8, 16, -1};
+    // Before the octree's size budget, 2,000 fan triangles built 1.4 M
+    // nodes (305 KB a triangle) in 15 s at depth 16, and 10,000 passed 7 GB.
+    const std::vector<int> depths =
+        o.quick ? std::vector<int>{0, 4, 16, -1} : std::vector<int>{0, 4, 8, 16, -1};
     for (int depth : depths) {
       OctreeSettings octree;
       octree.max_depth = depth;
@@ -410,20 +406,21 @@ Results octree_pathological(const StabilityOptions& o) {
       s.acceleration = "octree";
       s.bvh_depth = depth;
       const long differing = count_differing_pixels(render_frame(scene, s).image, brute);
-      // The rule is the image; the growth is reported. Known open: a fan's
-      // apex keeps every triangle at every level, and the tree grows with the
-      // depth limit (README, "Stability").
-      const bool bounded = a.nodes <= 16 * n + 64 && a.bytes <= 2048 * n + 4096;
+      // The image, and a size bounded by the triangles whatever the depth.
+      const bool bounded = a.nodes + a.triangle_references <= kOctreeBudgetPerTriangle * (n + 1);
       char measured[160];
       std::snprintf(measured, sizeof measured,
                     "%zu nodes, %.0f B/triangle, %.1f ms%s, %ld pixels differ from flat", a.nodes,
                     double(a.bytes) / double(n), ms,
-                    bounded ? "" : " (UNBOUNDED: > 16 nodes or 2 KB a triangle)", differing);
+                    bounded ? "" : " (OVER BUDGET)", differing);
       results.push_back(
           {"octree-pathological", name,
            "octree depth " +
                (depth < 0 ? "auto (" + std::to_string(a.depth_limit) + ")" : std::to_string(depth)),
-           measured, double(differing), "same image as flat; size reported", differing == 0});
+           measured, double(differing),
+           "same image as flat; nodes + references <= " +
+               std::to_string(kOctreeBudgetPerTriangle) + " a triangle",
+           differing == 0 && bounded});
     }
   }
   return results;

@@ -48,6 +48,8 @@ add_library(tracelab_display STATIC
   display/window_capture.cpp
   orbit_camera.cpp
   viewer_session.cpp
+  view_reference.cpp
+  accuracy_points.cpp
   ${shader_sources_cpp}
 )
 target_link_libraries(tracelab_display PUBLIC tracer tracelab_commands PkgConfig::IMGUI)

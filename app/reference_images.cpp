@@ -42,6 +42,7 @@ tracer::RenderSettings reference_settings(const tracer::RenderSettings& view,
   r.max_depth = kReferenceMaxDepth;
   r.offset = tracer::OffsetMethod::robust;
   r.seed = 0x7ef;  // not the default seed: the reference's noise is independent of the images'
+  r.pass = 0;
   r.acceleration = "octree";
   r.scheduler = "queue";
   r.threads = 0;

@@ -45,6 +45,9 @@ CLI::App* add_view_command(CLI::App& app, ViewCommand& command) {
   add_render_options(*sub, command.options, OptionSet::render);
   sub->add_option("--frames", command.frames, "Render this many complete frames, save, and exit")
       ->check(CLI::Range(1, 100000));
+  sub->add_flag("--accumulate", command.accumulate,
+                "With --frames: accumulate N passes of one frame (and wait for the reference's "
+                "first pass) instead of rendering pass 0 N times");
   sub->add_option("--screenshot", command.screenshot,
                   "With --frames: save the traced image here (full resolution PNG)");
   sub->add_option("--window-shot", command.window_shot,
@@ -72,6 +75,7 @@ int run_view_command(ViewCommand& command) {
   WindowOptions window;
   parse_window_size(command.window_size, window);
   window.frames = command.frames;
+  window.accumulate = command.accumulate;
   window.screenshot = command.screenshot;
   window.window_shot = command.window_shot;
   const tracer::RenderSettings settings = resolve_settings(command.options);
@@ -82,6 +86,11 @@ int run_view_command(ViewCommand& command) {
   const std::string path =
       command.options.scene.empty() ? default_scene_path() : command.options.scene;
   ViewerSession session(settings, command.fixed_resolution, command.render_nice);
+  if (command.frames > 0) {
+    // A scripted run renders exactly the passes it was asked for.
+    session.accumulate = command.accumulate;
+    session.max_accumulated_spp = command.frames * settings.spp;
+  }
   session.set_scene(load_scene(path), path);
   try {
     return run_viewer_window(session, window);

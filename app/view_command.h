@@ -13,6 +13,7 @@ namespace tracelab {
 struct ViewCommand {
   RenderOptions options;
   int frames = 0;           // 0: interactive until the window closes
+  bool accumulate = false;  // with --frames: N accumulated passes, not N renders of pass 0
   std::string screenshot;   // the traced image after the last frame (needs --frames)
   std::string window_shot;  // the whole window, panel included (needs --frames)
   std::string window_size = "1280x800";

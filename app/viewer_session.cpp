@@ -41,7 +41,9 @@ void ViewerSession::set_scene(std::shared_ptr<const tracer::Scene> scene, const 
   camera = initial_camera_;
   last_complete_.reset();
   full_frame_ms_ = 0.0;
-  request_generation_ = background_.set_scene(scene_);
+  accumulator_.reset();
+  background_.set_scene(scene_);
+  has_request_ = false;  // the next update sends pass 0 for the new scene
 }
 
 void ViewerSession::open_scene(const std::string& path) {
@@ -107,6 +109,26 @@ tracer::RenderSettings ViewerSession::make_request(int area_width, int area_heig
   return r;
 }
 
+void ViewerSession::send(const tracer::RenderSettings& request, double now) {
+  request_ = request;
+  has_request_ = true;
+  request_generation_ = background_.request(request_);
+  request_time_ = now;
+  pending_upload_ms_ = 0.0;
+}
+
+void ViewerSession::restart(double now) {
+  accumulator_.reset();
+  if (request_.pass != 0) {
+    send(configuration_, now);
+  } else {
+    request_generation_ = background_.restart();
+    request_time_ = now;
+    pending_upload_ms_ = 0.0;
+  }
+  configuration_generation_ = request_generation_;
+}
+
 ViewerSession::Update ViewerSession::update(int area_width, int area_height, double now) {
   Update u;
   const tracer::Scene* before = scene_.get();
@@ -114,52 +136,123 @@ ViewerSession::Update ViewerSession::update(int area_width, int area_height, dou
   u.scene_changed = scene_.get() != before;
   if (!scene_) return u;
 
-  const tracer::RenderSettings request = make_request(area_width, area_height, now);
-  if (!has_request_ || request != request_) {
-    request_ = request;
-    has_request_ = true;
-    request_generation_ = background_.request(request_);
-    request_time_ = now;
-    pending_upload_ms_ = 0.0;
+  // Any change of camera, setting, size or scene: pass 0 of the new configuration.
+  const tracer::RenderSettings configuration = make_request(area_width, area_height, now);
+  if (!has_request_ || configuration != configuration_) {
+    configuration_ = configuration;
+    configuration_label_ = configuration_label(configuration_);
+    accumulator_.reset();
+    accumulated_ms_ = 0.0;
+    send(configuration_, now);
+    configuration_generation_ = request_generation_;
   }
 
-  if (auto frame = background_.take_finished_frame()) {
-    u.frame_finished = true;
-    ++frames_finished_;
-    if (!frame->error.empty()) {
-      render_error_ = frame->error;
-    } else if (frame->generation == request_generation_) {
-      render_error_.clear();
-      // The whole frame, in case rows of it went by while a request changed.
-      shown_ = frame->image;
-      shown_costs_ = frame->costs;
-      u.rows = tracer::BackgroundRenderer::RowSpan{0, shown_.height, true};
-      history_.push_back({frame->stats.build_ms, frame->stats.render_ms, pending_upload_ms_,
-                          (now - request_time_) * 1e3});
-      if (history_.size() > kHistoryFrames) history_.pop_front();
-      pending_upload_ms_ = 0.0;
-      if (!previewing_) {
-        full_frame_ms_ = frame->stats.render_ms;
-        last_complete_ = std::move(*frame);
+  if (auto frame = background_.take_finished_frame()) frame_finished(std::move(*frame), now, u);
+  // A later pass's rows stay off screen: the mean replaces the image when the pass completes.
+  if (request_.pass == 0)
+    if (auto rows = background_.take_finished_rows(shown_, shown_costs_)) {
+      if (u.rows) {
+        u.rows->y0 = std::min(u.rows->y0, rows->y0);
+        u.rows->y1 = std::max(u.rows->y1, rows->y1);
+        u.rows->resized |= rows->resized;
+      } else {
+        u.rows = rows;
       }
     }
-  }
-  if (auto rows = background_.take_finished_rows(shown_, shown_costs_)) {
-    if (u.rows) {
-      u.rows->y0 = std::min(u.rows->y0, rows->y0);
-      u.rows->y1 = std::max(u.rows->y1, rows->y1);
-      u.rows->resized |= rows->resized;
-    } else {
-      u.rows = rows;
-    }
-  }
+  request_next_pass(now);
+  update_reference(now, u);
   return u;
+}
+
+void ViewerSession::frame_finished(tracer::BackgroundRenderer::FinishedFrame frame, double now,
+                                   Update& u) {
+  u.frame_finished = true;
+  ++frames_finished_;
+  if (frame.generation != request_generation_) return;  // a stale frame
+  received_generation_ = frame.generation;
+  if (!frame.error.empty()) {
+    render_error_ = frame.error;
+    return;
+  }
+  render_error_.clear();
+  history_.push_back(
+      {frame.stats.build_ms, frame.stats.render_ms, pending_upload_ms_, (now - request_time_) * 1e3});
+  if (history_.size() > kHistoryFrames) history_.pop_front();
+  pending_upload_ms_ = 0.0;
+  if (frame.settings.pass == 0) {
+    // The whole frame, in case rows of it went by while a request changed.
+    shown_ = frame.image;
+    shown_costs_ = frame.costs;
+    u.rows = tracer::BackgroundRenderer::RowSpan{0, shown_.height, true};
+    if (previewing_) return;
+    full_frame_ms_ = frame.stats.render_ms;
+    accumulator_.reset();
+    accumulator_.add(frame.linear);
+    accumulated_ms_ = frame.stats.render_ms;
+    add_point(shown_, accumulated_ms_);
+    last_complete_ = std::move(frame);
+    return;
+  }
+  accumulator_.add(frame.linear);
+  accumulated_ms_ += frame.stats.render_ms;
+  accumulator_.encode(shown_);
+  u.rows = tracer::BackgroundRenderer::RowSpan{0, shown_.height, false};
+  // The accumulated state as points too, at 2, 4, 8, ... passes and the last.
+  const int k = accumulator_.passes();
+  const bool last = (k + 1) * configuration_.spp > max_accumulated_spp;
+  if ((k & (k - 1)) == 0 || last) add_point(shown_, accumulated_ms_);
+}
+
+void ViewerSession::request_next_pass(double now) {
+  if (!accumulate || !current_frame_complete() || !pass_received() || !render_error_.empty())
+    return;
+  const int next = accumulator_.passes();
+  if (next < 1 || (next + 1) * configuration_.spp > max_accumulated_spp) return;
+  tracer::RenderSettings pass = configuration_;
+  pass.pass = next;
+  send(pass, now);
+}
+
+void ViewerSession::add_point(const tracer::Image& image, double render_ms) {
+  AccuracyPoint point;
+  point.configuration = configuration_label_;
+  point.view = view_of(configuration_);
+  point.passes = accumulator_.passes();
+  point.samples_per_pixel = accumulated_spp();
+  point.render_ms = render_ms;
+  point.image = image;
+  points_.add(std::move(point));
+}
+
+void ViewerSession::update_reference(double now, Update& u) {
+  // Only while the camera rests at full resolution: moving, the view changes
+  // every frame and the CPU belongs to the previews.
+  const bool resting = now >= moving_until_ && !previewing_;
+  if (!resting) {
+    reference_.pause();
+    return;
+  }
+  if (reference_.update(scene_, scene_path_, configuration_)) {
+    points_.set_reference(reference_.view(), {}, 0, false);  // the old view's points go
+    reference_version_ = reference_.version();
+    measured_reference_spp_ = 0;
+  }
+  if (reference_.version() == reference_version_) return;
+  reference_version_ = reference_.version();
+  u.accuracy_changed = true;
+  // Measuring every point costs a few ms each on this thread: again only
+  // when the reference's samples doubled, or it is complete.
+  const int spp = reference_.samples_per_pixel();
+  if (spp == 0 || (spp < 2 * measured_reference_spp_ && !reference_.complete())) return;
+  measured_reference_spp_ = spp;
+  points_.set_reference(reference_.view(), reference_.display(), spp, reference_.complete());
 }
 
 std::string ViewerSession::screenshot_name(const std::string& suffix) const {
   const std::string scene = std::filesystem::path(scene_path_).stem().string();
-  const tracer::StagePreset* stage = tracer::stage_of(request_);
-  const std::string method = stage ? stage->name : request_.acceleration + "+" + request_.scheduler;
+  const tracer::StagePreset* stage = tracer::stage_of(configuration_);
+  const std::string method =
+      stage ? stage->name : configuration_.acceleration + "+" + configuration_.scheduler;
   const std::time_t now = std::time(nullptr);
   std::tm local{};
   localtime_r(&now, &local);

@@ -10,8 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "app/accuracy_points.h"
+#include "app/view_reference.h"
 #include "tracer/background_renderer.h"
 #include "tracer/image.h"
+#include "tracer/progressive_accumulator.h"
 #include "tracer/render_settings.h"
 #include "tracer/scene.h"
 #include "tracer/traversal_image.h"
@@ -50,6 +53,11 @@ class ViewerSession {
   bool follow_window = true;         // render at the image area's size
   float resolution_scale = 1.0f;     // of that resolution
   bool preview_while_moving = true;  // lower resolution while the camera moves
+  // Progressive accumulation: while the camera and settings stay still, more
+  // passes (RenderSettings::pass) refine the frame on screen, up to this many
+  // samples per pixel in all.
+  bool accumulate = true;
+  int max_accumulated_spp = 1024;
   // The camera; unset: framed from the scene's box as `tracelab render` frames it.
   std::optional<tracer::CameraSettings> camera;
 
@@ -65,23 +73,23 @@ class ViewerSession {
     std::optional<tracer::BackgroundRenderer::RowSpan> rows;  // of shown_image() that changed
     bool frame_finished = false;                              // a frame completed or failed
     bool scene_changed = false;
+    bool accuracy_changed = false;  // the reference improved or points were measured
   };
   // Sends the request for an image area of area_width x area_height pixels,
   // then collects finished rows and frames.
   Update update(int area_width, int area_height, double now_seconds);
   void record_upload_ms(double ms) { pending_upload_ms_ += ms; }
-  // Renders the current request again (scripted runs count whole frames).
-  void restart(double now_seconds) {
-    request_generation_ = background_.restart();
-    request_time_ = now_seconds;
-    pending_upload_ms_ = 0.0;
-  }
+  // Renders the current configuration's pass 0 again (scripted runs count
+  // whole frames); what was accumulated starts again.
+  void restart(double now_seconds);
 
   // --- What is on screen -----------------------------------------------------
   const tracer::Image& shown_image() const { return shown_; }
   const tracer::TraversalImage& shown_costs() const { return shown_costs_; }
-  // The request sent last (its size is the frame in flight's).
-  const tracer::RenderSettings& request() const { return request_; }
+  // The settings of the frame on screen (at pass 0; its size is the frame in flight's).
+  const tracer::RenderSettings& request() const { return configuration_; }
+  // The pass of the frame requested last: 0, or the accumulation's next pass.
+  int requested_pass() const { return request_.pass; }
   bool previewing() const { return previewing_; }
   tracer::BackgroundRenderer::Progress progress() const { return background_.progress(); }
   // The last frame that completed with the settings on screen now, at full
@@ -89,12 +97,31 @@ class ViewerSession {
   const std::optional<tracer::BackgroundRenderer::FinishedFrame>& last_complete() const {
     return last_complete_;
   }
+  // Pass 0 of the configuration on screen now has completed (passes may follow).
   bool current_frame_complete() const {
-    return last_complete_ && last_complete_->generation == request_generation_ && !previewing_;
+    return last_complete_ && last_complete_->generation == configuration_generation_ &&
+           !previewing_;
+  }
+  // What a screenshot saves: the shown image once complete, accumulated passes included.
+  const tracer::Image& screenshot_image() const {
+    return passes() > 1 ? shown_ : last_complete_->image;
   }
   const std::string& render_error() const { return render_error_; }
   const std::deque<FrameTimes>& history() const { return history_; }
   uint64_t frames_finished() const { return frames_finished_; }
+
+  // --- Accumulation and accuracy ---------------------------------------------
+  // Passes in the image on screen (0 until pass 0 completes; previews: 0).
+  int passes() const { return accumulator_.passes(); }
+  int accumulated_spp() const { return passes() * configuration_.spp; }
+  // A pass after the first is rendering.
+  bool accumulating() const { return request_.pass > 0 && !pass_received(); }
+  // The mean of the passes on screen, in linear colour (tests compare it).
+  tracer::FloatImage accumulated_linear() const { return accumulator_.mean(); }
+  const ViewReference& reference() const { return reference_; }
+  const AccuracyPoints& accuracy_points() const { return points_; }
+  // configuration_label() of the settings on screen now.
+  const std::string& configuration() const { return configuration_label_; }
 
   // --- Screenshots -------------------------------------------------------------
   // "tracelab-<scene>-<stage>-<YYYYmmdd-HHMMSS>.png": saved by the viewer once
@@ -107,6 +134,13 @@ class ViewerSession {
 
   tracer::RenderSettings make_request(int area_width, int area_height, double now_seconds);
   void accept_loaded_scene();
+  void send(const tracer::RenderSettings& request, double now_seconds);
+  bool pass_received() const { return received_generation_ == request_generation_; }
+  void frame_finished(tracer::BackgroundRenderer::FinishedFrame frame, double now_seconds,
+                      Update& update);
+  void request_next_pass(double now_seconds);
+  void update_reference(double now_seconds, Update& update);
+  void add_point(const tracer::Image& image, double render_ms);
 
   std::shared_ptr<const tracer::Scene> scene_;
   std::string scene_path_;
@@ -124,9 +158,13 @@ class ViewerSession {
   double full_frame_ms_ = 0.0;  // the last full-resolution frame's render time
 
   tracer::BackgroundRenderer background_;
-  tracer::RenderSettings request_;
+  tracer::RenderSettings configuration_;  // what is on screen: the request at pass 0
+  std::string configuration_label_;
+  uint64_t configuration_generation_ = 0;  // of its pass 0
+  tracer::RenderSettings request_;         // the last request sent (pass 0 or a later pass)
   bool has_request_ = false;
   uint64_t request_generation_ = 0;
+  uint64_t received_generation_ = 0;  // of the last frame taken that was asked for
   double request_time_ = 0.0;
   double pending_upload_ms_ = 0.0;
 
@@ -136,6 +174,13 @@ class ViewerSession {
   std::string render_error_;
   std::deque<FrameTimes> history_;
   uint64_t frames_finished_ = 0;
+
+  tracer::ProgressiveAccumulator accumulator_;
+  double accumulated_ms_ = 0.0;  // render time of the passes on screen
+  ViewReference reference_;
+  uint64_t reference_version_ = 0;   // the last one the points were measured against
+  int measured_reference_spp_ = 0;
+  AccuracyPoints points_;
 };
 
 }  // namespace tracelab

@@ -259,7 +259,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     if (screenshot_pending && session.current_frame_complete()) {
       screenshot_pending = false;
       status.screenshot_message.clear();
-      save_png(session.last_complete()->image, session.screenshot_name(""),
+      save_png(session.screenshot_image(), session.screenshot_name(""),
                status.screenshot_message);
       window_shot_pending = true;
       window_shot_path = session.screenshot_name("-window");
@@ -269,12 +269,19 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
         std::fprintf(stderr, "tracelab view: %s\n", session.render_error().c_str());
         return 1;
       }
-      if (session.current_frame_complete() && ++frames_done < options.frames) session.restart(now);
+      if (options.accumulate)
+        frames_done = session.current_frame_complete() ? session.passes() : 0;
+      else if (session.current_frame_complete() && ++frames_done < options.frames)
+        session.restart(now);
     }
-    const bool scripted_done = scripted && frames_done >= options.frames;
+    // With --accumulate the chart needs an error: the reference's first pass.
+    const bool reference_ready = !options.accumulate ||
+                                 session.reference().samples_per_pixel() > 0 ||
+                                 !session.reference().error().empty();
+    const bool scripted_done = scripted && frames_done >= options.frames && reference_ready;
 
     const bool changed = input.event_seen || update.rows || update.frame_finished ||
-                         update.scene_changed || window_shot_pending || scripted_done;
+                         update.accuracy_changed || update.scene_changed || window_shot_pending || scripted_done;
     input.event_seen = false;
     if (changed) redraw_frames = std::max(redraw_frames, kSettleFrames);
     // While a frame renders, redraw at the busy pace for the progress bar.
@@ -301,7 +308,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     if (scripted_done) {
       std::string message;
       if (!options.screenshot.empty())
-        save_png(session.last_complete()->image, options.screenshot, message);
+        save_png(session.screenshot_image(), options.screenshot, message);
       if (!options.window_shot.empty())
         save_png(display::read_back_buffer(width, height), options.window_shot, message);
       const tracer::FrameStats& stats = session.last_complete()->stats;
@@ -311,6 +318,10 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
           "UI drew %ld times in %.2f s (%.1f per second)\n",
           frames_done, session.request().width, session.request().height, stats.render_ms,
           stats.mrays_per_second(), draws, seconds, seconds > 0 ? draws / seconds : 0.0);
+      if (options.accumulate)
+        std::printf("tracelab view: %d spp in %d passes; reference %d spp\n",
+                    session.accumulated_spp(), session.passes(),
+                    session.reference().samples_per_pixel());
       if (!message.empty()) std::printf("%s\n", message.c_str());
       const bool failed = message.find("cannot") != std::string::npos;
       glfwSwapBuffers(window);

@@ -12,6 +12,9 @@ struct WindowOptions {
   int width = 1280;
   int height = 800;
   int frames = 0;           // > 0: exit after this many complete frames
+  // Scripted: the frames are accumulated passes of one frame (and the run
+  // also waits for the reference's first pass); otherwise pass 0, N times.
+  bool accumulate = false;
   std::string screenshot;   // scripted: traced image path
   std::string window_shot;  // scripted: whole-window path
 };

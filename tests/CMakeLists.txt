@@ -21,6 +21,7 @@ add_executable(tracelab_tests
   image_error_test.cpp
   obj_loader_test.cpp
   octree_test.cpp
+  progressive_accumulator_test.cpp
   sah_bvh_test.cpp
   sampling_test.cpp
   settings_test.cpp

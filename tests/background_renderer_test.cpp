@@ -63,6 +63,51 @@ TEST(BackgroundRenderer, RendersWhatRendererRenders) {
   EXPECT_EQ(background.progress().frames_completed, 1u);
 }
 
+// The linear colour comes along, for the viewer's accumulation and reference.
+TEST(BackgroundRenderer, FinishedFrameCarriesTheLinearImage) {
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  BackgroundRenderer background;
+  background.set_scene(scene);
+  RenderSettings pass = small_frame();
+  pass.pass = 2;
+  background.request(pass);
+  background.wait_idle();
+  const auto frame = background.take_finished_frame();
+  ASSERT_TRUE(frame.has_value());
+  Renderer renderer(scene);
+  Image image;
+  FloatImage linear;
+  renderer.render(pass, image, nullptr, nullptr, &linear);
+  EXPECT_EQ(frame->image, image);
+  ASSERT_EQ(frame->linear.width, linear.width);
+  EXPECT_EQ(frame->linear.rgb, linear.rgb);
+}
+
+// stop() cancels the frame in flight; nothing renders until the next
+// request, which renders even when its settings are the stopped ones.
+TEST(BackgroundRenderer, StopCancelsAndTheSameRequestRendersAgain) {
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  BackgroundRenderer background;
+  background.set_scene(scene);
+  const uint64_t stopped = background.request(slow_frame());
+  wait_until_some_pixels_done(background);
+  background.stop();
+  background.wait_idle();
+  EXPECT_FALSE(background.take_finished_frame().has_value()) << "the stopped frame completed";
+  EXPECT_FALSE(background.progress().busy);
+
+  RenderSettings small = small_frame();
+  background.request(small);
+  background.stop();
+  const uint64_t again = background.request(small);
+  EXPECT_GT(again, stopped);
+  background.wait_idle();
+  auto frame = background.take_finished_frame();
+  ASSERT_TRUE(frame.has_value());
+  EXPECT_EQ(frame->generation, again);
+  EXPECT_EQ(frame->image, tests::render_image(scene, small));
+}
+
 TEST(BackgroundRenderer, ChangedSettingCancelsTheFrameInFlightAndRestarts) {
   const auto scene = tests::load_scene(tests::scene_path("default.obj"));
   BackgroundRenderer background;

@@ -11,6 +11,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -22,9 +23,11 @@
 #include "app/display/gl_api.h"  // first: the GL prototypes, before osmesa.h includes gl.h
 #include "app/display/viewer_display.h"
 #include "app/display/viewer_panel.h"
+#include "app/reference_images.h"
 #include "app/viewer_session.h"
 #include "tests/test_scenes.h"
 #include "tracer/error.h"
+#include "tracer/renderer.h"
 #include "tracer/stage_table.h"
 
 namespace tracelab {
@@ -379,6 +382,242 @@ TEST(ViewerSession, OpenSceneKeepsTheCurrentOneWhenTheNewOneFails) {
   }
   EXPECT_EQ(session.last_complete()->image,
             tracer::tests::render_image(tracer::tests::load_scene(sphere), session.request()));
+}
+
+}  // namespace
+}  // namespace tracelab
+
+namespace tracelab {
+namespace {
+
+namespace tests = tracer::tests;
+
+// Updates the session (no window) until done() holds; fails after 120 s.
+template <typename Done>
+void update_until(ViewerSession& session, double& now, Done done) {
+  const auto start = std::chrono::steady_clock::now();
+  while (!done()) {
+    session.update(0, 0, now += 0.01);
+    ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(120))
+        << "still waiting; render error: " << session.render_error();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+// The cache of references in a directory of the test's own, so a reference
+// cached by an earlier run never stands in for the one the test renders.
+class PrivateCache {
+ public:
+  PrivateCache() { setenv("TRACELAB_CACHE_DIR", dir_.path().c_str(), 1); }
+  ~PrivateCache() { unsetenv("TRACELAB_CACHE_DIR"); }
+  const tests::TempDir& dir() const { return dir_; }
+
+ private:
+  tests::TempDir dir_;
+};
+
+tracer::RenderSettings tiny_view(int width, int height) {
+  tracer::RenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.threads = 2;
+  return s;
+}
+
+bool passes_done(const ViewerSession& session, int passes) {
+  return session.current_frame_complete() && session.passes() == passes &&
+         !session.accumulating();
+}
+
+// While nothing changes the session renders passes 1, 2, ... and shows their
+// mean; after k passes that mean is the mean of the k renders with pass =
+// 0 .. k - 1, pass 0 is `tracelab render`'s frame, and any change of setting
+// or camera starts again from pass 0.
+// The mean of passes 0 .. k - 1 of `settings`, each rendered on its own.
+void expect_mean_of_passes(const ViewerSession& session, std::shared_ptr<const tracer::Scene> scene,
+                           int k) {
+  tracer::RenderSettings pass = session.request();
+  ASSERT_EQ(pass.pass, 0);
+  std::vector<glm::dvec3> sum(size_t(pass.width) * size_t(pass.height), glm::dvec3(0.0));
+  for (pass.pass = 0; pass.pass < k; ++pass.pass) {
+    tracer::Renderer renderer(scene);
+    tracer::Image image;
+    tracer::FloatImage linear;
+    renderer.render(pass, image, nullptr, nullptr, &linear);
+    for (size_t i = 0; i < sum.size(); ++i) sum[i] += glm::dvec3(linear.rgb[i]);
+  }
+  const tracer::FloatImage mean = session.accumulated_linear();
+  ASSERT_EQ(mean.rgb.size(), sum.size());
+  long wrong = 0;
+  for (size_t i = 0; i < sum.size(); ++i) {
+    const glm::vec3 want(sum[i] * (1.0 / k));
+    if (mean.rgb[i] != want) ++wrong;
+    const uint8_t* shown = &session.shown_image().rgba[i * 4];
+    for (int c = 0; c < 3; ++c)
+      if (shown[c] != tracer::encode_channel(want[c])) ++wrong;
+  }
+  EXPECT_EQ(wrong, 0) << "the image on screen is not the mean of the " << k << " passes";
+}
+
+// While nothing changes the session renders passes 1, 2, ... and shows their
+// mean; after k passes that mean is the mean of the k renders with pass =
+// 0 .. k - 1, pass 0 is `tracelab render`'s frame, and any change of setting
+// or camera starts again from pass 0.
+TEST(ViewerSession, AccumulatesTheMeanOfItsPassesAndResetsOnAnyChange) {
+  const PrivateCache cache;
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  ViewerSession session(tiny_view(40, 30), true);
+  session.max_accumulated_spp = 4;
+  session.set_scene(scene, tests::scene_path("default.obj"));
+  double now = 0.0;
+  update_until(session, now, [&] { return passes_done(session, 4); });
+  ASSERT_EQ(session.requested_pass(), 3);
+  for (int i = 0; i < 20; ++i) session.update(0, 0, now += 0.01);
+  EXPECT_EQ(session.passes(), 4) << "accumulated past max_accumulated_spp";
+  EXPECT_EQ(session.accumulated_spp(), 4);
+  EXPECT_EQ(session.last_complete()->image, tests::render_image(scene, session.request()));
+  expect_mean_of_passes(session, scene, 4);
+  EXPECT_EQ(session.screenshot_image(), session.shown_image());
+
+  // A change: the passes so far go (pass 0 of the new settings may already be in).
+  session.settings.max_depth = 2;
+  session.update(0, 0, now += 0.01);
+  EXPECT_LE(session.passes(), 1) << "a setting changed and the passes stayed";
+  update_until(session, now, [&] { return passes_done(session, 4); });
+  EXPECT_EQ(session.request().max_depth, 2);
+  expect_mean_of_passes(session, scene, 4);
+
+  session.editable_camera().eye.x += 0.1f;
+  session.camera_moved(now);
+  session.update(0, 0, now += 0.01);
+  EXPECT_LE(session.passes(), 1) << "the camera moved and the passes stayed";
+  update_until(session, now, [&] { return passes_done(session, 4); });
+  expect_mean_of_passes(session, scene, 4);
+
+  session.accumulate = false;
+  session.settings.max_depth = 3;
+  session.update(0, 0, now += 0.01);
+  update_until(session, now, [&] { return session.current_frame_complete(); });
+  for (int i = 0; i < 20; ++i) {
+    session.update(0, 0, now += 0.01);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(session.passes(), 1) << "accumulate off, and a pass followed";
+}
+
+// While the camera rests the reference renders in passes to the CLI's 256
+// spp; every frame shown (pass 0, and the accumulated 2 passes) becomes a
+// point whose error is measured against it.
+TEST(ViewerSession, ReferenceCompletesAndEveryPointGetsAnError) {
+  const PrivateCache cache;
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  ViewerSession session(tiny_view(16, 12), true);
+  session.max_accumulated_spp = 2;
+  session.set_scene(scene, tests::scene_path("default.obj"));
+  double now = 0.0;
+  update_until(session, now, [&] {
+    return session.reference().complete() && passes_done(session, 2) &&
+           session.accuracy_points().reference_spp() == kReferenceSpp;
+  });
+  EXPECT_FALSE(session.reference().cached());
+  EXPECT_EQ(session.reference().samples_per_pixel(), kReferenceSpp);
+  const auto& points = session.accuracy_points().points();
+  ASSERT_EQ(points.size(), 2u);
+  for (const AccuracyPoint& p : points) {
+    SCOPED_TRACE(p.configuration + ", " + std::to_string(p.passes) + " passes");
+    EXPECT_EQ(p.configuration, session.configuration());
+    ASSERT_TRUE(p.error.has_value());
+    EXPECT_EQ(p.reference_spp, kReferenceSpp);
+    EXPECT_GT(p.error->rmse, 0.0);
+    EXPECT_LT(p.error->rmse, 0.5);
+    EXPECT_TRUE(p.image.rgba.empty()) << "kept an image the complete reference no longer needs";
+  }
+  EXPECT_EQ(points[0].passes, 1);
+  EXPECT_EQ(points[1].passes, 2);
+  EXPECT_EQ(points[1].samples_per_pixel, 2);
+  // The first point's error is the CLI's measure of pass 0 against the reference.
+  const tracer::ImageError direct =
+      tracer::measure_error(tracer::to_display(tests::render_image(scene, session.request())),
+                            session.reference().display());
+  EXPECT_EQ(points[0].error->rmse, direct.rmse);
+
+  // Another configuration of the same view keeps the reference and adds a point.
+  session.settings.max_depth = 1;
+  session.update(0, 0, now += 0.01);
+  update_until(session, now, [&] { return session.accuracy_points().points().size() == 4u; });
+  EXPECT_EQ(session.reference().samples_per_pixel(), kReferenceSpp);
+  EXPECT_TRUE(session.accuracy_points().points().back().error.has_value());
+  // A new view starts the reference again, and the old view's points go.
+  session.editable_camera().eye.y += 0.1f;
+  session.update(0, 0, now += 0.01);
+  update_until(session, now, [&] {
+    return session.reference().samples_per_pixel() > 0 && session.accuracy_points().points().size() <= 2u &&
+           passes_done(session, 2);
+  });
+  EXPECT_LT(session.reference().samples_per_pixel(), kReferenceSpp);
+}
+
+// A reference the CLI cached for exactly this view is read, not rendered.
+TEST(ViewerSession, ReadsTheReferenceTheCliCachedForThisView) {
+  const PrivateCache cache;
+  const std::string file = tests::scene_path("default.obj");
+  const auto scene = tests::load_scene(file);
+  ViewerSession session(tiny_view(16, 12), true);
+  session.accumulate = false;
+  session.set_scene(scene, file);
+  double now = 0.0;
+  update_until(session, now, [&] { return session.current_frame_complete(); });
+  const tracer::RenderSettings reference = reference_settings(session.request(), *scene);
+  tracer::FloatImage grey(16, 12);
+  for (glm::vec3& c : grey.rgb) c = glm::vec3(0.25f);
+  const std::string path = reference_path(file, reference);
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  tracer::write_pfm(grey, path);
+  ViewerSession reader(tiny_view(16, 12), true);
+  reader.accumulate = false;
+  reader.set_scene(scene, file);
+  update_until(reader, now, [&] {
+    return reader.reference().cached() && !reader.accuracy_points().points().empty() &&
+           reader.accuracy_points().points()[0].error.has_value();
+  });
+  EXPECT_EQ(reader.reference().samples_per_pixel(), kReferenceSpp);
+  const tracer::ImageError want = tracer::measure_error(
+      tracer::to_display(reader.last_complete()->image), tracer::to_display(grey));
+  EXPECT_EQ(reader.accuracy_points().points()[0].error->rmse, want.rmse);
+}
+
+// The panel draws the chart: once a point has its error, its dot (the
+// configuration on screen's orange) is in the panel.
+TEST(ViewerPanel, SpeedVsAccuracyChartDrawsTheMeasuredPoint) {
+  const PrivateCache cache;
+  HeadlessDisplay window(800, 800);
+  if (!window.ready()) GTEST_SKIP() << "OSMesa gave no GL 3.3 core context";
+  auto display = std::make_unique<display::ViewerDisplay>();
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  {
+    ViewerSession session(tiny_view(16, 12), true);
+    session.accumulate = false;
+    session.set_scene(scene, tests::scene_path("default.obj"));
+    const auto start = std::chrono::steady_clock::now();
+    double now = 0.0;
+    while (session.accuracy_points().points().empty() ||
+           !session.accuracy_points().points()[0].error) {
+      window.frame(session, *display, now += 0.016);
+      ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(120));
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    window.frame(session, *display, now += 0.016);
+    window.frame(session, *display, now += 0.016);
+    window.dump("speed_vs_accuracy");
+    long orange = 0;
+    for (int y = 0; y < window.height(); ++y)
+      for (int x = 0; x < display::kPanelWidth; ++x) {
+        const uint8_t* p = window.pixel(x, y);
+        if (p[0] == 255 && p[1] == 150 && p[2] == 30) ++orange;
+      }
+    EXPECT_GT(orange, 10) << "no point of the configuration on screen in the chart";
+  }
+  display.reset();
 }
 
 }  // namespace

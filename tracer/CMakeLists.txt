@@ -13,6 +13,7 @@ add_library(tracer STATIC
   nested_shapes.cpp
   obj_loader.cpp
   octree_bvh.cpp
+  progressive_accumulator.cpp
   queue_scheduler.cpp
   render_settings.cpp
   renderer.cpp

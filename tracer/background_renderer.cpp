@@ -61,6 +61,15 @@ uint64_t BackgroundRenderer::restart() {
   return requested_;
 }
 
+void BackgroundRenderer::stop() {
+  std::lock_guard lock(mutex_);
+  if (!has_request_) return;
+  has_request_ = false;  // the next request() starts a frame even with the same settings
+  ++requested_;
+  control_.cancel = true;
+  idle_.notify_all();
+}
+
 BackgroundRenderer::Progress BackgroundRenderer::progress() const {
   std::lock_guard lock(mutex_);
   Progress p;
@@ -153,7 +162,8 @@ void BackgroundRenderer::run(int nice_increment) {
         renderer_ = std::make_unique<Renderer>(scene);
         renderer_scene_ = scene;
       }
-      frame.stats = renderer_->render(settings, work_image_, &control_, &work_costs_);
+      frame.stats =
+          renderer_->render(settings, work_image_, &control_, &work_costs_, &work_linear_);
     } catch (const InputError& e) {
       frame.error = e.what();
     } catch (const RenderError& e) {
@@ -170,6 +180,7 @@ void BackgroundRenderer::run(int nice_increment) {
         std::lock_guard rows_lock(rows_mutex_);
         frame.image = work_image_;
         frame.costs = work_costs_;
+        frame.linear = work_linear_;
       }
       finished_ = std::move(frame);
     }

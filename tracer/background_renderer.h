@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "tracer/float_image.h"
 #include "tracer/image.h"
 #include "tracer/render_settings.h"
 #include "tracer/renderer.h"
@@ -39,6 +40,7 @@ class BackgroundRenderer {
     FrameStats stats;
     Image image;  // empty when error is set
     TraversalImage costs;
+    FloatImage linear;  // the unclamped linear colour (Renderer::render's linear)
     std::string error;  // why the frame could not render (bad settings, refused thread)
   };
 
@@ -63,6 +65,9 @@ class BackgroundRenderer {
   uint64_t request(const RenderSettings& settings);
   // Renders the current request once more (a scripted run counts frames).
   uint64_t restart();
+  // Cancels the frame in flight and renders nothing until the next request
+  // (the viewer's reference, while the camera moves).
+  void stop();
 
   Progress progress() const;
   // Copies the rows finished since the last call into image and costs (both
@@ -102,6 +107,7 @@ class BackgroundRenderer {
   std::vector<PixelRect> finished_rows_;
   Image work_image_;
   TraversalImage work_costs_;
+  FloatImage work_linear_;  // read only by the worker, and copied out when the frame completes
 
   std::unique_ptr<Renderer> renderer_;  // used by the worker thread only
   std::shared_ptr<const Scene> renderer_scene_;

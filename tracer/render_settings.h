@@ -32,6 +32,10 @@ struct RenderSettings {
   int light_samples = 0;                        // > 0: emissive triangles are area lights
   OffsetMethod offset = OffsetMethod::epsilon;  // secondary ray origins
   uint32_t seed = 0;                            // the random numbers: f(seed, pixel, sample)
+  // Progressive rendering (the viewer's accumulation): pass k draws the
+  // samples k * spp .. (k + 1) * spp - 1 of each pixel, jittered even at 1 spp,
+  // so the mean of passes 0 .. k - 1 converges. Pass 0 is the plain frame.
+  int pass = 0;
   // Primary rays in 4x2 packets where the structure has a packet kernel
   // (wide): the same image either way, only the speed differs.
   bool packets = true;

@@ -79,6 +79,10 @@ void validate_settings(const RenderSettings& s) {
   require(s.spp >= 1 && s.spp <= kMaxSamples, "--spp" + range(1, kMaxSamples, s.spp));
   require(s.light_samples >= 0 && s.light_samples <= kMaxSamples,
           "--light-samples" + range(0, kMaxSamples, s.light_samples));
+  // Sample indices pass * spp + i must fit the 32 bits SampleStream takes.
+  require(s.pass >= 0 && (int64_t(s.pass) + 1) * int64_t(s.spp) <= int64_t(INT32_MAX),
+          "pass " + std::to_string(s.pass) + " at " + std::to_string(s.spp) +
+              " spp: sample index out of range");
   require(
       find_acceleration(s.acceleration) != nullptr,
       "--accel: unknown structure '" + s.acceleration + "' (known: " + acceleration_names() + ")");
@@ -176,8 +180,9 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
   if (linear && (linear->width != s.width || linear->height != s.height))
     *linear = FloatImage(s.width, s.height);
   // One sample at the pixel centre and no area lights: the report's tracer,
-  // with no random number drawn at all.
-  const bool sampled = s.spp > 1 || s.light_samples > 0;
+  // with no random number drawn at all. A later progressive pass jitters.
+  const bool sampled = s.spp > 1 || s.light_samples > 0 || s.pass > 0;
+  const uint32_t first_sample = uint32_t(s.pass) * uint32_t(s.spp);
   const float inverse_spp = 1.0f / float(s.spp);
   // Primary rays in 4x2 packets when the structure has a packet kernel: the
   // same hits (ray_packet.h), traced a band of two rows ahead of shading.
@@ -211,8 +216,9 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
         } else {
           const uint64_t pixel = uint64_t(y) * uint64_t(s.width) + uint64_t(x);
           for (int sample = 0; sample < s.spp; ++sample) {
-            SampleStream stream(s.seed, pixel, uint32_t(sample));
-            const glm::vec2 offset = pixel_sample(uint32_t(sample), uint32_t(s.spp), stream.key());
+            SampleStream stream(s.seed, pixel, first_sample + uint32_t(sample));
+            const glm::vec2 offset =
+                pass_sample(uint32_t(sample), uint32_t(s.spp), s.pass, stream.key());
             colour += shader.trace_primary(
                 camera.primary_ray_through(float(x) + offset.x, float(y) + offset.y), rays,
                 traversal, &stream);

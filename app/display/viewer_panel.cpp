@@ -4,6 +4,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -20,6 +21,13 @@ constexpr int kDefaultLeafSize = tracer::RenderSettings{}.leaf_size;
 const ImVec4 kErrorColour{1.0f, 0.45f, 0.4f, 1.0f};
 const ImVec4 kWarningColour{1.0f, 0.8f, 0.35f, 1.0f};
 const ImVec4 kDimColour{0.65f, 0.65f, 0.7f, 1.0f};
+// The chart's colours: every point, the configuration on screen, the front.
+const ImU32 kPointColour = IM_COL32(110, 170, 255, 255);
+const ImU32 kCurrentPointColour = IM_COL32(255, 150, 30, 255);
+const ImU32 kFrontColour = IM_COL32(120, 220, 120, 200);
+const ImU32 kGridColour = IM_COL32(255, 255, 255, 40);
+constexpr float kChartHeight = 170.0f;  // pixels
+constexpr int kMaxPanelAccumulatedSpp = 4096;
 
 // A combo over names; returns true when the user picked another one.
 bool name_combo(const char* label, std::string& value, const std::vector<std::string>& names,
@@ -150,13 +158,18 @@ void resolution_section(ViewerSession& session) {
                      session.previewing() ? " (preview)" : "");
 }
 
-void frame_section(const ViewerSession& session) {
+void frame_section(ViewerSession& session) {
   const tracer::BackgroundRenderer::Progress p = session.progress();
   char overlay[96];
   if (p.busy && p.pixels_total > 0) {
     const int rows = int(p.pixels_done / std::max(session.request().width, 1));
-    std::snprintf(overlay, sizeof overlay, "rows %d / %d, %.1f s", rows, session.request().height,
-                  p.elapsed_ms / 1e3);
+    if (session.requested_pass() > 0)
+      std::snprintf(overlay, sizeof overlay, "pass %d: rows %d / %d, %.1f s",
+                    session.requested_pass() + 1, rows, session.request().height,
+                    p.elapsed_ms / 1e3);
+    else
+      std::snprintf(overlay, sizeof overlay, "rows %d / %d, %.1f s", rows,
+                    session.request().height, p.elapsed_ms / 1e3);
     ImGui::ProgressBar(float(double(p.pixels_done) / double(p.pixels_total)), ImVec2(-FLT_MIN, 0),
                        overlay);
   } else {
@@ -168,6 +181,15 @@ void frame_section(const ViewerSession& session) {
     ImGui::TextColored(kErrorColour, "%s", session.render_error().c_str());
     ImGui::PopTextWrapPos();
   }
+  ImGui::Text("samples per pixel: %d (%d %s)%s", session.accumulated_spp(), session.passes(),
+              session.passes() == 1 ? "pass" : "passes",
+              session.accumulating() ? ", rendering more" : "");
+  ImGui::Checkbox("accumulate", &session.accumulate);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("while the camera and settings stay still, more passes refine the image");
+  ImGui::SameLine();
+  ImGui::SliderInt("up to spp", &session.max_accumulated_spp, 1, kMaxPanelAccumulatedSpp, "%d",
+                   ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
   // The same rows from the first frame on, so the panel below never jumps.
   const auto& history = session.history();
   const FrameTimes last = history.empty() ? FrameTimes{} : history.back();
@@ -297,6 +319,134 @@ void display_section(DisplaySettings& display, const ViewerSession& session) {
   }
 }
 
+// Log-log axes over [lo, hi] decades, whole decades at least one apart.
+struct LogRange {
+  float lo = 0.0f, hi = 1.0f;
+  void include(double value) {
+    const float v = float(std::log10(std::max(value, 1e-9)));
+    if (empty) {
+      lo = hi = v;
+      empty = false;
+    } else {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  void round_out() {
+    lo = std::floor(lo);
+    hi = std::max(std::ceil(hi), lo + 1.0f);
+  }
+  // 0 at lo, 1 at hi.
+  float at(double value) const {
+    return (float(std::log10(std::max(value, 1e-9))) - lo) / (hi - lo);
+  }
+  bool empty = true;
+};
+
+void reference_status(const ViewReference& reference) {
+  if (!reference.error().empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColour, "reference: %s", reference.error().c_str());
+    ImGui::PopTextWrapPos();
+  } else if (!reference.has_view()) {
+    ImGui::TextColored(kDimColour, "reference: when the camera rests");
+  } else if (reference.cached()) {
+    ImGui::TextColored(kDimColour, "reference: %d spp, read from the cache",
+                       reference.samples_per_pixel());
+  } else if (reference.complete()) {
+    ImGui::TextColored(kDimColour, "reference: %d spp, complete", reference.samples_per_pixel());
+  } else {
+    ImGui::TextColored(kDimColour, "reference: %d / %d spp%s", reference.samples_per_pixel(),
+                       reference.target_samples_per_pixel(),
+                       reference.rendering() ? " (nice 19, while the camera rests)"
+                                             : " (paused: camera moving)");
+  }
+}
+
+// Each finished frame as a point (render ms, RMSE against the reference),
+// log-log; the configuration on screen in orange, the Pareto front in green.
+void speed_accuracy_section(const ViewerSession& session) {
+  reference_status(session.reference());
+  const AccuracyPoints& accuracy = session.accuracy_points();
+  const std::vector<AccuracyPoint>& points = accuracy.points();
+  LogRange x, y;
+  int waiting = 0;
+  for (const AccuracyPoint& p : points) {
+    if (!p.error) {
+      ++waiting;
+      continue;
+    }
+    x.include(p.render_ms);
+    y.include(p.error->rmse);
+  }
+  x.round_out();
+  y.round_out();
+
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, kChartHeight);
+  ImGui::InvisibleButton("##speed_accuracy", size);
+  const bool hovered = ImGui::IsItemHovered();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float left = origin.x + 40.0f, right = origin.x + size.x - 6.0f;
+  const float top = origin.y + 4.0f, bottom = origin.y + size.y - 16.0f;
+  const auto screen = [&](const AccuracyPoint& p) {
+    return ImVec2(left + x.at(p.render_ms) * (right - left),
+                  bottom - y.at(p.error->rmse) * (bottom - top));
+  };
+  draw->AddRect(ImVec2(left, top), ImVec2(right, bottom), kGridColour);
+  const ImU32 text = ImGui::GetColorU32(kDimColour);
+  char label[32];
+  for (float d = x.lo; d <= x.hi + 0.5f; d += 1.0f) {
+    const float sx = left + (d - x.lo) / (x.hi - x.lo) * (right - left);
+    draw->AddLine(ImVec2(sx, top), ImVec2(sx, bottom), kGridColour);
+    std::snprintf(label, sizeof label, "%g ms", std::pow(10.0, double(d)));
+    draw->AddText(ImVec2(std::min(sx, right - 40.0f) - 8.0f, bottom + 2.0f), text, label);
+  }
+  for (float d = y.lo; d <= y.hi + 0.5f; d += 1.0f) {
+    const float sy = bottom - (d - y.lo) / (y.hi - y.lo) * (bottom - top);
+    draw->AddLine(ImVec2(left, sy), ImVec2(right, sy), kGridColour);
+    std::snprintf(label, sizeof label, "1e%d", int(d));
+    draw->AddText(ImVec2(origin.x, std::clamp(sy - 7.0f, top, bottom - 14.0f)), text, label);
+  }
+  draw->AddText(ImVec2(left + 4.0f, top + 2.0f), text, "RMSE");
+  const std::vector<size_t> front = accuracy.pareto_front();
+  for (size_t i = 1; i < front.size(); ++i)
+    draw->AddLine(screen(points[front[i - 1]]), screen(points[front[i]]), kFrontColour, 1.5f);
+  const AccuracyPoint* nearest = nullptr;
+  float nearest_distance = 8.0f * 8.0f;  // hover radius, squared pixels
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  // The current configuration's points last, on top.
+  for (int current = 0; current < 2; ++current)
+    for (const AccuracyPoint& p : points) {
+      if (!p.error || (p.configuration == session.configuration()) != (current == 1)) continue;
+      const ImVec2 c = screen(p);
+      draw->AddCircleFilled(c, current ? 4.5f : 3.0f, current ? kCurrentPointColour : kPointColour);
+      const float dx = c.x - mouse.x, dy = c.y - mouse.y;
+      if (hovered && dx * dx + dy * dy < nearest_distance) {
+        nearest_distance = dx * dx + dy * dy;
+        nearest = &p;
+      }
+    }
+  if (nearest)
+    ImGui::SetTooltip("%s\n%d spp (%d %s), %.1f ms\nRMSE %.5f, PSNR %.1f dB\n(reference %d spp)",
+                      nearest->configuration.c_str(), nearest->samples_per_pixel, nearest->passes,
+                      nearest->passes == 1 ? "pass" : "passes", nearest->render_ms,
+                      nearest->error->rmse, nearest->error->psnr_db, nearest->reference_spp);
+
+  const AccuracyPoint* shown = nullptr;  // the configuration on screen, most passes
+  for (const AccuracyPoint& p : points)
+    if (p.configuration == session.configuration() && (!shown || p.passes > shown->passes))
+      shown = &p;
+  ImGui::Text("on screen (orange): %s", session.configuration().c_str());
+  if (shown && shown->error)
+    ImGui::Text("%d spp: %.1f ms, RMSE %.5f (%.1f dB)", shown->samples_per_pixel,
+                shown->render_ms, shown->error->rmse, shown->error->psnr_db);
+  else
+    ImGui::TextColored(kDimColour, "error: when the reference has a pass");
+  ImGui::TextColored(kDimColour, "%zu points, %d waiting for the reference; green: Pareto front",
+                     points.size(), waiting);
+}
+
 }  // namespace
 
 void style_viewer_panel() {
@@ -350,6 +500,8 @@ PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
     if (ImGui::CollapsingHeader("Accuracy")) accuracy_section(session);
     if (ImGui::CollapsingHeader("Resolution")) resolution_section(session);
     if (ImGui::CollapsingHeader("Frame", ImGuiTreeNodeFlags_DefaultOpen)) frame_section(session);
+    if (ImGui::CollapsingHeader("Speed vs accuracy", ImGuiTreeNodeFlags_DefaultOpen))
+      speed_accuracy_section(session);
     if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))
       scene_section(session, actions, scene_field);
     if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen))

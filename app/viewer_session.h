@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/accuracy_points.h"
+#include "app/reference_images.h"
 #include "app/view_reference.h"
 #include "tracer/background_renderer.h"
 #include "tracer/image.h"
@@ -55,9 +56,10 @@ class ViewerSession {
   bool preview_while_moving = true;  // lower resolution while the camera moves
   // Progressive accumulation: while the camera and settings stay still, more
   // passes (RenderSettings::pass) refine the frame on screen, up to this many
-  // samples per pixel in all.
+  // samples per pixel in all (default: the reference's, beyond which the
+  // chart's errors would measure the reference's noise).
   bool accumulate = true;
-  int max_accumulated_spp = 1024;
+  int max_accumulated_spp = kReferenceSpp;
   // The camera; unset: framed from the scene's box as `tracelab render` frames it.
   std::optional<tracer::CameraSettings> camera;
 

@@ -208,6 +208,29 @@ TEST(ViewerOnDisplay, FixedResolutionScreenshotEqualsRender) {
   EXPECT_EQ(count_differing_pixels(shot, read_png(dir.file("render.png"))), 0);
 }
 
+// --accumulate: the N frames are passes of one frame; the screenshot is their
+// mean, which differs from pass 0 (later passes jitter) but stays close to it.
+TEST(ViewerOnDisplay, AccumulateSavesTheMeanOfThePasses) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (CI runs this under xvfb-run)";
+  const tests::TempDir dir;
+  const std::vector<std::string> flags = {"--width", "64", "--height", "48", "--threads", "2"};
+  std::vector<std::string> view = {"view",         "--frames", "3", "--accumulate",
+                                   "--screenshot", "view.png"};
+  view.insert(view.end(), flags.begin(), flags.end());
+  const CliResult run = run_tracelab(dir, view);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(contains(run.out, "3 spp in 3 passes")) << run.out;
+  std::vector<std::string> render = {"render", "-o", "render.png"};
+  render.insert(render.end(), flags.begin(), flags.end());
+  ASSERT_EQ(run_tracelab(dir, render).exit_code, 0);
+  const Image shot = read_png(dir.file("view.png"));
+  const Image pass0 = read_png(dir.file("render.png"));
+  ASSERT_EQ(shot.width, 64);
+  const long differing = count_differing_pixels(shot, pass0);
+  EXPECT_GT(differing, 0) << "the passes after the first added nothing";
+  EXPECT_LT(differing, 64 * 48) << "the mean is not an image of the same frame";
+}
+
 TEST(Cli, RejectsNegativeWidth) {
   const tests::TempDir dir;
   expect_input_error(run_tracelab(dir, {"render", "--width", "-3"}), {"--width"});

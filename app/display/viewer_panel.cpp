@@ -358,8 +358,7 @@ void reference_status(const ViewReference& reference) {
   } else {
     ImGui::TextColored(kDimColour, "reference: %d / %d spp%s", reference.samples_per_pixel(),
                        reference.target_samples_per_pixel(),
-                       reference.rendering() ? " (nice 19, while the camera rests)"
-                                             : " (paused: camera moving)");
+                       reference.rendering() ? ", rendering at nice 19" : ", paused (moving)");
   }
 }
 
@@ -399,8 +398,14 @@ void speed_accuracy_section(const ViewerSession& session) {
   for (float d = x.lo; d <= x.hi + 0.5f; d += 1.0f) {
     const float sx = left + (d - x.lo) / (x.hi - x.lo) * (right - left);
     draw->AddLine(ImVec2(sx, top), ImVec2(sx, bottom), kGridColour);
-    std::snprintf(label, sizeof label, "%g ms", std::pow(10.0, double(d)));
-    draw->AddText(ImVec2(std::min(sx, right - 40.0f) - 8.0f, bottom + 2.0f), text, label);
+    const double ms = std::pow(10.0, double(d));
+    if (ms < 1000.0)
+      std::snprintf(label, sizeof label, "%g ms", ms);
+    else
+      std::snprintf(label, sizeof label, "%g s", ms / 1000.0);
+    const float width = ImGui::CalcTextSize(label).x;
+    draw->AddText(ImVec2(std::clamp(sx - width / 2.0f, left, right - width), bottom + 2.0f), text,
+                  label);
   }
   for (float d = y.lo; d <= y.hi + 0.5f; d += 1.0f) {
     const float sy = bottom - (d - y.lo) / (y.hi - y.lo) * (bottom - top);
@@ -437,13 +442,15 @@ void speed_accuracy_section(const ViewerSession& session) {
   for (const AccuracyPoint& p : points)
     if (p.configuration == session.configuration() && (!shown || p.passes > shown->passes))
       shown = &p;
-  ImGui::Text("on screen (orange): %s", session.configuration().c_str());
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::Text("orange, on screen: %s", session.configuration().c_str());
+  ImGui::PopTextWrapPos();
   if (shown && shown->error)
     ImGui::Text("%d spp: %.1f ms, RMSE %.5f (%.1f dB)", shown->samples_per_pixel,
                 shown->render_ms, shown->error->rmse, shown->error->psnr_db);
   else
     ImGui::TextColored(kDimColour, "error: when the reference has a pass");
-  ImGui::TextColored(kDimColour, "%zu points, %d waiting for the reference; green: Pareto front",
+  ImGui::TextColored(kDimColour, "%zu points (%d await the reference), green: Pareto front",
                      points.size(), waiting);
 }
 

@@ -49,7 +49,7 @@ bool ViewReference::update(std::shared_ptr<const tracer::Scene> scene,
     in_flight_ = false;
     accumulator_.reset();
     cached_ = false;
-    display_ = {};
+    cached_image_.reset();
     error_.clear();
     ++version_;
     scene_ = std::move(scene);
@@ -102,7 +102,7 @@ void ViewReference::take_cached() {
   renderer_.stop();
   in_flight_ = false;
   cached_ = true;
-  display_ = tracer::to_display(*image);
+  cached_image_ = std::move(image);
   ++version_;
 }
 
@@ -116,8 +116,17 @@ void ViewReference::take_finished_pass() {
   }
   if (cached_) return;
   accumulator_.add(frame->linear);
-  display_ = tracer::to_display(accumulator_.mean());
   ++version_;
+}
+
+const tracer::DisplayImage& ViewReference::display() const {
+  if (display_version_ != version_) {
+    display_ = cached_image_            ? tracer::to_display(*cached_image_)
+               : accumulator_.passes() ? tracer::to_display(accumulator_.mean())
+                                       : tracer::DisplayImage{};
+    display_version_ = version_;
+  }
+  return display_;
 }
 
 }  // namespace tracelab

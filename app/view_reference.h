@@ -28,7 +28,9 @@ tracer::RenderSettings view_of(const tracer::RenderSettings& settings);
 
 class ViewReference {
  public:
-  static constexpr int kPassSpp = 4;        // samples per pixel in one pass
+  // Samples per pixel in one pass: 2, stratified (1 would put pass 0's
+  // sample at the pixel centre), so the first error comes soon.
+  static constexpr int kPassSpp = 2;
   static constexpr int kRenderNice = 19;    // below the viewer's own frames (nice 5)
 
   ViewReference();
@@ -51,8 +53,9 @@ class ViewReference {
   bool rendering() const { return in_flight_; }
   // Changes whenever display() does.
   uint64_t version() const { return version_; }
-  // The reference as errors compare it (tracer::to_display of its mean).
-  const tracer::DisplayImage& display() const { return display_; }
+  // The reference as errors compare it (tracer::to_display of its mean),
+  // converted when asked for: a pass need not cost the UI thread anything.
+  const tracer::DisplayImage& display() const;
   const std::string& error() const { return error_; }
 
  private:
@@ -69,7 +72,9 @@ class ViewReference {
   bool in_flight_ = false;
   uint64_t generation_ = 0;  // of the pass in flight
   uint64_t version_ = 0;
-  tracer::DisplayImage display_;
+  std::optional<tracer::FloatImage> cached_image_;
+  mutable tracer::DisplayImage display_;
+  mutable uint64_t display_version_ = 0;  // the version display_ shows
   std::string error_;
 };
 

@@ -414,6 +414,9 @@ void speed_accuracy_section(const ViewerSession& session) {
     draw->AddText(ImVec2(origin.x, std::clamp(sy - 7.0f, top, bottom - 14.0f)), text, label);
   }
   draw->AddText(ImVec2(left + 4.0f, top + 2.0f), text, "RMSE");
+  const char* legend = "Pareto front";
+  draw->AddText(ImVec2(right - ImGui::CalcTextSize(legend).x - 4.0f, top + 2.0f), kFrontColour,
+                legend);
   const std::vector<size_t> front = accuracy.pareto_front();
   for (size_t i = 1; i < front.size(); ++i)
     draw->AddLine(screen(points[front[i - 1]]), screen(points[front[i]]), kFrontColour, 1.5f);
@@ -450,8 +453,8 @@ void speed_accuracy_section(const ViewerSession& session) {
                 shown->render_ms, shown->error->rmse, shown->error->psnr_db);
   else
     ImGui::TextColored(kDimColour, "error: when the reference has a pass");
-  ImGui::TextColored(kDimColour, "%zu points (%d await the reference), green: Pareto front",
-                     points.size(), waiting);
+  ImGui::TextColored(kDimColour, "%zu points, %d awaiting the reference", points.size(),
+                     waiting);
 }
 
 }  // namespace

@@ -33,6 +33,10 @@ void AccuracyPoints::measure(AccuracyPoint& point) const {
 
 void AccuracyPoints::add(AccuracyPoint point) {
   measure(point);
+  // A moving camera makes a new view every frame: keep only the last one of
+  // those, beside the reference's view.
+  std::erase_if(points_,
+                [&](const AccuracyPoint& p) { return p.view != point.view && p.view != view_; });
   for (AccuracyPoint& old : points_)
     if (old.configuration == point.configuration && old.passes == point.passes &&
         old.view == point.view) {

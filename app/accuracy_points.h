@@ -37,7 +37,8 @@ class AccuracyPoints {
   static constexpr size_t kMaxPoints = 24;
 
   // A point of the same configuration, passes and view replaces the old one
-  // (keeping the faster time); past kMaxPoints the oldest goes.
+  // (keeping the faster time); past kMaxPoints the oldest goes, and so do
+  // points of views other than this one's and the reference's.
   void add(AccuracyPoint point);
   // The reference for `view` improved (samples per pixel, complete: it will
   // not improve again): every point of that view is measured again, points

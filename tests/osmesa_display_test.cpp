@@ -586,6 +586,44 @@ TEST(ViewerSession, ReadsTheReferenceTheCliCachedForThisView) {
   EXPECT_EQ(reader.accuracy_points().points()[0].error->rmse, want.rmse);
 }
 
+// The chart's bookkeeping: measured against the reference of its view,
+// replaced when the same frame comes again (the faster time stays), other
+// views dropped, the Pareto front fastest first with falling error.
+TEST(AccuracyPoints, MeasureReplaceAndParetoFront) {
+  tracer::RenderSettings view = view_of(tiny_view(2, 1));
+  tracer::DisplayImage reference{2, 1, std::vector<float>(6, 0.5f)};
+  const auto point = [&](const std::string& name, double ms, uint8_t grey) {
+    AccuracyPoint p;
+    p.configuration = name;
+    p.view = view;
+    p.render_ms = ms;
+    p.image = tracer::Image(2, 1);
+    for (size_t i = 0; i < p.image.rgba.size(); ++i) p.image.rgba[i] = i % 4 == 3 ? 255 : grey;
+    return p;
+  };
+  AccuracyPoints points;
+  points.add(point("slow exact", 100.0, 128));  // 128/255: 0.00196 from 0.5
+  points.add(point("fast rough", 1.0, 200));
+  points.add(point("slower rough", 50.0, 220));
+  EXPECT_FALSE(points.points()[0].error.has_value()) << "measured with no reference";
+  points.set_reference(view, reference, 8, false);
+  for (const AccuracyPoint& p : points.points()) {
+    ASSERT_TRUE(p.error.has_value()) << p.configuration;
+    EXPECT_EQ(p.reference_spp, 8);
+    EXPECT_FALSE(p.image.rgba.empty()) << "the reference may still improve";
+  }
+  EXPECT_EQ(points.pareto_front(), (std::vector<size_t>{1, 0}));
+  points.add(point("fast rough", 3.0, 200));
+  ASSERT_EQ(points.points().size(), 3u);
+  EXPECT_EQ(points.points()[1].render_ms, 1.0);
+  points.set_reference(view, reference, 256, true);
+  EXPECT_TRUE(points.points()[0].image.rgba.empty()) << "kept after the reference completed";
+  tracer::RenderSettings other = view;
+  other.width = 3;
+  points.set_reference(view_of(other), {}, 0, false);
+  EXPECT_TRUE(points.points().empty()) << "points of another view stayed";
+}
+
 // The panel draws the chart: once a point has its error, its dot (the
 // configuration on screen's orange) is in the panel.
 TEST(ViewerPanel, SpeedVsAccuracyChartDrawsTheMeasuredPoint) {

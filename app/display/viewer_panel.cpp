@@ -414,6 +414,9 @@ void speed_accuracy_section(const ViewerSession& session) {
     draw->AddText(ImVec2(origin.x, std::clamp(sy - 7.0f, top, bottom - 14.0f)), text, label);
   }
   draw->AddText(ImVec2(left + 4.0f, top + 2.0f), text, "RMSE");
+  const char* x_title = "render time";
+  draw->AddText(ImVec2(right - ImGui::CalcTextSize(x_title).x - 4.0f, bottom - 16.0f), text,
+                x_title);
   const char* legend = "Pareto front";
   draw->AddText(ImVec2(right - ImGui::CalcTextSize(legend).x - 4.0f, top + 2.0f), kFrontColour,
                 legend);

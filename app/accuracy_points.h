@@ -19,11 +19,11 @@ struct AccuracyPoint {
   std::string configuration;    // what rendered it, passes aside (configuration_label)
   tracer::RenderSettings view;  // view_of its settings: the reference it needs
   int passes = 1;
-  int samples_per_pixel = 1;    // spp x passes
-  double render_ms = 0.0;       // summed over its passes; the fastest run of a repeated frame
-  tracer::Image image;          // what the viewer showed; dropped once measured for good
+  int samples_per_pixel = 1;  // spp x passes
+  double render_ms = 0.0;     // summed over its passes; the fastest run of a repeated frame
+  tracer::Image image;        // what the viewer showed; dropped once measured for good
   std::optional<tracer::ImageError> error;
-  int reference_spp = 0;        // the reference's samples per pixel when measured
+  int reference_spp = 0;  // the reference's samples per pixel when measured
 };
 
 // "wide, 1 spp, point lights, epsilon, depth 5": the stage (or its pair) and

@@ -121,7 +121,7 @@ void ViewReference::take_finished_pass() {
 
 const tracer::DisplayImage& ViewReference::display() const {
   if (display_version_ != version_) {
-    display_ = cached_image_            ? tracer::to_display(*cached_image_)
+    display_ = cached_image_           ? tracer::to_display(*cached_image_)
                : accumulator_.passes() ? tracer::to_display(accumulator_.mean())
                                        : tracer::DisplayImage{};
     display_version_ = version_;

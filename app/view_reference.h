@@ -31,7 +31,7 @@ class ViewReference {
   // Samples per pixel in one pass: 2, stratified (1 would put pass 0's
   // sample at the pixel centre), so the first error comes soon.
   static constexpr int kPassSpp = 2;
-  static constexpr int kRenderNice = 19;    // below the viewer's own frames (nice 5)
+  static constexpr int kRenderNice = 19;  // below the viewer's own frames (nice 5)
 
   ViewReference();
 

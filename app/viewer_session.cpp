@@ -175,8 +175,8 @@ void ViewerSession::frame_finished(tracer::BackgroundRenderer::FinishedFrame fra
     return;
   }
   render_error_.clear();
-  history_.push_back(
-      {frame.stats.build_ms, frame.stats.render_ms, pending_upload_ms_, (now - request_time_) * 1e3});
+  history_.push_back({frame.stats.build_ms, frame.stats.render_ms, pending_upload_ms_,
+                      (now - request_time_) * 1e3});
   if (history_.size() > kHistoryFrames) history_.pop_front();
   pending_upload_ms_ = 0.0;
   if (frame.settings.pass == 0) {

@@ -180,7 +180,7 @@ class ViewerSession {
   tracer::ProgressiveAccumulator accumulator_;
   double accumulated_ms_ = 0.0;  // render time of the passes on screen
   ViewReference reference_;
-  uint64_t reference_version_ = 0;   // the last one the points were measured against
+  uint64_t reference_version_ = 0;  // the last one the points were measured against
   int measured_reference_spp_ = 0;
   AccuracyPoints points_;
 };

@@ -259,8 +259,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     if (screenshot_pending && session.current_frame_complete()) {
       screenshot_pending = false;
       status.screenshot_message.clear();
-      save_png(session.screenshot_image(), session.screenshot_name(""),
-               status.screenshot_message);
+      save_png(session.screenshot_image(), session.screenshot_name(""), status.screenshot_message);
       window_shot_pending = true;
       window_shot_path = session.screenshot_name("-window");
     }
@@ -281,7 +280,8 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     const bool scripted_done = scripted && frames_done >= options.frames && reference_ready;
 
     const bool changed = input.event_seen || update.rows || update.frame_finished ||
-                         update.accuracy_changed || update.scene_changed || window_shot_pending || scripted_done;
+                         update.accuracy_changed || update.scene_changed || window_shot_pending ||
+                         scripted_done;
     input.event_seen = false;
     if (changed) redraw_frames = std::max(redraw_frames, kSettleFrames);
     // While a frame renders, redraw at the busy pace for the progress bar.

@@ -214,8 +214,8 @@ TEST(ViewerOnDisplay, AccumulateSavesTheMeanOfThePasses) {
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (CI runs this under xvfb-run)";
   const tests::TempDir dir;
   const std::vector<std::string> flags = {"--width", "64", "--height", "48", "--threads", "2"};
-  std::vector<std::string> view = {"view",         "--frames", "3", "--accumulate",
-                                   "--screenshot", "view.png"};
+  std::vector<std::string> view = {"view",         "--frames",     "3",
+                                   "--accumulate", "--screenshot", "view.png"};
   view.insert(view.end(), flags.begin(), flags.end());
   const CliResult run = run_tracelab(dir, view);
   ASSERT_EQ(run.exit_code, 0) << run.err;

@@ -11,10 +11,10 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -425,8 +425,7 @@ tracer::RenderSettings tiny_view(int width, int height) {
 }
 
 bool passes_done(const ViewerSession& session, int passes) {
-  return session.current_frame_complete() && session.passes() == passes &&
-         !session.accumulating();
+  return session.current_frame_complete() && session.passes() == passes && !session.accumulating();
 }
 
 // While nothing changes the session renders passes 1, 2, ... and shows their
@@ -551,8 +550,8 @@ TEST(ViewerSession, ReferenceCompletesAndEveryPointGetsAnError) {
   session.editable_camera().eye.y += 0.1f;
   session.update(0, 0, now += 0.01);
   update_until(session, now, [&] {
-    return session.reference().samples_per_pixel() > 0 && session.accuracy_points().points().size() <= 2u &&
-           passes_done(session, 2);
+    return session.reference().samples_per_pixel() > 0 &&
+           session.accuracy_points().points().size() <= 2u && passes_done(session, 2);
   });
   EXPECT_LT(session.reference().samples_per_pixel(), kReferenceSpp);
 }

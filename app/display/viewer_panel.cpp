@@ -168,8 +168,8 @@ void frame_section(ViewerSession& session) {
                     session.requested_pass() + 1, rows, session.request().height,
                     p.elapsed_ms / 1e3);
     else
-      std::snprintf(overlay, sizeof overlay, "rows %d / %d, %.1f s", rows,
-                    session.request().height, p.elapsed_ms / 1e3);
+      std::snprintf(overlay, sizeof overlay, "rows %d / %d, %.1f s", rows, session.request().height,
+                    p.elapsed_ms / 1e3);
     ImGui::ProgressBar(float(double(p.pixels_done) / double(p.pixels_total)), ImVec2(-FLT_MIN, 0),
                        overlay);
   } else {
@@ -452,12 +452,11 @@ void speed_accuracy_section(const ViewerSession& session) {
   ImGui::Text("orange, on screen: %s", session.configuration().c_str());
   ImGui::PopTextWrapPos();
   if (shown && shown->error)
-    ImGui::Text("%d spp: %.1f ms, RMSE %.5f (%.1f dB)", shown->samples_per_pixel,
-                shown->render_ms, shown->error->rmse, shown->error->psnr_db);
+    ImGui::Text("%d spp: %.1f ms, RMSE %.5f (%.1f dB)", shown->samples_per_pixel, shown->render_ms,
+                shown->error->rmse, shown->error->psnr_db);
   else
     ImGui::TextColored(kDimColour, "error: when the reference has a pass");
-  ImGui::TextColored(kDimColour, "%zu points, %d awaiting the reference", points.size(),
-                     waiting);
+  ImGui::TextColored(kDimColour, "%zu points, %d awaiting the reference", points.size(), waiting);
 }
 
 }  // namespace

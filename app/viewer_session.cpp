@@ -159,8 +159,8 @@ ViewerSession::Update ViewerSession::update(int area_width, int area_height, dou
         u.rows = rows;
       }
     }
-  request_next_pass(now);
   update_reference(now, u);
+  request_next_pass(now);
   return u;
 }
 
@@ -208,6 +208,7 @@ void ViewerSession::request_next_pass(double now) {
     return;
   const int next = accumulator_.passes();
   if (next < 1 || (next + 1) * configuration_.spp > max_accumulated_spp) return;
+  if (accumulation_waits_for_reference()) return;
   tracer::RenderSettings pass = configuration_;
   pass.pass = next;
   send(pass, now);

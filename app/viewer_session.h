@@ -118,6 +118,12 @@ class ViewerSession {
   int accumulated_spp() const { return passes() * configuration_.spp; }
   // A pass after the first is rendering.
   bool accumulating() const { return request_.pass > 0 && !pass_received(); }
+  // The reference's first pass goes first: at nice 19 it would get almost
+  // no CPU beside the passes (nice 5), and the chart no error for minutes.
+  // A new configuration's pass 0 never waits.
+  bool accumulation_waits_for_reference() const {
+    return reference_.rendering() && reference_.samples_per_pixel() == 0;
+  }
   // The mean of the passes on screen, in linear colour (tests compare it).
   tracer::FloatImage accumulated_linear() const { return accumulator_.mean(); }
   const ViewReference& reference() const { return reference_; }

@@ -183,7 +183,11 @@ void frame_section(ViewerSession& session) {
   }
   ImGui::Text("samples per pixel: %d (%d %s)%s", session.accumulated_spp(), session.passes(),
               session.passes() == 1 ? "pass" : "passes",
-              session.accumulating() ? ", rendering more" : "");
+              session.accumulating() ? ", rendering more"
+              : session.accumulate && session.current_frame_complete() &&
+                      session.accumulation_waits_for_reference()
+                  ? ", waiting for reference"
+                  : "");
   ImGui::Checkbox("accumulate", &session.accumulate);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("while the camera and settings stay still, more passes refine the image");

@@ -43,6 +43,7 @@ tracer::RenderSettings reference_settings(const tracer::RenderSettings& view,
   r.offset = tracer::OffsetMethod::robust;
   r.intersector = tracer::Intersector::watertight;
   r.seed = 0x7ef;  // not the default seed: the reference's noise is independent of the images'
+  r.pass = 0;
   // Any exact stage gives the same image: the fastest one.
   r.acceleration = "wide";
   r.scheduler = "tiles";

@@ -14,8 +14,10 @@ add_library(tracelab_commands STATIC
   bench_command.cpp
   cli_options.cpp
   compare_command.cpp
+  growth_bench.cpp
   reference_images.cpp
   render_command.cpp
+  same_tree.cpp
   scene_files.cpp
   stability_bench.cpp
   stats_json.cpp

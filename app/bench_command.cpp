@@ -10,14 +10,13 @@
 #include <thread>
 
 #include "app/accuracy_bench.h"
+#include "app/growth_bench.h"
+#include "app/same_tree.h"
 #include "app/scene_files.h"
 #include "app/stability_bench.h"
 #include "app/stats_json.h"
 #include "tracer/error.h"
 #include "tracer/image_error.h"
-#include "tracer/octree_bvh.h"
-#include "tracer/sah_bvh.h"
-#include "tracer/wide_bvh.h"
 #include "tracer/renderer.h"
 #include "tracer/stage_table.h"
 
@@ -55,19 +54,6 @@ struct StageRow {
   tracer::ImageError image_error{};  // against the reference, for a structure that is not exact
 };
 
-// Whether two builds of one structure are the same tree; empty when the
-// structure has no such notion (Embree's build is its own).
-std::optional<bool> same_tree(const tracer::Accelerator& a, const tracer::Accelerator& b) {
-  if (const auto* octree = dynamic_cast<const tracer::OctreeBvh*>(&a))
-    return octree->same_tree(dynamic_cast<const tracer::OctreeBvh&>(b));
-  if (const auto* sah = dynamic_cast<const tracer::SahBvh*>(&a))
-    return sah->same_tree(dynamic_cast<const tracer::SahBvh&>(b));
-  using Wide = tracer::WideBvh<tracer::kWideBvhWidth>;
-  if (const auto* wide = dynamic_cast<const Wide*>(&a))
-    return wide->same_tree(dynamic_cast<const Wide&>(b));
-  return std::nullopt;
-}
-
 }  // namespace
 
 CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
@@ -86,9 +72,16 @@ CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   sub->add_option("--stages", command.stages, "Stages to time (default: all)")->delimiter(',');
-  sub->add_option("--tables", command.tables, "Tables to print: ladder, schedulers, build")
+  sub->add_option("--tables", command.tables,
+                  "Tables to print: ladder, schedulers, build, growth (the scene alone and with "
+                  "a generated sphere of --growth-triangles inside its box, 1024x768 unless "
+                  "--width/--height say otherwise)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"ladder", "schedulers", "build"}))
+      ->check(CLI::IsMember({"ladder", "schedulers", "build", "growth"}))
+      ->capture_default_str();
+  sub->add_option("--growth-triangles", command.growth_triangles,
+                  "The growth table's generated sphere: about this many triangles")
+      ->check(CLI::Range(size_t(8), size_t(100000000)))
       ->capture_default_str();
   sub->add_option("--csv", command.csv_path, "Also write the rows as CSV");
   sub->add_option("--reference", command.reference_stage,
@@ -386,6 +379,20 @@ int run_bench_command(const BenchCommand& command) {
       }
     }
     std::printf("\nThe report: 22 ms sequential for its octree; its parallel build lost a box.\n");
+  }
+  if (has_table("growth")) {
+    tracer::RenderSettings settings = base;
+    const bool sized = command.command && (command.command->count("--width") > 0 ||
+                                           command.command->count("--height") > 0);
+    if (!sized) {  // the frame
+      settings.width = 1024;
+      settings.height = 768;
+    }
+    GrowthBenchOptions growth;
+    growth.k = command.k;
+    growth.budget_seconds = command.budget_seconds;
+    growth.sphere_triangles = command.growth_triangles;
+    all_match = run_growth_table(scene, settings, growth, csv) && all_match;
   }
   if (!command.csv_path.empty()) write_text_file(command.csv_path, csv.str());
   if (!all_match) {

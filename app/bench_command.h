@@ -4,6 +4,7 @@
 // parallel) on this machine. Each stage's image is checked against
 // `sequential` before its time is printed.
 #include <CLI/CLI.hpp>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@ struct BenchCommand {
   std::vector<std::string> stages;  // empty: every preset
   std::vector<std::string> tables{"ladder", "schedulers", "build"};
   std::string scheduler_structure = "wide";  // the schedulers table's structure
+  size_t growth_triangles = 1000000;         // the growth table's generated sphere (about)
   std::string csv_path;
   std::string reference_stage = "sequential";  // whose image the others must equal
   bool accuracy = false;   // speed against accuracy instead (accuracy_bench.h)

@@ -25,8 +25,8 @@ SceneFile shared_scene(const std::string& name);
 // broken, returns nullptr and sets `error` to a message for SkipWithError.
 std::shared_ptr<const tracer::Scene> load_scene(const SceneFile& file, std::string& error);
 
-// A UV sphere of about `triangles` triangles (radius 0.3 at (0, 0.5, 0), so
-// it sits inside the Cornell boxes), made once per size and kept.
+// tracer::generated_sphere_scene() of about `triangles` triangles (the
+// default radius and centre), made once per size and kept.
 std::shared_ptr<const tracer::Scene> generated_sphere(size_t triangles);
 
 }  // namespace tracelab::bench

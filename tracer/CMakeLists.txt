@@ -6,6 +6,7 @@ add_library(tracer STATIC
   binned_sah_builder.cpp
   camera.cpp
   flat_triangles.cpp
+  generated_sphere.cpp
   float_image.cpp
   image.cpp
   image_error.cpp

@@ -379,6 +379,15 @@ int run_bench_command(const BenchCommand& command) {
       }
     }
     std::printf("\nThe report: 22 ms sequential for its octree; its parallel build lost a box.\n");
+    std::printf(
+        "Parallel builds run std::async tasks (sah and wide: a subtree of at least 16K "
+        "triangles each, and the binning of nodes of 128K or more in halves), whatever "
+        "--threads says; this machine has %u cores.\n",
+        std::thread::hardware_concurrency());
+    std::printf(
+        "Target (issue 5, 2-core AVX2 machine): SAH build at most 1.3 ms for CornellBox-Water "
+        "and 200 ms for 1,000,000 triangles on 2 threads (Embree's own: 1.3 ms / 228 ms); "
+        "--tables growth measures the million.\n");
   }
   if (has_table("growth")) {
     tracer::RenderSettings settings = base;

@@ -291,5 +291,52 @@ TEST(Cli, BenchChecksEveryStage) {
   EXPECT_EQ(same_tree_rows, 6) << run.out;
 }
 
+// The growth table: the scene alone and with a generated sphere inside its
+// box, one row per structure and scene, each figure beside issue 5's target.
+// A small sphere and frame and k = 1 keep it quick; no time is asserted.
+TEST(Cli, BenchGrowthTablePrintsEveryRow) {
+  if (!tests::shared_scene_exists("CornellBox-Water.obj"))
+    GTEST_SKIP() << "../shared/scenes/CornellBox-Water.obj is absent (the shared scenes are optional)";
+  const tests::TempDir dir;
+  const CliResult run = run_tracelab(
+      dir, {"bench", tests::shared_scene_path("CornellBox-Water.obj"), "--tables", "growth",
+            "--growth-triangles", "5000", "--width", "64", "--height", "48", "--k", "1",
+            "--csv", "growth.csv"});
+  ASSERT_EQ(run.exit_code, 0) << "stderr: " << run.err;
+  const size_t table = run.out.find("## Growth");
+  ASSERT_NE(table, std::string::npos) << run.out;
+  EXPECT_TRUE(contains(run.out, "7088 triangles")) << run.out;
+  EXPECT_TRUE(contains(run.out, "Targets (issue 5")) << run.out;
+  std::vector<std::string> structures{"sah", "wide"};
+  if (find_acceleration("embree")) structures.push_back("embree");
+  std::istringstream lines(run.out.substr(table));
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("| ", 0) == 0 && !contains(line, "| structure |")) rows.push_back(line);
+  for (const std::string& structure : structures)
+    for (const char* scene : {"| alone |", "| + sphere |"}) {
+      int found = 0;
+      for (const std::string& row : rows)
+        if (row.rfind("| " + structure + " |", 0) == 0 && contains(row, scene)) {
+          ++found;
+          if (structure == "wide") {
+            EXPECT_TRUE(contains(row, "| identical |")) << row;
+          }
+          if (structure != "embree") {
+            EXPECT_TRUE(contains(row, "(target <= 64: ")) << row;
+          }
+        }
+      EXPECT_EQ(found, 1) << structure << " " << scene << " in\n" << run.out;
+    }
+  for (const std::string& row : rows) {
+    if (contains(row, "| + sphere |") && row.rfind("| embree |", 0) != 0) {
+      EXPECT_TRUE(contains(row, "x (target <= 1.3: ")) << "the growth ratio and its target: " << row;
+    }
+  }
+  const std::string csv = read_file(dir.file("growth.csv"));
+  EXPECT_TRUE(contains(csv, "growth-build,+ sphere,sah,parallel")) << csv;
+  EXPECT_TRUE(contains(csv, "growth-primary,+ sphere,wide,tiles")) << csv;
+}
+
 }  // namespace
 }  // namespace tracer

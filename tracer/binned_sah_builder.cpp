@@ -23,52 +23,55 @@ inline constexpr size_t kParallelBinningTriangles = 1u << 17;
 
 // One triangle as the build sees it: its bounds and its id, 32 bytes, moved
 // in place as nodes are partitioned (cheaper than chasing ids into the scene).
-struct TriangleRef {
+// The upper corner is stored negated, so one 8-wide min grows a box by a
+// triangle (Embree's trick): min(-a, -b) = -max(a, b), and negation is exact.
+struct alignas(32) TriangleRef {
   float lo[3];
   uint32_t id;
-  float hi[3];
+  float negated_hi[3];
   uint32_t unused = 0;
 };
 static_assert(sizeof(TriangleRef) == 32);
 
-// A box in SSE registers (the fourth lane is ignored): the build's inner loops
-// do nothing but grow boxes, and glm's vec3 min/max stay scalar.
+// A box in one AVX register, [lo | -hi] (lanes 3 and 7 are ignored): the
+// build's inner loops do nothing but grow boxes, one min each.
 // Not initialised by default, so arrays of bins cost nothing to declare.
 struct Box4 {
-  __m128 lo;
-  __m128 hi;
+  __m256 v;
 
-  static Box4 empty() { return {_mm_set1_ps(kInfinity), _mm_set1_ps(-kInfinity)}; }
+  static Box4 empty() { return {_mm256_set1_ps(kInfinity)}; }
 
-  void extend(__m128 point) {
-    lo = _mm_min_ps(lo, point);
-    hi = _mm_max_ps(hi, point);
-  }
-  void extend(__m128 box_lo, __m128 box_hi) {
-    lo = _mm_min_ps(lo, box_lo);
-    hi = _mm_max_ps(hi, box_hi);
-  }
-  void extend(const Box4& box) { extend(box.lo, box.hi); }
-  // Half the surface area: SAH only compares ratios.
+  void extend(__m256 box) { v = _mm256_min_ps(v, box); }
+  void extend(const Box4& box) { extend(box.v); }
+  __m128 lo() const { return _mm256_castps256_ps128(v); }
+  __m128 hi() const { return _mm_xor_ps(_mm256_extractf128_ps(v, 1), _mm_set1_ps(-0.0f)); }
+  // Half the surface area: SAH only compares ratios. The scalar formula's
+  // operations in its order, (x y + y z) + z x, three lanes at once.
   float half_area() const {
-    alignas(16) float e[4];
-    _mm_store_ps(e, _mm_sub_ps(hi, lo));
-    return e[0] * e[1] + e[1] * e[2] + e[2] * e[0];
+    const __m128 e = _mm_sub_ps(hi(), lo());
+    const __m128 rotated = _mm_shuffle_ps(e, e, _MM_SHUFFLE(3, 0, 2, 1));  // y z x
+    const __m128 products = _mm_mul_ps(e, rotated);                         // xy yz zx
+    const __m128 sum = _mm_add_ss(products, _mm_movehdup_ps(products));     // xy + yz
+    return _mm_cvtss_f32(_mm_add_ss(sum, _mm_movehl_ps(products, products)));  // + zx
   }
   Aabb to_aabb() const {
     alignas(16) float l[4], h[4];
-    _mm_store_ps(l, lo);
-    _mm_store_ps(h, hi);
+    _mm_store_ps(l, lo());
+    _mm_store_ps(h, hi());
     return {{l[0], l[1], l[2]}, {h[0], h[1], h[2]}};
   }
 };
 
-inline __m128 load_lo(const TriangleRef& ref) { return _mm_loadu_ps(ref.lo); }  // lane 3: id bits
-inline __m128 load_hi(const TriangleRef& ref) { return _mm_loadu_ps(ref.hi); }
-// Twice the centroid: the same ordering as the centroid, one multiply fewer.
-// Lane 3 is cleared so the id's bits never enter float arithmetic.
-inline __m128 doubled_centroid(const TriangleRef& ref) {
-  return _mm_blend_ps(_mm_add_ps(load_lo(ref), load_hi(ref)), _mm_setzero_ps(), 0b1000);
+inline __m256 load_box(const TriangleRef& ref) {
+  return _mm256_load_ps(reinterpret_cast<const float*>(&ref));
+}
+// Twice the centroid as a box of one point, [c | -c]: lo + hi = lo - (-hi)
+// exactly, the same ordering as the centroid with one multiply fewer. Lanes
+// 3 and 7 are cleared so the id's bits never enter float arithmetic.
+inline __m256 doubled_centroid(const TriangleRef& ref) {
+  const __m256 box = load_box(ref);
+  const __m256 swapped = _mm256_permute2f128_ps(box, box, 0x01);  // [-hi | lo]
+  return _mm256_blend_ps(_mm256_sub_ps(box, swapped), _mm256_setzero_ps(), 0x88);
 }
 
 // A node before it is placed: its triangles refs[begin, end), their bounds and
@@ -91,9 +94,9 @@ struct Binning {
   __m128 scale;
   __m128i last_bin;
 
-  Binning(const Box4& centroids, int bins) : origin(centroids.lo) {
+  Binning(const Box4& centroids, int bins) : origin(centroids.lo()) {
     alignas(16) float extent[4], s[4];
-    _mm_store_ps(extent, _mm_sub_ps(centroids.hi, centroids.lo));
+    _mm_store_ps(extent, _mm_sub_ps(centroids.hi(), centroids.lo()));
     for (int axis = 0; axis < 4; ++axis) {
       const float k = axis < 3 && extent[axis] > 0.0f
                           ? float(bins) * (1.0f - 1e-6f) / extent[axis]
@@ -103,8 +106,9 @@ struct Binning {
     scale = _mm_load_ps(s);
     last_bin = _mm_set1_epi32(bins - 1);
   }
-  __m128i bin_of(const TriangleRef& ref) const {
-    const __m128 k = _mm_mul_ps(_mm_sub_ps(doubled_centroid(ref), origin), scale);
+  // centroid: doubled_centroid() of the triangle.
+  __m128i bin_of(__m256 centroid) const {
+    const __m128 k = _mm_mul_ps(_mm_sub_ps(_mm256_castps256_ps128(centroid), origin), scale);
     const __m128i bin = _mm_cvttps_epi32(k);
     return _mm_max_epi32(_mm_setzero_si128(), _mm_min_epi32(bin, last_bin));
   }
@@ -154,9 +158,17 @@ class Build {
     bool leaf = n <= 1 || node.depth >= depth_limit_;
     Split split;
     if (!leaf) {
-      split = find_split(node);
       const bool may_be_leaf = n <= size_t(std::max(config_.max_leaf_triangles, 1));
-      leaf = may_be_leaf && (!split.valid || config_.triangle_cost * float(n) <= split.cost);
+      // Every split costs traversal_cost plus something not negative, so a
+      // node whose triangles cost no more is a leaf whatever the bins say:
+      // no need to bin it (a third of the nodes binned on a big mesh).
+      const float leaf_cost = config_.triangle_cost * float(n);
+      if (may_be_leaf && config_.triangle_cost >= 0.0f && leaf_cost <= config_.traversal_cost) {
+        leaf = true;
+      } else {
+        split = find_split(node);
+        leaf = may_be_leaf && (!split.valid || leaf_cost <= split.cost);
+      }
     }
     if (leaf) {
       chunk.depth = std::max(chunk.depth, node.depth);
@@ -225,10 +237,10 @@ class Build {
     for (size_t i = begin; i < end; ++i) {
       const TriangleRef& ref = refs_[i];
       alignas(16) int32_t bin[4];
-      _mm_store_si128(reinterpret_cast<__m128i*>(bin), binning.bin_of(ref));
-      const __m128 lo = load_lo(ref), hi = load_hi(ref);
+      _mm_store_si128(reinterpret_cast<__m128i*>(bin), binning.bin_of(doubled_centroid(ref)));
+      const __m256 box = load_box(ref);
       for (int axis = 0; axis < 3; ++axis) {
-        out.bounds[axis][bin[axis]].extend(lo, hi);
+        out.bounds[axis][bin[axis]].extend(box);
         ++out.counts[axis][bin[axis]];
       }
     }
@@ -303,20 +315,30 @@ class Build {
   // Hoare partition by bin, growing each side's centroid bounds on the way.
   void partition(const NodeInput& node, const Split& split, NodeInput (&children)[2]) const {
     const Binning binning(node.centroids, bins_for(node.size()));
-    const auto goes_left = [&](const TriangleRef& ref) {
+    const auto goes_left = [&](__m256 centroid) {
       alignas(16) int32_t bin[4];
-      _mm_store_si128(reinterpret_cast<__m128i*>(bin), binning.bin_of(ref));
+      _mm_store_si128(reinterpret_cast<__m128i*>(bin), binning.bin_of(centroid));
       return bin[split.axis] <= split.last_left_bin;
     };
     Box4 left_centroids = Box4::empty(), right_centroids = Box4::empty();
     size_t i = node.begin, j = node.end;
     for (;;) {
-      while (i < j && goes_left(refs_[i])) left_centroids.extend(doubled_centroid(refs_[i++]));
-      while (i < j && !goes_left(refs_[j - 1])) right_centroids.extend(doubled_centroid(refs_[--j]));
+      __m256 left = _mm256_setzero_ps(), right = _mm256_setzero_ps();
+      while (i < j && goes_left(left = doubled_centroid(refs_[i]))) {
+        left_centroids.extend(left);
+        ++i;
+      }
+      while (i < j && !goes_left(right = doubled_centroid(refs_[j - 1]))) {
+        right_centroids.extend(right);
+        --j;
+      }
       if (i >= j) break;
+      // refs_[i] goes right and refs_[j - 1] left: swap them.
       std::swap(refs_[i], refs_[j - 1]);
-      left_centroids.extend(doubled_centroid(refs_[i++]));
-      right_centroids.extend(doubled_centroid(refs_[--j]));
+      left_centroids.extend(right);
+      right_centroids.extend(left);
+      ++i;
+      --j;
     }
     children[0] = {node.begin, i, split.left_bounds, left_centroids, node.depth + 1};
     children[1] = {i, node.end, split.right_bounds, right_centroids, node.depth + 1};
@@ -330,7 +352,7 @@ class Build {
       NodeInput& child = children[side];
       child = {ranges[side], ranges[side + 1], Box4::empty(), Box4::empty(), node.depth + 1};
       for (size_t i = child.begin; i < child.end; ++i) {
-        child.bounds.extend(load_lo(refs_[i]), load_hi(refs_[i]));
+        child.bounds.extend(load_box(refs_[i]));
         child.centroids.extend(doubled_centroid(refs_[i]));
       }
     }
@@ -376,9 +398,9 @@ BinaryBvh BinnedSahBuilder::build(const Scene& scene) const {
     };
     if (!(finite(a) && finite(b) && finite(c))) continue;
     const glm::vec3 lo = glm::min(glm::min(a, b), c), hi = glm::max(glm::max(a, b), c);
-    refs.push_back({{lo.x, lo.y, lo.z}, id, {hi.x, hi.y, hi.z}, 0});
+    refs.push_back({{lo.x, lo.y, lo.z}, id, {-hi.x, -hi.y, -hi.z}, 0});
     const TriangleRef& ref = refs.back();
-    root.bounds.extend(load_lo(ref), load_hi(ref));
+    root.bounds.extend(load_box(ref));
     root.centroids.extend(doubled_centroid(ref));
   }
   if (refs.empty()) return tree;

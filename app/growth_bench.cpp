@@ -4,6 +4,7 @@
 #include <bit>
 #include <chrono>
 #include <cstdio>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -68,9 +69,12 @@ PrimaryPackets make_primary_packets(const tracer::CameraSettings& settings, int 
 
 // Every packet through the structure on the scheduler's threads: packets
 // where the structure has a packet kernel and `packets` allows, else ray by
-// ray. hits, when given, receives packet i's hits at [8 i, 8 i + 8).
+// ray. hits, when given, receives packet i's hits at [8 i, 8 i + 8), and
+// totals, when given, the boxes and triangles tested.
 double trace_primary(const tracer::Accelerator& accel, const PrimaryPackets& rays,
-                     tracer::Scheduler& scheduler, bool packets, std::vector<tracer::Hit>* hits) {
+                     tracer::Scheduler& scheduler, bool packets, std::vector<tracer::Hit>* hits,
+                     tracer::TraversalCounters* totals = nullptr) {
+  std::mutex totals_lock;
   if (hits) hits->assign(rays.packets.size() * tracer::RayPacket::kSize, tracer::Hit{});
   const bool in_packets = packets && accel.traces_packets();
   const double start = now_ms();
@@ -88,6 +92,11 @@ double trace_primary(const tracer::Accelerator& accel, const PrimaryPackets& ray
           for (int i = 0; i < packet.count; ++i) out[i] = accel.closest_hit(packet.rays[i], counters);
         }
       }
+    if (totals) {
+      const std::lock_guard<std::mutex> hold(totals_lock);
+      totals->boxes_tested += counters.boxes_tested;
+      totals->triangles_tested += counters.triangles_tested;
+    }
   });
   return now_ms() - start;
 }
@@ -112,6 +121,7 @@ struct Row {
   bool same_tree = true;
   bool packets = false;
   long differing_hits = 0;  // against sah on the same scene
+  tracer::TraversalCounters tested;  // on the check's run (Embree counts none)
 };
 
 std::string with_target(double value, const char* format, double target, bool applies) {
@@ -206,7 +216,7 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
       row.packets = settings.packets && row.accel->traces_packets();
       std::vector<tracer::Hit> hits;
       std::fprintf(stderr, "bench: growth: %s %s hits check\n", row.kind->name, scene_labels[s]);
-      trace_primary(*row.accel, rays, *scheduler, settings.packets, &hits);
+      trace_primary(*row.accel, rays, *scheduler, settings.packets, &hits, &row.tested);
       if (reference.empty()) {
         reference = std::move(hits);  // sah: the first row of each scene
         continue;
@@ -242,10 +252,10 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
       settings.width, settings.height, threads, threads == 1 ? "" : "s");
   std::printf(
       "| structure | scene | triangles | sequential build ms | parallel build ms (%d thread%s) | "
-      "bytes/triangle | primary rays | primary ms | Mrays/s | vs embree | hits vs sah | "
-      "growth: primary ms + sphere / alone |\n",
+      "bytes/triangle | primary rays | primary ms | Mrays/s | vs embree | boxes/ray | "
+      "triangles/ray | hits vs sah | growth: primary ms + sphere / alone |\n",
       threads, threads == 1 ? "" : "s");
-  std::printf("|---|---|---:|---:|---:|---:|---|---:|---:|---:|---|---:|\n");
+  std::printf("|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---|---:|\n");
   for (const Row& row : rows) {
     const double triangles = double(std::max<size_t>(scenes[row.scene]->triangle_count(), 1));
     const double per_triangle = double(row.stats.bytes) / triangles;
@@ -278,12 +288,19 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
     const std::string growth_text =
         row.scene == 1 ? with_target(growth, "%.2fx", kGrowthTarget, ours) : std::string("-");
     const double mrays = double(rays.rays) / (primary_ms * 1e3);
-    std::printf("| %s | %s | %zu | %s | %s | %s | %s | %.2f | %.1f | %s | %s | %s |\n",
+    char boxes_text[32] = "-", triangles_text[32] = "-";
+    if (row.tested.boxes_tested > 0) {
+      std::snprintf(boxes_text, sizeof boxes_text, "%.1f",
+                    double(row.tested.boxes_tested) / double(rays.rays));
+      std::snprintf(triangles_text, sizeof triangles_text, "%.1f",
+                    double(row.tested.triangles_tested) / double(rays.rays));
+    }
+    std::printf("| %s | %s | %zu | %s | %s | %s | %s | %.2f | %.1f | %s | %s | %s | %s | %s |\n",
                 row.kind->name, scene_labels[row.scene], scenes[row.scene]->triangle_count(),
                 sequential_text.c_str(), parallel_text.c_str(),
                 with_target(per_triangle, "%.1f", kBytesPerTriangleTarget, ours).c_str(),
                 row.packets ? "4x2 packets" : "one by one", primary_ms, mrays, embree_text,
-                hits_text, growth_text.c_str());
+                boxes_text, triangles_text, hits_text, growth_text.c_str());
     for (int mode = 0; mode < 2; ++mode) {
       const std::vector<double>& samples = mode == 0 ? row.sequential_build_ms : row.parallel_build_ms;
       if (samples.empty()) continue;

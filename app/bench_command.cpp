@@ -387,7 +387,7 @@ int run_bench_command(const BenchCommand& command) {
     std::printf(
         "Target (issue 5, 2-core AVX2 machine): SAH build at most 1.3 ms for CornellBox-Water "
         "and 200 ms for 1,000,000 triangles on 2 threads (Embree's own: 1.3 ms / 228 ms); "
-        "--tables growth measures the million.\n");
+        "--tables growth measures the million.\n\n");
   }
   if (has_table("growth")) {
     tracer::RenderSettings settings = base;

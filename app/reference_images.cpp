@@ -64,7 +64,7 @@ std::string cache_directory() {
 
 std::string reference_path(const std::string& scene_file, const tracer::RenderSettings& r) {
   KeyHash key;
-  const std::string version = "tracelab-reference-2";
+  const std::string version = "tracelab-reference-3";
   key.add(version.data(), version.size());
   std::ifstream in(scene_file, std::ios::binary);
   std::ostringstream bytes;

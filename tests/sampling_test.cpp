@@ -78,6 +78,30 @@ TEST(PixelSamples, AreStratifiedInEachAxisAndOnTheGrid) {
   }
 }
 
+// What the renderer traces: a pixel's samples in one pass share one pattern,
+// so they are stratified together (a key per sample left a 16-sample pixel
+// with 10 or 11 of its 16 strips), and each pass has a pattern of its own.
+TEST(PixelSamples, TheRenderersSamplesOfAPassAreStratified) {
+  for (uint32_t count : {4u, 16u, 64u})
+    for (int pass : {0, 1, 5})
+      for (uint64_t pixel : {0ull, 7ull, 99999ull}) {
+        SCOPED_TRACE(std::to_string(count) + " samples, pass " + std::to_string(pass) +
+                     ", pixel " + std::to_string(pixel));
+        std::set<uint32_t> strips;
+        std::set<std::pair<uint32_t, uint32_t>> cells;
+        const uint32_t m = uint32_t(std::sqrt(double(count)));
+        for (uint32_t s = 0; s < count; ++s) {
+          const glm::vec2 p = render_sample(3, pixel, pass, s, count);
+          strips.insert(uint32_t(p.y * float(count)));
+          cells.insert({uint32_t(p.x * float(m)), uint32_t(p.y * float(m))});
+        }
+        EXPECT_EQ(strips.size(), count);
+        EXPECT_EQ(cells.size(), count);
+      }
+  EXPECT_NE(render_sample(3, 7, 0, 0, 16), render_sample(3, 7, 1, 0, 16));
+  EXPECT_NE(render_sample(3, 7, 1, 0, 1), render_sample(3, 7, 2, 0, 1));
+}
+
 // E[1 / pdf] over the sampled points is the lights' total area: the sampler's
 // density is right, whatever the triangle choice weights.
 TEST(AreaLights, DensityIntegratesToTheLightsArea) {

@@ -53,12 +53,18 @@ inline glm::vec2 pixel_sample(uint32_t s, uint32_t count, uint64_t pixel_key) {
 }
 
 // Sample s of count in progressive pass `pass` (RenderSettings::pass). Each
-// pass has its own pattern (pixel_key differs per sample index); pass 0 is
+// pass has its own pattern (pattern_key() differs per pass); pass 0 is
 // pixel_sample's, and at 1 sample a later pass is uniformly jittered, since
 // the centre again would add nothing to the mean.
 inline glm::vec2 pass_sample(uint32_t s, uint32_t count, int pass, uint64_t pixel_key) {
   if (pass == 0 || count > 1) return pixel_sample(s, count, pixel_key);
   return {unit_float(mix_bits(pixel_key ^ 0x6ull)), unit_float(mix_bits(pixel_key ^ 0x7ull))};
+}
+
+// Where the renderer puts sample `sample` of `count` of a pixel in a pass.
+inline glm::vec2 render_sample(uint32_t seed, uint64_t pixel, int pass, uint32_t sample,
+                               uint32_t count) {
+  return pass_sample(sample, count, pass, pattern_key(seed, pixel, pass));
 }
 
 }  // namespace tracer

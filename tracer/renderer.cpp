@@ -218,7 +218,7 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
           for (int sample = 0; sample < s.spp; ++sample) {
             SampleStream stream(s.seed, pixel, first_sample + uint32_t(sample));
             const glm::vec2 offset =
-                pass_sample(uint32_t(sample), uint32_t(s.spp), s.pass, stream.key());
+                render_sample(s.seed, pixel, s.pass, uint32_t(sample), uint32_t(s.spp));
             colour += shader.trace_primary(
                 camera.primary_ray_through(float(x) + offset.x, float(y) + offset.y), rays,
                 traversal, &stream);

@@ -18,6 +18,13 @@ inline uint64_t mix_bits(uint64_t z) {
 // [0, 1) from the top 24 bits: every value is exact in a float.
 inline float unit_float(uint64_t bits) { return float(bits >> 40) * 0x1.0p-24f; }
 
+// The key of one pixel's sample pattern in one progressive pass: the same for
+// all of the pass's samples, so pixel_sample() stratifies them together (a
+// key per sample would shuffle each against a different permutation).
+inline uint64_t pattern_key(uint32_t seed, uint64_t pixel, int pass) {
+  return mix_bits(mix_bits(mix_bits(seed) ^ pixel) ^ (0x5a3c000000000000ull + uint64_t(pass)));
+}
+
 class SampleStream {
  public:
   SampleStream(uint32_t seed, uint64_t pixel, uint32_t sample)

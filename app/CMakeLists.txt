@@ -15,6 +15,7 @@ add_library(tracelab_commands STATIC
   cli_options.cpp
   compare_command.cpp
   growth_bench.cpp
+  ray_kinds_bench.cpp
   reference_images.cpp
   render_command.cpp
   same_tree.cpp

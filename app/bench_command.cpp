@@ -11,6 +11,7 @@
 
 #include "app/accuracy_bench.h"
 #include "app/growth_bench.h"
+#include "app/ray_kinds_bench.h"
 #include "app/same_tree.h"
 #include "app/scene_files.h"
 #include "app/stability_bench.h"
@@ -73,11 +74,12 @@ CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
       ->capture_default_str();
   sub->add_option("--stages", command.stages, "Stages to time (default: all)")->delimiter(',');
   sub->add_option("--tables", command.tables,
-                  "Tables to print: ladder, schedulers, build, growth (the scene alone and with "
-                  "a generated sphere of --growth-triangles inside its box, 1024x768 unless "
-                  "--width/--height say otherwise)")
+                  "Tables to print: ladder, schedulers, build, rays (Mrays/s per kind of ray, "
+                  "each kind traced alone), growth (the scene alone and with a generated sphere "
+                  "of --growth-triangles inside its box, 1024x768 unless --width/--height say "
+                  "otherwise)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"ladder", "schedulers", "build", "growth"}))
+      ->check(CLI::IsMember({"ladder", "schedulers", "build", "rays", "growth"}))
       ->capture_default_str();
   sub->add_option("--growth-triangles", command.growth_triangles,
                   "The growth table's generated sphere: about this many triangles")
@@ -388,6 +390,12 @@ int run_bench_command(const BenchCommand& command) {
         "Target (issue 5, 2-core AVX2 machine): SAH build at most 1.3 ms for CornellBox-Water "
         "and 200 ms for 1,000,000 triangles on 2 threads (Embree's own: 1.3 ms / 228 ms); "
         "--tables growth measures the million.\n\n");
+  }
+  if (has_table("rays")) {
+    RayKindsBenchOptions rays;
+    rays.k = command.k;
+    rays.budget_seconds = command.budget_seconds;
+    all_match = run_ray_kinds_table(scene, base, rays, csv) && all_match;
   }
   if (has_table("growth")) {
     tracer::RenderSettings settings = base;

@@ -317,6 +317,29 @@ TEST(Cli, BenchChecksEveryStage) {
 // The growth table: the scene alone and with a generated sphere inside its
 // box, one row per structure and scene, each figure beside issue 5's target.
 // A small sphere and frame and k = 1 keep it quick; no time is asserted.
+// Mrays/s per kind of ray: every kind of the frame's rays, every tree
+// structure, the exact ones giving sah's answers bit for bit.
+TEST(Cli, BenchRaysTableTimesEveryKind) {
+  const tests::TempDir dir;
+  const CliResult run = run_tracelab(dir, {"bench", "--tables", "rays", "--width", "48",
+                                           "--height", "36", "--k", "1", "--threads", "2"});
+  ASSERT_EQ(run.exit_code, 0) << "stderr: " << run.err;
+  ASSERT_TRUE(contains(run.out, "### Rays by kind")) << run.out;
+  EXPECT_TRUE(contains(run.out, "1728 primary")) << run.out;  // 48 x 36, one per pixel
+  std::vector<std::string> structures{"octree", "sah", "wide"};
+  if (find_acceleration("embree")) structures.push_back("embree");
+  for (const std::string& structure : structures) {
+    const size_t row = run.out.find("\n| " + structure + " |");
+    ASSERT_NE(row, std::string::npos) << structure << "\n" << run.out;
+    const std::string line = run.out.substr(row + 1, run.out.find('\n', row + 1) - row - 1);
+    if (structure != "embree") {
+      EXPECT_TRUE(contains(line, "| same bits |")) << line;
+    } else {
+      EXPECT_TRUE(contains(line, "same triangle or answer")) << line;
+    }
+  }
+}
+
 TEST(Cli, BenchGrowthTablePrintsEveryRow) {
   if (!tests::shared_scene_exists("CornellBox-Water.obj"))
     GTEST_SKIP() << "../shared/scenes/CornellBox-Water.obj is absent (the shared scenes are optional)";

@@ -38,7 +38,7 @@ std::string knobs_label(const tracer::RenderSettings& s) {
 }
 
 // The sweep: exact variations first (same image, different time), then the
-// knobs on the default stage.
+// knobs on the fastest exact stage.
 std::vector<Configuration> configurations(const tracer::RenderSettings& base, bool area_lights) {
   std::vector<Configuration> list;
   const auto add = [&](const std::string& label, const tracer::RenderSettings& s) {
@@ -60,25 +60,29 @@ std::vector<Configuration> configurations(const tracer::RenderSettings& base, bo
     s.bvh_depth = depth;
     add("octree depth " + std::to_string(depth), s);
   }
-  // The knobs, on the default stage (octree + queue, all cores).
+  // The knobs, on the fastest exact stage (wide + tiles, all cores): every
+  // exact stage gives the same image, so the front shows the best time.
+  tracer::RenderSettings knobs = base;
+  knobs.acceleration = "wide";
+  knobs.scheduler = "tiles";
   const std::vector<int> light_options =
       area_lights ? std::vector<int>{0, 1, 4, 16} : std::vector<int>{0};
   for (int light_samples : light_options)
     for (int spp : {1, 4, 16, 64}) {
-      tracer::RenderSettings s = base;
+      tracer::RenderSettings s = knobs;
       s.spp = spp;
       s.light_samples = light_samples;
       add(knobs_label(s), s);
     }
   for (int depth : {0, 1, 2, 16}) {
-    tracer::RenderSettings s = base;
+    tracer::RenderSettings s = knobs;
     s.spp = 16;
     s.light_samples = area_lights ? 4 : 0;
     s.max_depth = depth;
     add(knobs_label(s), s);
   }
   {
-    tracer::RenderSettings s = base;
+    tracer::RenderSettings s = knobs;
     s.spp = 16;
     s.light_samples = area_lights ? 4 : 0;
     s.offset = tracer::OffsetMethod::robust;
@@ -87,7 +91,7 @@ std::vector<Configuration> configurations(const tracer::RenderSettings& base, bo
     add(knobs_label(s), s);
   }
   {
-    tracer::RenderSettings s = base;
+    tracer::RenderSettings s = knobs;
     s.intersector = tracer::Intersector::watertight;
     add(knobs_label(s), s);
   }

@@ -3,9 +3,11 @@
 // In tracelab_thread_tests, which CI runs under ThreadSanitizer.
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <utility>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -238,6 +240,28 @@ TEST(TbbScheduler, EmptyFrame) {
   scheduler.run(0, 10, [&](const PixelRect&) { ++calls; });
   scheduler.run(10, 0, [&](const PixelRect&) { ++calls; });
   EXPECT_EQ(calls, 0);
+}
+
+// TBB's thread limit is process-wide and the smallest one alive wins: a
+// limit set by every scheduler held a 2-thread one to a single thread while a
+// 1-thread one was alive (as in the bench's round-robin). Each job waits, up
+// to a few seconds, until a second thread has come.
+TEST(TbbScheduler, TwoThreadsBesideAOneThreadScheduler) {
+  const TbbScheduler one(1);
+  TbbScheduler two(2);
+  std::mutex mutex;
+  std::condition_variable second_thread;
+  std::set<std::thread::id> threads;
+  bool gave_up = false;
+  two.run(64, 64, [&](const PixelRect&) {
+    std::unique_lock lock(mutex);
+    threads.insert(std::this_thread::get_id());
+    if (threads.size() >= 2) second_thread.notify_all();
+    if (!gave_up && !second_thread.wait_for(lock, std::chrono::seconds(5),
+                                            [&] { return threads.size() >= 2; }))
+      gave_up = true;
+  });
+  EXPECT_GE(threads.size(), 2u) << "the 2-thread scheduler ran its tiles on one thread";
 }
 
 TEST(TbbScheduler, RethrowsAfterTheRestFinish) {

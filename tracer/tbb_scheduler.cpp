@@ -2,9 +2,11 @@
 
 #include <exception>
 #include <mutex>
+#include <optional>
 
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
@@ -13,15 +15,18 @@
 
 namespace tracer {
 
-// TBB caps its workers at the machine's cores less one unless told
-// otherwise: `--threads 8` on 2 cores must still get 8 threads, as the other
-// schedulers give. The limit lives while the scheduler does; with two TBB
-// schedulers alive at once the smaller limit wins (TBB's rule), which the
-// Renderer never does: it drops its scheduler before making the next.
+// TBB caps its workers at the machine's cores unless told otherwise:
+// `--threads 8` on 2 cores must still get 8 threads, as the other schedulers
+// give, so a global_control lifts the cap, but only then. It is process-wide
+// and, with two alive at once, the smallest wins (TBB's rule): a limit set
+// for every scheduler held a 2-thread scheduler to 1 thread while the
+// bench's 1-thread one was alive (the schedulers table showed 1.00x).
 struct TbbScheduler::Arena {
-  explicit Arena(int threads)
-      : allow(tbb::global_control::max_allowed_parallelism, size_t(threads)), arena(threads) {}
-  tbb::global_control allow;
+  explicit Arena(int threads) : arena(threads) {
+    if (threads > tbb::info::default_concurrency())
+      allow.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  }
+  std::optional<tbb::global_control> allow;
   tbb::task_arena arena;
 };
 

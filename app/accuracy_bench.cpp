@@ -1,13 +1,13 @@
 #include "app/accuracy_bench.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "app/bench_clock.h"
 #include "app/reference_images.h"
 #include "app/scene_files.h"
 #include "app/stats_json.h"
@@ -96,12 +96,6 @@ std::vector<Configuration> configurations(const tracer::RenderSettings& base, bo
     add(knobs_label(s), s);
   }
   return list;
-}
-
-double now_ms() {
-  return std::chrono::duration<double, std::milli>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 #include "app/bench_command.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -9,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/bench_clock.h"
 #include "app/accuracy_bench.h"
 #include "app/growth_bench.h"
 #include "app/ray_kinds_bench.h"
@@ -37,12 +37,6 @@ Timing summarise(std::vector<double> samples) {
   t.best_ms = samples.front();
   t.median_ms = samples[samples.size() / 2];
   return t;
-}
-
-double now_ms() {
-  return std::chrono::duration<double, std::milli>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
 }
 
 struct StageRow {

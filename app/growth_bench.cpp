@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <bit>
-#include <chrono>
 #include <cstdio>
 #include <mutex>
 #include <string>
 #include <vector>
 
+#include "app/bench_clock.h"
 #include "app/same_tree.h"
 #include "tracer/camera.h"
 #include "tracer/generated_sphere.h"
@@ -24,12 +24,6 @@ constexpr double kSmallBuildTargetMs = 1.3;    // CornellBox-Water
 constexpr double kLargeBuildTargetMs = 200.0;  // 1,000,000 triangles, 2 threads
 constexpr double kBytesPerTriangleTarget = 64.0;
 constexpr double kGrowthTarget = 1.3;  // primary rays, 1M triangles over 7,088
-
-double now_ms() {
-  return std::chrono::duration<double, std::milli>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 double best(const std::vector<double>& samples) {
   return samples.empty() ? 0.0 : *std::min_element(samples.begin(), samples.end());

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <bit>
-#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "app/bench_clock.h"
 #include "tracer/camera.h"
 #include "tracer/renderer.h"
 #include "tracer/stage_table.h"
@@ -14,12 +14,6 @@
 
 namespace tracelab {
 namespace {
-
-double now_ms() {
-  return std::chrono::duration<double, std::milli>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 struct RecordedRays {
   std::vector<tracer::Ray> primary, shadow, secondary;

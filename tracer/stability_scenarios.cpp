@@ -478,32 +478,30 @@ Results threads(const StabilityOptions& o) {
 }
 
 // --- parallel-build ---------------------------------------------------------------
+// How many of `repeats` parallel builds differ from the sequential tree.
+template <typename Tree, typename Settings>
+int differing_parallel_builds(const Scene& scene, Settings settings, int repeats) {
+  const Tree sequential(scene, settings);
+  settings.build = BuildMode::parallel;
+  int different = 0;
+  for (int i = 0; i < repeats; ++i) different += Tree(scene, settings).same_tree(sequential) ? 0 : 1;
+  return different;
+}
+
 Results parallel_build(const StabilityOptions& o) {
   const auto scene = load(o.bundled_scenes + "/default.obj");
   const int repeats = o.quick ? 20 : 1000;
   Results results;
-  {
-    OctreeSettings settings;
-    const OctreeBvh sequential(*scene, settings);
-    settings.build = BuildMode::parallel;
-    int different = 0;
-    for (int i = 0; i < repeats; ++i)
-      different += OctreeBvh(*scene, settings).same_tree(sequential) ? 0 : 1;
-    results.push_back({"parallel-build", "default.obj", "octree, std::async",
+  for (const auto& [method, different] :
+       {std::pair<const char*, int>{"octree, std::async",
+                                    differing_parallel_builds<OctreeBvh>(*scene, OctreeSettings{},
+                                                                         repeats)},
+        std::pair<const char*, int>{"sah, std::async",
+                                    differing_parallel_builds<SahBvh>(
+                                        *scene, BinnedSahBuilder::Config{}, repeats)}})
+    results.push_back({"parallel-build", "default.obj", method,
                        count_text(different, repeats, "parallel builds differ from sequential"),
                        double(different), "0 differ", different == 0});
-  }
-  {
-    BinnedSahBuilder::Config config;
-    const SahBvh sequential(*scene, config);
-    config.build = BuildMode::parallel;
-    int different = 0;
-    for (int i = 0; i < repeats; ++i)
-      different += SahBvh(*scene, config).same_tree(sequential) ? 0 : 1;
-    results.push_back({"parallel-build", "default.obj", "sah, std::async",
-                       count_text(different, repeats, "parallel builds differ from sequential"),
-                       double(different), "0 differ", different == 0});
-  }
   return results;
 }
 

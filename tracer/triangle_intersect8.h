@@ -4,7 +4,6 @@
 // cross and dot products as glm writes them, no FMA), so a lane's t, u and v
 // are bit for bit what intersect_triangle() computes for that triangle.
 #include <cstdint>
-
 #include <glm/vec3.hpp>
 
 #include "tracer/ray.h"
@@ -58,7 +57,7 @@ struct TriangleLanes8 {
 // triangle (broadcast into every lane of TriangleLanes8), or one ray
 // broadcast against eight triangles.
 struct RayLanes8 {
-  __m256 origin[3];     // [axis]
+  __m256 origin[3];  // [axis]
   __m256 direction[3];
   __m256 t_min;
 };
@@ -73,10 +72,21 @@ inline RayLanes8 broadcast_ray(const Ray& ray) {
   return lanes;
 }
 
+// The results of one 8-lane test, still in registers: hit is all ones in the
+// lanes that hit with t > t_min.
+struct LaneHits8 {
+  __m256 t, u, v;
+  __m256 hit;
+};
+
 // The arithmetic of intersect_triangle(), 8 (ray, triangle) pairs at once,
-// lane i testing ray lane i against triangle lane i. Returns the mask of
-// lanes that hit with t > t_min; writes t, u and v for every lane.
-inline uint32_t intersect_lanes(const RayLanes8& ray, const TriangleLanes8& tri, TriangleHits8& out) {
+// lane i testing ray lane i against triangle lane i. kEarlyOut returns as
+// soon as every lane has failed the u test (t, u and v are then not filled
+// in): it pays for a packet of coherent rays against one triangle, which all
+// miss it together most of the time, not for one ray against 8 triangles
+// (1% more instructions there, by callgrind).
+template <bool kEarlyOut = false>
+inline LaneHits8 intersect_lanes(const RayLanes8& ray, const TriangleLanes8& tri) {
   const __m256 v0x = tri.v0[0], v0y = tri.v0[1], v0z = tri.v0[2];
   const __m256 e1x = tri.e1[0], e1y = tri.e1[1], e1z = tri.e1[2];
   const __m256 e2x = tri.e2[0], e2y = tri.e2[1], e2z = tri.e2[2];
@@ -103,6 +113,8 @@ inline uint32_t intersect_lanes(const RayLanes8& ray, const TriangleLanes8& tri,
   const __m256 one = _mm256_set1_ps(1.0f);
   ok = _mm256_and_ps(ok, _mm256_cmp_ps(u, zero, _CMP_GE_OQ));
   ok = _mm256_and_ps(ok, _mm256_cmp_ps(u, one, _CMP_LE_OQ));
+  if constexpr (kEarlyOut)
+    if (_mm256_testz_ps(ok, ok)) return {u, u, u, ok};
   const __m256 qx = sub(mul(sy, e1z), mul(e1y, sz));
   const __m256 qy = sub(mul(sz, e1x), mul(e1z, sx));
   const __m256 qz = sub(mul(sx, e1y), mul(e1x, sy));
@@ -112,12 +124,20 @@ inline uint32_t intersect_lanes(const RayLanes8& ray, const TriangleLanes8& tri,
   const __m256 t = mul(add(add(mul(e2x, qx), mul(e2y, qy)), mul(e2z, qz)), inv_det);
   ok = _mm256_and_ps(ok, _mm256_cmp_ps(t, ray.t_min, _CMP_GT_OQ));
   // isfinite(t): |t| < inf, false for NaN too.
-  ok = _mm256_and_ps(ok, _mm256_cmp_ps(_mm256_andnot_ps(sign_bit, t),
-                                       _mm256_set1_ps(kInfinity), _CMP_LT_OQ));
-  _mm256_store_ps(out.t, t);
-  _mm256_store_ps(out.u, u);
-  _mm256_store_ps(out.v, v);
-  return uint32_t(_mm256_movemask_ps(ok));
+  ok = _mm256_and_ps(
+      ok, _mm256_cmp_ps(_mm256_andnot_ps(sign_bit, t), _mm256_set1_ps(kInfinity), _CMP_LT_OQ));
+  return {t, u, v, ok};
+}
+
+// The same, stored: returns the mask of lanes that hit with t > t_min and
+// writes t, u and v for every lane.
+inline uint32_t intersect_lanes(const RayLanes8& ray, const TriangleLanes8& tri,
+                                TriangleHits8& out) {
+  const LaneHits8 hits = intersect_lanes(ray, tri);
+  _mm256_store_ps(out.t, hits.t);
+  _mm256_store_ps(out.u, hits.u);
+  _mm256_store_ps(out.v, hits.v);
+  return uint32_t(_mm256_movemask_ps(hits.hit));
 }
 
 // One ray against eight triangles.

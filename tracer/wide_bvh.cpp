@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "tracer/ray_packet_lanes.h"
+
 #if defined(__AVX__)
 #include <immintrin.h>
 #endif
@@ -90,7 +92,8 @@ inline uint32_t intersect_children(const WideNode<Width>& node, const WideBoxQue
       const bool negative = q.scalar.negative[axis];
       const __m128 near_plane = _mm_load_ps(negative ? node.hi[axis] : node.lo[axis]);
       const __m128 far_plane = _mm_load_ps(negative ? node.lo[axis] : node.hi[axis]);
-      const __m128 t_near = _mm_mul_ps(_mm_sub_ps(near_plane, q.origin[axis]), q.inv_direction[axis]);
+      const __m128 t_near =
+          _mm_mul_ps(_mm_sub_ps(near_plane, q.origin[axis]), q.inv_direction[axis]);
       const __m128 t_far = _mm_mul_ps(_mm_sub_ps(far_plane, q.origin[axis]), q.inv_direction[axis]);
       lo = _mm_max_ps(t_near, lo);
       hi = _mm_min_ps(t_far, hi);
@@ -127,7 +130,7 @@ struct StackEntry {
 
 // Every wide level may leave Width - 1 siblings behind.
 template <int Width>
-constexpr int kStackSize = kMaxBinaryBvhDepth * (Width - 1) + Width + 1;
+constexpr int kStackSize = kMaxBinaryBvhDepth*(Width - 1) + Width + 1;
 
 }  // namespace
 
@@ -193,8 +196,8 @@ bool WideBvh<Width>::occluded(const Ray& ray, TraversalCounters& counters) const
     if (entry.count > 0) {
       counters.triangles_tested += entry.count;
       if (watertight_ ? watertight_->any_of(sheared, &triangles_.order()[entry.child], entry.count,
-                                        ray.t_max)
-                  : triangles_.any_in_range(ray, entry.child, entry.count))
+                                            ray.t_max)
+                      : triangles_.any_in_range(ray, entry.child, entry.count))
         return true;
       continue;
     }
@@ -222,6 +225,58 @@ struct PacketEntry {
   uint32_t rays;  // bit per ray
 };
 
+// The 8 rays' best hits, one lane per ray.
+struct PacketHits {
+  __m256 t = _mm256_set1_ps(kInfinity);
+  __m256i triangle = _mm256_set1_epi32(-1);  // kNoTriangle
+  __m256 u = _mm256_setzero_ps();
+  __m256 v = _mm256_setzero_ps();
+
+  // is_closer(), lane by lane, for one triangle's hits in the lanes of `hit`.
+  void keep_closer(const LaneHits8& h, uint32_t id, __m256 hit) {
+    const __m256i ids = _mm256_set1_epi32(int(id));
+    // Unsigned id < triangle, as signed after flipping the sign bits.
+    const __m256i flip = _mm256_set1_epi32(int(0x80000000u));
+    const __m256 lower_id = _mm256_castsi256_ps(
+        _mm256_cmpgt_epi32(_mm256_xor_si256(triangle, flip), _mm256_xor_si256(ids, flip)));
+    const __m256 closer = _mm256_or_ps(_mm256_cmp_ps(h.t, t, _CMP_LT_OQ),
+                                       _mm256_and_ps(_mm256_cmp_ps(h.t, t, _CMP_EQ_OQ), lower_id));
+    const __m256 take = _mm256_and_ps(hit, closer);
+    t = _mm256_blendv_ps(t, h.t, take);
+    u = _mm256_blendv_ps(u, h.u, take);
+    v = _mm256_blendv_ps(v, h.v, take);
+    triangle = _mm256_castps_si256(
+        _mm256_blendv_ps(_mm256_castsi256_ps(triangle), _mm256_castsi256_ps(ids), take));
+  }
+  void store(Hit* hits, int n) const {
+    alignas(32) float ts[8], us[8], vs[8];
+    alignas(32) uint32_t ids[8];
+    _mm256_store_ps(ts, t);
+    _mm256_store_ps(us, u);
+    _mm256_store_ps(vs, v);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(ids), triangle);
+    for (int i = 0; i < n; ++i) hits[i] = {ts[i], ids[i], us[i], vs[i]};
+  }
+  void load(const Hit* hits, int n) {
+    alignas(32) float ts[8], us[8], vs[8];
+    alignas(32) uint32_t ids[8];
+    _mm256_store_ps(ts, t);  // the spare lanes keep their values
+    _mm256_store_ps(us, u);
+    _mm256_store_ps(vs, v);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(ids), triangle);
+    for (int i = 0; i < n; ++i) {
+      ts[i] = hits[i].t;
+      ids[i] = hits[i].triangle;
+      us[i] = hits[i].u;
+      vs[i] = hits[i].v;
+    }
+    t = _mm256_load_ps(ts);
+    u = _mm256_load_ps(us);
+    v = _mm256_load_ps(vs);
+    triangle = _mm256_load_si256(reinterpret_cast<const __m256i*>(ids));
+  }
+};
+
 }  // namespace
 
 // Packet traversal of 8 rays, one per lane: each node's child boxes are tested
@@ -242,57 +297,45 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
       return;
     }
     const int n = packet.count;
-    for (int i = 0; i < n; ++i) hits[i] = Hit{};
-    if (tree_.nodes.empty() || n <= 0) return;
-    alignas(32) float origin[3][8], direction[3][8], inv_direction[3][8], t_min[8];
-    alignas(32) float best_t[8];
-    for (int lane = 0; lane < 8; ++lane) {
-      const Ray& ray = packet.rays[lane < n ? lane : 0];  // spare lanes repeat ray 0, masked off
-      const RayBoxQuery query(ray);
-      for (int axis = 0; axis < 3; ++axis) {
-        origin[axis][lane] = ray.origin[axis];
-        direction[axis][lane] = ray.direction[axis];
-        inv_direction[axis][lane] = query.inv_direction[axis];
-      }
-      t_min[lane] = ray.t_min;
-      best_t[lane] = kInfinity;
+    if (tree_.nodes.empty() || n <= 0) {
+      for (int i = 0; i < n; ++i) hits[i] = Hit{};
+      return;
     }
-    RayLanes8 rays;
-    __m256 inv[3], origin_scaled[3];
-    for (int axis = 0; axis < 3; ++axis) {
-      rays.origin[axis] = _mm256_load_ps(origin[axis]);
-      rays.direction[axis] = _mm256_load_ps(direction[axis]);
-      inv[axis] = _mm256_load_ps(inv_direction[axis]);
+    const PacketLanes8 lanes = load_packet_lanes(packet);
+    const RayLanes8& rays = lanes.rays;
+    const __m256* inv = lanes.inv_direction;
+    __m256 origin_scaled[3];
+    for (int axis = 0; axis < 3; ++axis)
       origin_scaled[axis] = _mm256_mul_ps(rays.origin[axis], inv[axis]);
-    }
-    rays.t_min = _mm256_load_ps(t_min);
-    __m256 best = _mm256_set1_ps(kInfinity);
+    // Each ray's best hit so far, one lane per ray (Hit's fields in columns),
+    // updated by blends: written out to hits[] once, at the end.
+    PacketHits best;
 
     PacketEntry stack[kStackSize<Width>];
     int top = 0;
-    stack[top] = {{}, 0, 0, n >= 8 ? 0xffu : (1u << n) - 1u};
+    stack[top] = {{}, 0, 0, lanes.valid};
     _mm256_store_ps(stack[top].t_entry, rays.t_min);
     ++top;
     while (top > 0) {
       const PacketEntry& entry = stack[--top];
       // The rays whose own best hit is not nearer than their entry.
-      const uint32_t active =
-          entry.rays & uint32_t(_mm256_movemask_ps(
-                           _mm256_cmp_ps(_mm256_load_ps(entry.t_entry), best, _CMP_LE_OQ)));
+      const uint32_t active = entry.rays & uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(
+                                               _mm256_load_ps(entry.t_entry), best.t, _CMP_LE_OQ)));
       if (active == 0) continue;
       if (entry.count > 0) {
         counters.triangles_tested += uint64_t(entry.count) * uint64_t(__builtin_popcount(active));
         // Fewer rays than triangles: each ray against the leaf 8 triangles
         // at a time, as closest_hit() does (the same arithmetic either way).
         if (uint32_t(__builtin_popcount(active)) < entry.count) {
+          best.store(hits, n);
           for (uint32_t mask = active; mask != 0; mask &= mask - 1) {
             const int lane = __builtin_ctz(mask);
             triangles_.closest_in_range(packet.rays[lane], entry.child, entry.count, hits[lane]);
-            best_t[lane] = hits[lane].t;
           }
-          best = _mm256_load_ps(best_t);
+          best.load(hits, n);
           continue;
         }
+        const __m256 active_lanes = lane_mask(active);
         for (uint32_t i = entry.child; i < entry.child + entry.count; ++i) {
           TriangleLanes8 triangle;
           for (int axis = 0; axis < 3; ++axis) {
@@ -300,18 +343,9 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
             triangle.e1[axis] = _mm256_broadcast_ss(triangles_.row(3 + axis) + i);
             triangle.e2[axis] = _mm256_broadcast_ss(triangles_.row(6 + axis) + i);
           }
-          TriangleHits8 h;
-          uint32_t mask = intersect_lanes(rays, triangle, h) & active;
-          if (mask == 0) continue;
-          const uint32_t id = triangles_.id(i);
-          for (; mask != 0; mask &= mask - 1) {
-            const int lane = __builtin_ctz(mask);
-            if (is_closer(h.t[lane], id, hits[lane])) {
-              hits[lane] = {h.t[lane], id, h.u[lane], h.v[lane]};
-              best_t[lane] = h.t[lane];
-            }
-          }
-          best = _mm256_load_ps(best_t);
+          const LaneHits8 h = intersect_lanes</*kEarlyOut=*/true>(rays, triangle);
+          const __m256 hit = _mm256_and_ps(h.hit, active_lanes);
+          if (!_mm256_testz_ps(hit, hit)) best.keep_closer(h, triangles_.id(i), hit);
         }
         continue;
       }
@@ -322,9 +356,13 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
       float order_key[Width];
       int sorted[Width];
       int hit_children = 0;
-      for (int lane = 0; lane < Width && node.lo[0][lane] != kInfinity; ++lane) {
+      // Unused lanes hold lo = +inf.
+      const uint32_t used = uint32_t(_mm256_movemask_ps(
+          _mm256_cmp_ps(_mm256_load_ps(node.lo[0]), _mm256_set1_ps(kInfinity), _CMP_NEQ_OQ)));
+      for (uint32_t lanes_left = used; lanes_left != 0; lanes_left &= lanes_left - 1) {
+        const int lane = __builtin_ctz(lanes_left);
         __m256 lo = rays.t_min;
-        __m256 hi = best;
+        __m256 hi = best.t;
         for (int axis = 0; axis < 3; ++axis) {
           const __m256 box_lo = _mm256_broadcast_ss(&node.lo[axis][lane]);
           const __m256 box_hi = _mm256_broadcast_ss(&node.hi[axis][lane]);
@@ -360,6 +398,7 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
         pushed.rays = child_rays[lane];
       }
     }
+    best.store(hits, n);
   }
 }
 

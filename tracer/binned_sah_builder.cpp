@@ -20,6 +20,8 @@ inline constexpr int kMaxBins = 32;
 // Nodes this big are binned by two threads in a parallel build (the root
 // alone would otherwise keep one core idle for a tenth of the build).
 inline constexpr size_t kParallelBinningTriangles = 1u << 17;
+// Nodes this big are binned into two sets of bins (Build::bin_range).
+inline constexpr size_t kTwoBinSetsTriangles = 64;
 
 // One triangle as the build sees it: its bounds and its id, 32 bytes, moved
 // in place as nodes are partitioned (cheaper than chasing ids into the scene).
@@ -130,7 +132,7 @@ struct Chunk {
     int side;
     std::unique_ptr<Chunk> chunk;
   };
-  std::vector<BvhNodePair> pairs;
+  HugePageVector<BvhNodePair> pairs;
   BvhNode root;                // its `first` indexes this chunk's pairs until joined
   std::vector<Link> children;  // chunks started from this one, in depth-first order
   int depth = 0;               // deepest leaf
@@ -139,7 +141,7 @@ struct Chunk {
 
 class Build {
  public:
-  Build(const BinnedSahBuilder::Config& config, int depth_limit, std::vector<TriangleRef>& refs,
+  Build(const BinnedSahBuilder::Config& config, int depth_limit, HugePageVector<TriangleRef>& refs,
         float margin)
       : config_(config),
         depth_limit_(depth_limit),
@@ -228,22 +230,48 @@ class Build {
     Box4 bounds[3][kMaxBins];
     uint32_t counts[3][kMaxBins];
   };
-  void bin_range(const Binning& binning, int bins, size_t begin, size_t end, Bins& out) const {
+  static void clear(Bins& bins_out, int bins) {
     for (int axis = 0; axis < 3; ++axis)
       for (int b = 0; b < bins; ++b) {
-        out.bounds[axis][b] = Box4::empty();
-        out.counts[axis][b] = 0;
+        bins_out.bounds[axis][b] = Box4::empty();
+        bins_out.counts[axis][b] = 0;
       }
-    for (size_t i = begin; i < end; ++i) {
-      const TriangleRef& ref = refs_[i];
-      alignas(16) int32_t bin[4];
-      _mm_store_si128(reinterpret_cast<__m128i*>(bin), binning.bin_of(doubled_centroid(ref)));
-      const __m256 box = load_box(ref);
-      for (int axis = 0; axis < 3; ++axis) {
-        out.bounds[axis][bin[axis]].extend(box);
-        ++out.counts[axis][bin[axis]];
+  }
+  static void merge(Bins& into, const Bins& from, int bins) {
+    for (int axis = 0; axis < 3; ++axis)
+      for (int b = 0; b < bins; ++b) {
+        into.bounds[axis][b].extend(from.bounds[axis][b]);
+        into.counts[axis][b] += from.counts[axis][b];
       }
+  }
+  void bin_one(const Binning& binning, const TriangleRef& ref, Bins& out) const {
+    alignas(16) int32_t bin[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(bin), binning.bin_of(doubled_centroid(ref)));
+    const __m256 box = load_box(ref);
+    for (int axis = 0; axis < 3; ++axis) {
+      out.bounds[axis][bin[axis]].extend(box);
+      ++out.counts[axis][bin[axis]];
     }
+  }
+  // Neighbouring triangles of a mesh mostly fall in the same bins, so one
+  // set of bins makes each update wait for the last one's store: the even
+  // and the odd triangles go to two sets, merged at the end (min and sums do
+  // not depend on the order, so the bins are the same).
+  void bin_range(const Binning& binning, int bins, size_t begin, size_t end, Bins& out) const {
+    clear(out, bins);
+    if (end - begin < kTwoBinSetsTriangles) {
+      for (size_t i = begin; i < end; ++i) bin_one(binning, refs_[i], out);
+      return;
+    }
+    Bins odd;
+    clear(odd, bins);
+    size_t i = begin;
+    for (; i + 1 < end; i += 2) {
+      bin_one(binning, refs_[i], out);
+      bin_one(binning, refs_[i + 1], odd);
+    }
+    if (i < end) bin_one(binning, refs_[i], out);
+    merge(out, odd, bins);
   }
 
   Split find_split(const NodeInput& node) const {
@@ -266,11 +294,7 @@ class Build {
     if (first_half.valid()) {
       bin_range(binning, bins, middle, node.end, second);
       first_half.get();
-      for (int axis = 0; axis < 3; ++axis)
-        for (int b = 0; b < bins; ++b) {
-          all.bounds[axis][b].extend(second.bounds[axis][b]);
-          all.counts[axis][b] += second.counts[axis][b];
-        }
+      merge(all, second, bins);
     } else {
       bin_range(binning, bins, node.begin, node.end, all);
     }
@@ -361,7 +385,7 @@ class Build {
   const BinnedSahBuilder::Config& config_;
   const int depth_limit_;
   const int bins_;
-  std::vector<TriangleRef>& refs_;
+  HugePageVector<TriangleRef>& refs_;
   const float margin_;
 };
 
@@ -387,7 +411,7 @@ int BinnedSahBuilder::depth_limit() const {
 
 BinaryBvh BinnedSahBuilder::build(const Scene& scene) const {
   BinaryBvh tree;
-  std::vector<TriangleRef> refs;
+  HugePageVector<TriangleRef> refs;
   refs.reserve(scene.triangle_count());
   NodeInput root;
   for (uint32_t id = 0; id < scene.triangle_count(); ++id) {

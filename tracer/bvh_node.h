@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tracer/aabb.h"
+#include "tracer/huge_page_vector.h"
 
 namespace tracer {
 
@@ -28,7 +29,7 @@ struct alignas(64) BvhNodePair {
 // pairs[0].child[0] is the root (child[1] is unused); every other pair holds
 // the two children of one inner node. Leaf ranges index triangle_order.
 struct BinaryBvh {
-  std::vector<BvhNodePair> pairs;        // empty for a scene with nothing to hit
+  HugePageVector<BvhNodePair> pairs;     // empty for a scene with nothing to hit
   std::vector<uint32_t> triangle_order;  // triangle ids, leaf by leaf
   int depth = 0;                         // deepest leaf (root = 0)
 

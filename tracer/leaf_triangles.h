@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tracer/build_mode.h"
+#include "tracer/huge_page_vector.h"
 #include "tracer/ray.h"
 #include "tracer/scene.h"
 #include "tracer/triangle_intersect.h"
@@ -41,7 +42,7 @@ class LeafTriangles {
   std::vector<uint32_t> order_;
   // Padded with 7 zero (never hit) triangles past the last one, so an 8-wide
   // load from any leaf's first triangle stays inside its row.
-  std::vector<float> rows_;
+  HugePageVector<float> rows_;
   size_t stride_ = 0;
 };
 

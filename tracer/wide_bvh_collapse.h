@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tracer/bvh_node.h"
+#include "tracer/huge_page_vector.h"
 
 namespace tracer {
 
@@ -34,7 +35,7 @@ static_assert(sizeof(WideNode<8>) == 256 && sizeof(WideNode<4>) == 128);
 
 template <int Width>
 struct WideTree {
-  std::vector<WideNode<Width>> nodes;  // nodes[0] is the root; empty when nothing can be hit
+  HugePageVector<WideNode<Width>> nodes;  // nodes[0] is the root; empty when nothing can be hit
   int depth = 0;                       // deepest wide leaf (children of the root: 1)
   size_t leaves = 0;
   size_t max_leaf_triangles = 0;

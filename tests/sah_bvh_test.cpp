@@ -16,6 +16,7 @@
 
 #include "tests/test_scenes.h"
 #include "tracer/flat_triangles.h"
+#include "tracer/generated_sphere.h"
 #include "tracer/sah_bvh.h"
 
 namespace tracer {
@@ -363,6 +364,47 @@ TEST(SahBvh, NonFiniteTrianglesLeftOut) {
   std::sort(ids.begin(), ids.end());
   EXPECT_EQ(ids, (std::vector<uint32_t>{0, 3}));
   expect_same_answers_as_flat("non-finite", scene, sah_config(-1, 1));
+}
+
+// A dense mesh inside a few big triangles (the growth bench's sphere in its
+// box): a centroid split would mix the two, so every box near the mesh would
+// span the big triangles too. The shape split gives the mesh a subtree of
+// its own, one of the root's two children, with all of its triangles.
+TEST(SahBvh, ShapeSplitKeepsADenseMeshInItsOwnSubtree) {
+  const auto box = tests::load_scene(tests::scene_path("tests/cube.obj"));
+  SphereSettings sphere;
+  sphere.triangles = 20000;
+  sphere.center = box->bounds().center();
+  sphere.radius = 0.2f * box->bounds().extent().x;
+  const Scene scene = with_generated_sphere(*box, sphere);
+  const uint32_t first_sphere_id = uint32_t(box->triangle_count());
+  const SahBvh bvh(scene, sah_config(-1));
+  const BinaryBvh& tree = bvh.tree();
+  ASSERT_FALSE(tree.root().is_leaf());
+  const auto ids_under = [&](const BvhNode& top) {
+    std::vector<uint32_t> ids;
+    std::vector<const BvhNode*> stack = {&top};
+    while (!stack.empty()) {
+      const BvhNode* node = stack.back();
+      stack.pop_back();
+      if (node->is_leaf()) {
+        ids.insert(ids.end(), tree.triangle_order.begin() + node->first,
+                   tree.triangle_order.begin() + node->first + node->count);
+      } else {
+        stack.push_back(&tree.pairs[node->first].child[0]);
+        stack.push_back(&tree.pairs[node->first].child[1]);
+      }
+    }
+    std::sort(ids.begin(), ids.end());
+    return ids;
+  };
+  std::vector<uint32_t> sphere_ids(scene.triangle_count() - first_sphere_id);
+  for (size_t i = 0; i < sphere_ids.size(); ++i) sphere_ids[i] = first_sphere_id + uint32_t(i);
+  const BvhNodePair& root_children = tree.pairs[tree.root().first];
+  const bool separated = ids_under(root_children.child[0]) == sphere_ids ||
+                         ids_under(root_children.child[1]) == sphere_ids;
+  EXPECT_TRUE(separated);
+  expect_same_answers_as_flat("cube with a dense sphere", scene, sah_config(-1));
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ struct alignas(32) TriangleRef {
   float lo[3];
   uint32_t id;
   float negated_hi[3];
-  uint32_t unused = 0;
+  uint32_t shape = 0;  // Scene::triangles[id].shape, for shape splits
 };
 static_assert(sizeof(TriangleRef) == 32);
 
@@ -84,6 +84,7 @@ struct NodeInput {
   Box4 bounds = Box4::empty();
   Box4 centroids = Box4::empty();
   int depth = 0;
+  bool one_shape = false;  // known to hold triangles of one shape only: no shape split
   size_t size() const { return end - begin; }
 };
 
@@ -113,6 +114,34 @@ struct Binning {
     const __m128 k = _mm_mul_ps(_mm_sub_ps(_mm256_castps256_ps128(centroid), origin), scale);
     const __m128i bin = _mm_cvttps_epi32(k);
     return _mm_max_epi32(_mm_setzero_si128(), _mm_min_epi32(bin, last_bin));
+  }
+};
+
+// A split that keeps whole shapes together (an object split over shapes
+// rather than triangles): where a dense mesh sits among a scene's big
+// triangles, a triangle-centroid split mixes the two, and the big triangles'
+// boxes then cover the dense mesh's subtrees, so every ray passing near it
+// pays for them. Tried on nodes of at least kShapeSplitTriangles holding at
+// most kMaxSplitShapes shapes; SAH picks it only where it costs less.
+inline constexpr size_t kShapeSplitTriangles = 4096;
+inline constexpr int kMaxSplitShapes = 64;
+
+struct ShapeSplit {
+  bool valid = false;
+  float cost = kInfinity;
+  int shape_count = 0;
+  uint32_t shapes[kMaxSplitShapes];  // the node's shapes, in order of first appearance
+  uint64_t left = 0;                 // bit i: shapes[i] goes left
+  Box4 left_bounds = Box4::empty();
+  Box4 right_bounds = Box4::empty();
+
+  // Index of `shape` in shapes[], or -1; `hint` caches the last answer (a
+  // node's triangles come in runs of one shape).
+  int find(uint32_t shape, int& hint) const {
+    if (hint >= 0 && shapes[hint] == shape) return hint;
+    for (int i = 0; i < shape_count; ++i)
+      if (shapes[i] == shape) return hint = i;
+    return -1;
   }
 };
 
@@ -177,11 +206,23 @@ class Build {
       return {node.bounds.to_aabb().padded(margin_), uint32_t(node.begin), uint32_t(n)};
     }
     NodeInput children[2];
-    if (split.valid) {
+    ShapeSplit by_shape;
+    if (n >= kShapeSplitTriangles && !node.one_shape) by_shape = find_shape_split(node);
+    if (by_shape.valid && by_shape.cost < split.cost) {
+      int hint = -1;
+      partition_by(
+          node,
+          [&](const TriangleRef& ref, __m256) {
+            return ((by_shape.left >> by_shape.find(ref.shape, hint)) & 1u) != 0;
+          },
+          by_shape.left_bounds, by_shape.right_bounds, children);
+    } else if (split.valid) {
       partition(node, split, children);
     } else {
       split_in_order(node, children);  // every centroid in one bin: no SAH split exists
     }
+    const bool one_shape = node.one_shape || by_shape.shape_count == 1;
+    children[0].one_shape = children[1].one_shape = one_shape;
 
     const uint32_t pair = uint32_t(chunk.pairs.size());
     chunk.pairs.emplace_back();
@@ -339,20 +380,26 @@ class Build {
   // Hoare partition by bin, growing each side's centroid bounds on the way.
   void partition(const NodeInput& node, const Split& split, NodeInput (&children)[2]) const {
     const Binning binning(node.centroids, bins_for(node.size()));
-    const auto goes_left = [&](__m256 centroid) {
+    const auto goes_left = [&](const TriangleRef&, __m256 centroid) {
       alignas(16) int32_t bin[4];
       _mm_store_si128(reinterpret_cast<__m128i*>(bin), binning.bin_of(centroid));
       return bin[split.axis] <= split.last_left_bin;
     };
+    partition_by(node, goes_left, split.left_bounds, split.right_bounds, children);
+  }
+
+  template <class GoesLeft>
+  void partition_by(const NodeInput& node, GoesLeft goes_left, const Box4& left_bounds,
+                    const Box4& right_bounds, NodeInput (&children)[2]) const {
     Box4 left_centroids = Box4::empty(), right_centroids = Box4::empty();
     size_t i = node.begin, j = node.end;
     for (;;) {
       __m256 left = _mm256_setzero_ps(), right = _mm256_setzero_ps();
-      while (i < j && goes_left(left = doubled_centroid(refs_[i]))) {
+      while (i < j && goes_left(refs_[i], left = doubled_centroid(refs_[i]))) {
         left_centroids.extend(left);
         ++i;
       }
-      while (i < j && !goes_left(right = doubled_centroid(refs_[j - 1]))) {
+      while (i < j && !goes_left(refs_[j - 1], right = doubled_centroid(refs_[j - 1]))) {
         right_centroids.extend(right);
         --j;
       }
@@ -364,8 +411,77 @@ class Build {
       ++i;
       --j;
     }
-    children[0] = {node.begin, i, split.left_bounds, left_centroids, node.depth + 1};
-    children[1] = {i, node.end, split.right_bounds, right_centroids, node.depth + 1};
+    children[0] = {node.begin, i, left_bounds, left_centroids, node.depth + 1};
+    children[1] = {i, node.end, right_bounds, right_centroids, node.depth + 1};
+  }
+
+  // The cheapest split of the node's shapes into two groups, each shape
+  // whole: the shapes sorted by box centroid on each axis (ties by shape
+  // index) and every border costed as find_split() costs a bin border.
+  ShapeSplit find_shape_split(const NodeInput& node) const {
+    ShapeSplit out;
+    Box4 bounds[kMaxSplitShapes];
+    uint32_t counts[kMaxSplitShapes];
+    int hint = -1;
+    for (size_t i = node.begin; i < node.end; ++i) {
+      const TriangleRef& ref = refs_[i];
+      int k = out.find(ref.shape, hint);
+      if (k < 0) {
+        if (out.shape_count == kMaxSplitShapes) return ShapeSplit{};  // too many to try
+        k = hint = out.shape_count++;
+        out.shapes[k] = ref.shape;
+        bounds[k] = Box4::empty();
+        counts[k] = 0;
+      }
+      bounds[k].extend(load_box(ref));
+      ++counts[k];
+    }
+    if (out.shape_count < 2) return out;  // not valid; shape_count says why
+    const float to_probability = config_.triangle_cost / node.bounds.half_area();
+    const int m = out.shape_count;
+    for (int axis = 0; axis < 3; ++axis) {
+      // Doubled centroid of each shape's box on this axis: lo - (-hi).
+      float centre[kMaxSplitShapes];
+      int order[kMaxSplitShapes];
+      for (int k = 0; k < m; ++k) {
+        alignas(32) float v[8];
+        _mm256_store_ps(v, bounds[k].v);
+        centre[k] = v[axis] - v[4 + axis];
+        order[k] = k;
+      }
+      std::sort(order, order + m, [&](int a, int b) {
+        return centre[a] < centre[b] || (centre[a] == centre[b] && out.shapes[a] < out.shapes[b]);
+      });
+      Box4 right_box[kMaxSplitShapes];
+      uint32_t right_count[kMaxSplitShapes];
+      Box4 grow = Box4::empty();
+      uint32_t count = 0;
+      for (int r = m - 1; r > 0; --r) {
+        grow.extend(bounds[order[r]]);
+        count += counts[order[r]];
+        right_box[r - 1] = grow;
+        right_count[r - 1] = count;
+      }
+      grow = Box4::empty();
+      count = 0;
+      uint64_t left = 0;
+      for (int r = 0; r < m - 1; ++r) {
+        grow.extend(bounds[order[r]]);
+        count += counts[order[r]];
+        left |= uint64_t(1) << order[r];
+        const float cost = config_.traversal_cost +
+                           to_probability * (grow.half_area() * float(count) +
+                                             right_box[r].half_area() * float(right_count[r]));
+        if (cost < out.cost) {
+          out.valid = true;
+          out.cost = cost;
+          out.left = left;
+          out.left_bounds = grow;
+          out.right_bounds = right_box[r];
+        }
+      }
+    }
+    return out;
   }
 
   // Halves in their current order, for triangles SAH cannot tell apart.
@@ -422,7 +538,7 @@ BinaryBvh BinnedSahBuilder::build(const Scene& scene) const {
     };
     if (!(finite(a) && finite(b) && finite(c))) continue;
     const glm::vec3 lo = glm::min(glm::min(a, b), c), hi = glm::max(glm::max(a, b), c);
-    refs.push_back({{lo.x, lo.y, lo.z}, id, {-hi.x, -hi.y, -hi.z}, 0});
+    refs.push_back({{lo.x, lo.y, lo.z}, id, {-hi.x, -hi.y, -hi.z}, scene.triangles[id].shape});
     const TriangleRef& ref = refs.back();
     root.bounds.extend(load_box(ref));
     root.centroids.extend(doubled_centroid(ref));

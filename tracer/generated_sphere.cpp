@@ -8,10 +8,16 @@
 namespace tracer {
 
 std::vector<glm::vec3> generated_sphere_corners(const SphereSettings& sphere) {
-  // rings x 2 rings quads, two triangles each: 4 rings^2 triangles.
+  // rings x 2 rings quads, two triangles each, less the quads' second
+  // triangle at the poles, where it would have two corners on the pole:
+  // 4 rings^2 - 4 rings triangles. The poles are exact points (sin(pi) in
+  // float is not 0, which left slivers a few 1e-8 wide there, whose
+  // Moller-Trumbore "hits" landed outside their own bounding boxes).
   const int rings = std::max(2, int(std::lround(std::sqrt(double(sphere.triangles) / 4.0))));
   const float pi = 3.14159265f;
   const auto point = [&](int ring, int segment) {
+    if (ring == 0) return sphere.center + glm::vec3(0.0f, sphere.radius, 0.0f);
+    if (ring == rings) return sphere.center - glm::vec3(0.0f, sphere.radius, 0.0f);
     const float theta = pi * float(ring) / float(rings);
     const float phi = 2.0f * pi * float(segment) / float(2 * rings);
     return sphere.center + sphere.radius * glm::vec3(std::sin(theta) * std::cos(phi),
@@ -22,8 +28,10 @@ std::vector<glm::vec3> generated_sphere_corners(const SphereSettings& sphere) {
   corners.reserve(size_t(rings) * size_t(2 * rings) * 6);
   for (int i = 0; i < rings; ++i)
     for (int j = 0; j < 2 * rings; ++j) {
-      corners.insert(corners.end(), {point(i, j), point(i + 1, j), point(i + 1, j + 1)});
-      corners.insert(corners.end(), {point(i, j), point(i + 1, j + 1), point(i, j + 1)});
+      if (i != rings - 1)  // at the bottom pole, point(i + 1, j) == point(i + 1, j + 1)
+        corners.insert(corners.end(), {point(i, j), point(i + 1, j), point(i + 1, j + 1)});
+      if (i != 0)  // at the top pole, point(i, j) == point(i, j + 1)
+        corners.insert(corners.end(), {point(i, j), point(i + 1, j + 1), point(i, j + 1)});
     }
   return corners;
 }

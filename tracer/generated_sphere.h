@@ -13,7 +13,7 @@
 namespace tracer {
 
 struct SphereSettings {
-  size_t triangles = 1000000;           // about: rings x 2 rings quads of two triangles
+  size_t triangles = 1000000;           // about: 4 rings^2 - 4 rings (generated_sphere.cpp)
   glm::vec3 center{0.0f, 0.5f, 0.0f};  // scene units
   float radius = 0.3f;                  // scene units
 };

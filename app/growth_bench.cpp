@@ -1,6 +1,7 @@
 #include "app/growth_bench.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdio>
 #include <mutex>
@@ -202,6 +203,7 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
   // The check before any ray time: every exact structure's hits are sah's,
   // bit for bit; Embree's differences are counted.
   bool all_match = true;
+  std::vector<tracer::Hit> sphere_frame_hits;  // sah's, with the sphere
   for (int s = 0; s < 2; ++s) {
     std::vector<tracer::Hit> reference;
     for (Row& row : rows) {
@@ -220,6 +222,7 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
                                               : hits[i].triangle != reference[i].triangle;
       if (row.kind->exact) all_match = all_match && row.differing_hits == 0;
     }
+    if (s == 1) sphere_frame_hits = std::move(reference);
   }
   for (const Row& row : rows) all_match = all_match && row.same_tree;
 
@@ -232,6 +235,36 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
       row.primary_ms.push_back(ms);
       row.primary_spent_ms += ms;
     }
+  std::fprintf(stderr, "\n");
+
+  // Where the growth goes: the packets split by whether any of their rays
+  // ends on the sphere in the + sphere frame, each group timed on both
+  // scenes (one row of packets each, same scheduler, k-best round-robin).
+  PrimaryPackets groups[2];  // 0: no ray reaches the sphere, 1: some ray does
+  for (size_t i = 0; i < rays.packets.size(); ++i) {
+    bool reaches = false;
+    for (int lane = 0; lane < rays.packets[i].count; ++lane) {
+      const tracer::Hit& hit = sphere_frame_hits[i * tracer::RayPacket::kSize + size_t(lane)];
+      reaches = reaches || (hit.found() && hit.triangle >= scenes[0]->triangle_count());
+    }
+    PrimaryPackets& group = groups[reaches ? 1 : 0];
+    group.packets.push_back(rays.packets[i]);
+    group.rays += size_t(rays.packets[i].count);
+  }
+  for (PrimaryPackets& group : groups) {
+    group.columns = int(group.packets.size());
+    group.rows = group.packets.empty() ? 0 : 1;
+  }
+  std::vector<std::array<std::vector<double>, 2>> row_group_ms(rows.size());  // [row][group]
+  for (int run = 0; run < options.k; ++run)
+    for (size_t r = 0; r < rows.size(); ++r)
+      for (int g = 0; g < 2; ++g) {
+        if (groups[g].packets.empty()) continue;
+        std::fprintf(stderr, "\rbench: growth packet groups round %d/%d", run + 1, options.k);
+        std::fflush(stderr);
+        row_group_ms[r][g].push_back(
+            trace_primary(*rows[r].accel, groups[g], *scheduler, settings.packets, nullptr));
+      }
   std::fprintf(stderr, "\n");
 
   const auto find_row = [&](const char* name, int s) -> const Row* {
@@ -316,6 +349,28 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
       "triangles at most %.1fx the time at 7,088. Build times include the leaf-ordered triangle "
       "arrays; the growth column is this row's primary ms over the same structure's alone.\n\n",
       kSmallBuildTargetMs, kLargeBuildTargetMs, kBytesPerTriangleTarget, kGrowthTarget);
+
+  std::printf(
+      "### Where the growth goes: the packets split by whether a ray of theirs ends on the "
+      "sphere (k-best of %d, %d thread%s)\n\n",
+      options.k, threads, threads == 1 ? "" : "s");
+  std::printf("| structure | packets | count | primary ms alone | primary ms + sphere | ratio |\n");
+  std::printf("|---|---|---:|---:|---:|---:|\n");
+  const char* group_labels[2] = {"miss the sphere", "reach the sphere"};
+  for (size_t r = 0; r < rows.size(); ++r) {
+    if (rows[r].scene != 0) continue;
+    size_t with_sphere = r;
+    for (size_t q = 0; q < rows.size(); ++q)
+      if (rows[q].kind == rows[r].kind && rows[q].scene == 1) with_sphere = q;
+    for (int g = 0; g < 2; ++g) {
+      if (groups[g].packets.empty()) continue;
+      const double alone_ms = best(row_group_ms[r][g]);
+      const double sphere_ms = best(row_group_ms[with_sphere][g]);
+      std::printf("| %s | %s | %zu | %.2f | %.2f | %.2fx |\n", rows[r].kind->name, group_labels[g],
+                  groups[g].packets.size(), alone_ms, sphere_ms, sphere_ms / alone_ms);
+    }
+  }
+  std::printf("\n");
   return all_match;
 }
 

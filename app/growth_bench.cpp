@@ -1,8 +1,6 @@
 #include "app/growth_bench.h"
 
 #include <algorithm>
-#include <array>
-#include <bit>
 #include <cstdio>
 #include <mutex>
 #include <string>
@@ -96,12 +94,6 @@ double trace_primary(const tracer::Accelerator& accel, const PrimaryPackets& ray
   return now_ms() - start;
 }
 
-bool same_hit(const tracer::Hit& a, const tracer::Hit& b) {
-  return a.triangle == b.triangle && std::bit_cast<uint32_t>(a.t) == std::bit_cast<uint32_t>(b.t) &&
-         std::bit_cast<uint32_t>(a.u) == std::bit_cast<uint32_t>(b.u) &&
-         std::bit_cast<uint32_t>(a.v) == std::bit_cast<uint32_t>(b.v);
-}
-
 // One structure on one scene.
 struct Row {
   const tracer::AccelerationKind* kind = nullptr;
@@ -109,6 +101,7 @@ struct Row {
   std::vector<double> sequential_build_ms;
   std::vector<double> parallel_build_ms;  // Embree: its own build
   std::vector<double> primary_ms;
+  std::vector<double> group_ms[2];  // the packets that miss the sphere, and those that reach it
   double build_spent_ms = 0.0;
   double primary_spent_ms = 0.0;
   std::unique_ptr<tracer::Accelerator> accel;  // the last parallel build
@@ -218,7 +211,7 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
         continue;
       }
       for (size_t i = 0; i < hits.size(); ++i)
-        row.differing_hits += row.kind->exact ? !same_hit(hits[i], reference[i])
+        row.differing_hits += row.kind->exact ? !tracer::same_bits(hits[i], reference[i])
                                               : hits[i].triangle != reference[i].triangle;
       if (row.kind->exact) all_match = all_match && row.differing_hits == 0;
     }
@@ -255,15 +248,14 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
     group.columns = int(group.packets.size());
     group.rows = group.packets.empty() ? 0 : 1;
   }
-  std::vector<std::array<std::vector<double>, 2>> row_group_ms(rows.size());  // [row][group]
   for (int run = 0; run < options.k; ++run)
-    for (size_t r = 0; r < rows.size(); ++r)
+    for (Row& row : rows)
       for (int g = 0; g < 2; ++g) {
         if (groups[g].packets.empty()) continue;
         std::fprintf(stderr, "\rbench: growth packet groups round %d/%d", run + 1, options.k);
         std::fflush(stderr);
-        row_group_ms[r][g].push_back(
-            trace_primary(*rows[r].accel, groups[g], *scheduler, settings.packets, nullptr));
+        row.group_ms[g].push_back(
+            trace_primary(*row.accel, groups[g], *scheduler, settings.packets, nullptr));
       }
   std::fprintf(stderr, "\n");
 
@@ -357,16 +349,14 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
   std::printf("| structure | packets | count | primary ms alone | primary ms + sphere | ratio |\n");
   std::printf("|---|---|---:|---:|---:|---:|\n");
   const char* group_labels[2] = {"miss the sphere", "reach the sphere"};
-  for (size_t r = 0; r < rows.size(); ++r) {
-    if (rows[r].scene != 0) continue;
-    size_t with_sphere = r;
-    for (size_t q = 0; q < rows.size(); ++q)
-      if (rows[q].kind == rows[r].kind && rows[q].scene == 1) with_sphere = q;
+  for (const Row& alone : rows) {
+    if (alone.scene != 0) continue;
+    const Row* with_sphere = find_row(alone.kind->name, 1);
     for (int g = 0; g < 2; ++g) {
       if (groups[g].packets.empty()) continue;
-      const double alone_ms = best(row_group_ms[r][g]);
-      const double sphere_ms = best(row_group_ms[with_sphere][g]);
-      std::printf("| %s | %s | %zu | %.2f | %.2f | %.2fx |\n", rows[r].kind->name, group_labels[g],
+      const double alone_ms = best(alone.group_ms[g]);
+      const double sphere_ms = best(with_sphere->group_ms[g]);
+      std::printf("| %s | %s | %zu | %.2f | %.2f | %.2fx |\n", alone.kind->name, group_labels[g],
                   groups[g].packets.size(), alone_ms, sphere_ms, sphere_ms / alone_ms);
     }
   }

@@ -1,7 +1,6 @@
 #include "app/ray_kinds_bench.h"
 
 #include <algorithm>
-#include <bit>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -105,10 +104,7 @@ long differing(const Answers& got, const Answers& want, bool bits) {
   long n = 0;
   for (size_t i = 0; i < got.hits.size(); ++i) {
     const tracer::Hit &a = got.hits[i], &b = want.hits[i];
-    const bool same = a.triangle == b.triangle &&
-                      (!bits || (std::bit_cast<uint32_t>(a.t) == std::bit_cast<uint32_t>(b.t) &&
-                                 std::bit_cast<uint32_t>(a.u) == std::bit_cast<uint32_t>(b.u) &&
-                                 std::bit_cast<uint32_t>(a.v) == std::bit_cast<uint32_t>(b.v)));
+    const bool same = bits ? tracer::same_bits(a, b) : a.triangle == b.triangle;
     n += same ? 0 : 1;
   }
   for (size_t i = 0; i < got.occluded.size(); ++i) n += got.occluded[i] != want.occluded[i];

@@ -9,7 +9,6 @@
 // point 5); otherwise the benchmark reports an error instead of a time.
 #include <benchmark/benchmark.h>
 
-#include <bit>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -99,15 +98,6 @@ const Reference& flat_reference(const SceneFile& file, const tracer::Scene& scen
   return entry->second;
 }
 
-bool same_bits(float a, float b) {
-  return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b);
-}
-
-bool same_hit(const tracer::Hit& a, const tracer::Hit& b) {
-  return a.triangle == b.triangle && same_bits(a.t, b.t) && same_bits(a.u, b.u) &&
-         same_bits(a.v, b.v);
-}
-
 std::string describe(const tracer::Hit& hit) {
   char text[96];
   if (!hit.found()) return "no hit";
@@ -172,7 +162,7 @@ class TraversalCase {
     tracer::Hit first_wrong_hit;
     for (size_t i = 0; i < rays_.rays.size(); ++i) {
       const tracer::Hit hit = accel_->closest_hit(rays_.rays[i], closest_work_);
-      if (!same_hit(hit, reference.closest[i]) && closest_mismatches++ == 0) {
+      if (!tracer::same_bits(hit, reference.closest[i]) && closest_mismatches++ == 0) {
         first_closest = i;
         first_wrong_hit = hit;
       }
@@ -411,7 +401,7 @@ class PrimaryRaysCase {
       for (int i = 0; i < packet.count; ++i) {
         const tracer::Hit single = accel_->closest_hit(packet.rays[i], unused);
         // Exact structures: bit for bit. Embree: the same triangle.
-        if (kind_.exact ? !same_hit(hits[i], single) : hits[i].triangle != single.triangle)
+        if (kind_.exact ? !tracer::same_bits(hits[i], single) : hits[i].triangle != single.triangle)
           return std::string(kind_.name) + ": a packet's hit differs from the single ray's";
       }
     }

@@ -314,9 +314,6 @@ TEST(Cli, BenchChecksEveryStage) {
   EXPECT_EQ(same_tree_rows, 6) << run.out;
 }
 
-// The growth table: the scene alone and with a generated sphere inside its
-// box, one row per structure and scene, each figure beside issue 5's target.
-// A small sphere and frame and k = 1 keep it quick; no time is asserted.
 // Mrays/s per kind of ray: every kind of the frame's rays, every tree
 // structure, the exact ones giving sah's answers bit for bit.
 TEST(Cli, BenchRaysTableTimesEveryKind) {
@@ -340,6 +337,9 @@ TEST(Cli, BenchRaysTableTimesEveryKind) {
   }
 }
 
+// The growth table: the scene alone and with a generated sphere inside its
+// box, one row per structure and scene, each figure beside issue 5's target.
+// A small sphere and frame and k = 1 keep it quick; no time is asserted.
 TEST(Cli, BenchGrowthTablePrintsEveryRow) {
   if (!tests::shared_scene_exists("CornellBox-Water.obj"))
     GTEST_SKIP() << "../shared/scenes/CornellBox-Water.obj is absent (the shared scenes are optional)";

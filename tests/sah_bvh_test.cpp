@@ -3,7 +3,6 @@
 // size and depth limits, a depth-first layout, and the same hits as the flat
 // list on rays of every kind, including the named robustness cases.
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -239,12 +238,6 @@ TEST(SahBvh, BytesPerTriangle) {
 }
 
 // --- against the flat list --------------------------------------------------
-
-bool same_bits(const Hit& a, const Hit& b) {
-  return a.triangle == b.triangle && std::bit_cast<uint32_t>(a.t) == std::bit_cast<uint32_t>(b.t) &&
-         std::bit_cast<uint32_t>(a.u) == std::bit_cast<uint32_t>(b.u) &&
-         std::bit_cast<uint32_t>(a.v) == std::bit_cast<uint32_t>(b.v);
-}
 
 // Random rays through the scene's box, the 6 axis directions with +0.0 and
 // -0.0 in the other components, axis-aligned rays along a grid (they graze box

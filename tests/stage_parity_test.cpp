@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <glm/geometric.hpp>
@@ -254,12 +253,6 @@ std::string describe(const Hit& hit) {
   out << std::hexfloat << "triangle " << hit.triangle << " t " << hit.t << " u " << hit.u << " v "
       << hit.v;
   return out.str();
-}
-
-bool same_bits(const Hit& a, const Hit& b) {
-  return a.triangle == b.triangle && std::bit_cast<uint32_t>(a.t) == std::bit_cast<uint32_t>(b.t) &&
-         std::bit_cast<uint32_t>(a.u) == std::bit_cast<uint32_t>(b.u) &&
-         std::bit_cast<uint32_t>(a.v) == std::bit_cast<uint32_t>(b.v);
 }
 
 // Camera rays over a width x height frame, rays from the centre in every direction (the six

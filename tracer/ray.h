@@ -1,5 +1,6 @@
 #pragma once
 // A ray and the closest hit found along it.
+#include <bit>
 #include <cstdint>
 #include <limits>
 
@@ -30,6 +31,14 @@ struct Hit {
 // the order in which an acceleration structure visits triangles.
 inline bool is_closer(float t, uint32_t triangle, const Hit& best) {
   return t < best.t || (t == best.t && triangle < best.triangle);
+}
+
+// The same hit bit for bit (triangle, t, u and v): what every exact stage
+// must give, whatever its structure and scheduler.
+inline bool same_bits(const Hit& a, const Hit& b) {
+  return a.triangle == b.triangle && std::bit_cast<uint32_t>(a.t) == std::bit_cast<uint32_t>(b.t) &&
+         std::bit_cast<uint32_t>(a.u) == std::bit_cast<uint32_t>(b.u) &&
+         std::bit_cast<uint32_t>(a.v) == std::bit_cast<uint32_t>(b.v);
 }
 
 // What a traversal did, for the heat map and the bench.

@@ -1,32 +1,48 @@
-# The tracelab program: thin commands over the tracer library, and the viewer.
-#   tracelab_commands  render, bench and the shared flags (no GL)
-#   tracelab_display   what the viewer draws: texture upload, the shaders/
-#                      pass, the ImGui panel, and the session they show. It
-#                      calls GL but links no GL provider, so the GLFW app
-#                      (libGL) and the headless test (OSMesa) both use it.
-#   tracelab           the executable: GLFW window + the commands
+# The tracelab program, one target per folder, each above the tracer library
+# and seeing only the layers it links (cmake/tracelab_layer.cmake):
+#
+#   cli       the executable: main, the shared render flags, one file per
+#    |        command (view, render, compare, bench)
+#    |\______________
+#    |       \       \
+#  window   bench     |    window: the GLFW window and its event loop
+#    |        |       |    bench: the bench's tables and stability scenarios
+#  display    |       |    display: what the viewer draws on any GL context
+#    |        |       |    (texture, shader pass, ImGui panel); no window
+#  viewer     |       |    viewer: what the viewer shows and edits, no GL
+#     \_______|_______/
+#            io            scenes with warnings, the reference cache, stats JSON
+#             |
+#          tracer
+include(${PROJECT_SOURCE_DIR}/cmake/tracelab_layer.cmake)
 find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
-add_library(tracelab_commands STATIC
-  accuracy_bench.cpp
-  bench_command.cpp
-  cli_options.cpp
-  compare_command.cpp
-  growth_bench.cpp
-  ray_kinds_bench.cpp
-  reference_images.cpp
-  render_command.cpp
-  same_tree.cpp
-  scene_files.cpp
-  stability_bench.cpp
-  stats_json.cpp
-)
-target_link_libraries(tracelab_commands PUBLIC tracer CLI11::CLI11)
-target_compile_definitions(tracelab_commands PRIVATE
+tracelab_layer(tracelab_io app/io
+  io/reference_images.cpp
+  io/scene_files.cpp
+  io/stats_json.cpp)
+target_link_libraries(tracelab_io PUBLIC tracer)
+target_compile_definitions(tracelab_io PRIVATE
   TRACELAB_SOURCE_SCENES="${PROJECT_SOURCE_DIR}/scenes"
   TRACELAB_SHARED_SCENES="${PROJECT_SOURCE_DIR}/../shared/scenes")
+
+tracelab_layer(tracelab_bench app/bench
+  bench/accuracy_bench.cpp
+  bench/growth_bench.cpp
+  bench/ray_kinds_bench.cpp
+  bench/same_tree.cpp
+  bench/stability_bench.cpp
+  bench/stability_scenarios.cpp)
+target_link_libraries(tracelab_bench PUBLIC tracelab_io)
+
+tracelab_layer(tracelab_viewer app/viewer
+  viewer/accuracy_points.cpp
+  viewer/orbit_camera.cpp
+  viewer/view_reference.cpp
+  viewer/viewer_session.cpp)
+target_link_libraries(tracelab_viewer PUBLIC tracelab_io)
 
 # shaders/*.vert|frag become string literals in shader_sources.cpp.
 set(TRACELAB_SHADERS
@@ -42,26 +58,31 @@ add_custom_command(
   COMMENT "Embedding shaders/ into the viewer"
   VERBATIM)
 
-add_library(tracelab_display STATIC
+# Calls GL but links no GL provider, so the GLFW window (libGL) and the
+# headless test (OSMesa) both use it.
+tracelab_layer(tracelab_display app/display
   display/frame_texture.cpp
   display/image_pass.cpp
   display/shader_program.cpp
   display/viewer_display.cpp
   display/viewer_panel.cpp
   display/window_capture.cpp
-  orbit_camera.cpp
-  viewer_session.cpp
-  view_reference.cpp
-  accuracy_points.cpp
-  ${shader_sources_cpp}
-)
-target_link_libraries(tracelab_display PUBLIC tracer tracelab_commands PkgConfig::IMGUI)
+  ${shader_sources_cpp})
+target_link_libraries(tracelab_display PUBLIC tracelab_viewer PkgConfig::IMGUI)
 # Whoever includes GL headers before gl_api.h still gets the prototypes.
 target_compile_definitions(tracelab_display PUBLIC GL_GLEXT_PROTOTYPES)
 
-add_executable(tracelab
-  main.cpp
-  view_command.cpp
-  viewer_window.cpp
-)
-target_link_libraries(tracelab PRIVATE tracelab_commands tracelab_display glfw OpenGL::GL)
+tracelab_layer(tracelab_window app/window
+  window/viewer_window.cpp)
+target_link_libraries(tracelab_window PUBLIC tracelab_display PRIVATE glfw OpenGL::GL)
+
+tracelab_layer(tracelab_cli app/cli
+  cli/bench_command.cpp
+  cli/compare_command.cpp
+  cli/render_command.cpp
+  cli/render_options.cpp
+  cli/view_command.cpp)
+target_link_libraries(tracelab_cli PUBLIC tracelab_bench tracelab_window CLI11::CLI11)
+
+add_executable(tracelab cli/main.cpp)
+target_link_libraries(tracelab PRIVATE tracelab_cli)

@@ -13,7 +13,9 @@ add_executable(tracelab_microbench
   sah_build_benchmark.cpp
   cancel_latency_benchmark.cpp
 )
-target_link_libraries(tracelab_microbench PRIVATE
+include(${PROJECT_SOURCE_DIR}/cmake/tracelab_layer.cmake)
+tracelab_layer(tracelab_microbench_headers bench)
+target_link_libraries(tracelab_microbench PRIVATE tracelab_microbench_headers
   tracer benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(tracelab_microbench PRIVATE
   TRACELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <map>
 
-#include "tracer/error.h"
-#include "tracer/generated_sphere.h"
-#include "tracer/obj_loader.h"
+#include "tracer/base/error.h"
+#include "tracer/scene/generated_sphere.h"
+#include "tracer/scene/obj_loader.h"
 
 namespace tracelab::bench {
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "tracer/scene.h"
+#include "tracer/scene/scene.h"
 
 namespace tracelab::bench {
 

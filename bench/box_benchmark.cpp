@@ -10,8 +10,8 @@
 #include <glm/vec3.hpp>
 
 #include "bench/random_samples.h"
-#include "tracer/aabb.h"
-#include "tracer/ray.h"
+#include "tracer/geometry/aabb.h"
+#include "tracer/geometry/ray.h"
 
 namespace tracelab::bench {
 namespace {

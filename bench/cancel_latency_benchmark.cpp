@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "bench/benchmark_scenes.h"
-#include "tracer/background_renderer.h"
-#include "tracer/stage_table.h"
+#include "tracer/render/background_renderer.h"
+#include "tracer/render/stage_table.h"
 
 namespace tracelab::bench {
 namespace {
@@ -25,7 +25,7 @@ void BM_CancelLatency(benchmark::State& state, const std::string& stage_name) {
   }
   const tracer::StagePreset* stage = tracer::find_stage(stage_name);
   tracer::RenderSettings settings;  // 1024x768: seconds to minutes for the slow stages
-  settings.acceleration = stage->acceleration;
+  settings.accel = stage->accel;
   settings.scheduler = stage->scheduler;
   tracer::BackgroundRenderer background;
   background.set_scene(scene);
@@ -35,7 +35,7 @@ void BM_CancelLatency(benchmark::State& state, const std::string& stage_name) {
     const uint64_t slow = background.request(settings);
     while (background.progress().generation != slow || background.progress().pixels_done == 0)
       std::this_thread::yield();
-    settings.max_depth = 4 + variant % 2;
+    settings.bounces = 4 + variant % 2;
     const auto start = std::chrono::steady_clock::now();
     const uint64_t next = background.request(settings);
     while (background.progress().generation != next) std::this_thread::yield();

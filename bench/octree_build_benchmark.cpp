@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "bench/benchmark_scenes.h"
-#include "tracer/build_mode.h"
-#include "tracer/octree_bvh.h"
+#include "tracer/accel/build_mode.h"
+#include "tracer/accel/octree_bvh.h"
 
 namespace tracelab::bench {
 namespace {
@@ -27,7 +27,7 @@ struct BuildCase {
   tracer::BuildMode mode;
   bool checked = false;
   std::string error;  // set: the benchmark skips with it
-  tracer::AccelerationStats stats;
+  tracer::AccelStats stats;
 };
 
 std::string check(BuildCase& c, const tracer::Scene& scene,

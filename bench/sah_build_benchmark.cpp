@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "bench/benchmark_scenes.h"
-#include "tracer/build_mode.h"
-#include "tracer/sah_bvh.h"
+#include "tracer/accel/build_mode.h"
+#include "tracer/accel/sah_bvh.h"
 
 namespace tracelab::bench {
 namespace {
@@ -25,7 +25,7 @@ struct SahBuildCase {
   tracer::BuildMode mode = tracer::BuildMode::sequential;
   bool checked = false;
   std::string error;  // set: the benchmark skips with it
-  tracer::AccelerationStats stats;
+  tracer::AccelStats stats;
 };
 
 void sah_build(benchmark::State& state, SahBuildCase& c) {

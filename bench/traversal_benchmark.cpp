@@ -1,5 +1,5 @@
 // BM_ClosestHit/<structure>/<scene> and BM_Occluded/<structure>/<scene>: every
-// row of tracer::acceleration_kinds() on a fixed set of primary camera rays.
+// row of tracer::accel_kinds() on a fixed set of primary camera rays.
 // BM_Frame/<structure>+<scheduler>/<scene>/threads:N: whole Whitted frames
 // through tracer::Renderer, for the pooled schedulers side by side on the
 // octree, the SAH BVH, the wide BVH and Embree (when built); each image must first equal the one the same
@@ -19,12 +19,12 @@
 #include <vector>
 
 #include "bench/benchmark_scenes.h"
-#include "tracer/accelerator.h"
-#include "tracer/camera.h"
-#include "tracer/flat_triangles.h"
-#include "tracer/render_settings.h"
-#include "tracer/renderer.h"
-#include "tracer/stage_table.h"
+#include "tracer/accel/accel.h"
+#include "tracer/geometry/camera.h"
+#include "tracer/accel/flat_triangles.h"
+#include "tracer/render/render_settings.h"
+#include "tracer/render/renderer.h"
+#include "tracer/render/stage_table.h"
 
 namespace tracelab::bench {
 namespace {
@@ -125,7 +125,7 @@ std::string describe_ray(const CameraRays& rays, size_t index) {
 // a benchmark function several times while it picks an iteration count.
 class TraversalCase {
  public:
-  TraversalCase(const tracer::AccelerationKind& kind, TraversalScene scene)
+  TraversalCase(const tracer::AccelKind& kind, TraversalScene scene)
       : kind_(kind), scene_(std::move(scene)) {}
 
   const char* structure() const { return kind_.name; }
@@ -140,7 +140,7 @@ class TraversalCase {
     return error_.empty();
   }
   const std::string& error() const { return error_; }
-  const tracer::Accelerator& accelerator() const { return *accel_; }
+  const tracer::Accel& accelerator() const { return *accel_; }
   const std::vector<tracer::Ray>& rays() const { return rays_.rays; }
   // What one pass over the rays tested, from the check, for the counters.
   const tracer::TraversalCounters& closest_work() const { return closest_work_; }
@@ -199,11 +199,11 @@ class TraversalCase {
     return {};
   }
 
-  const tracer::AccelerationKind& kind_;
+  const tracer::AccelKind& kind_;
   TraversalScene scene_;
   bool prepared_ = false;
   std::string error_;
-  std::unique_ptr<tracer::Accelerator> accel_;
+  std::unique_ptr<tracer::Accel> accel_;
   CameraRays rays_;
   tracer::TraversalCounters closest_work_;
   tracer::TraversalCounters occluded_work_;
@@ -255,7 +255,7 @@ void occluded(benchmark::State& state, TraversalCase& c) {
 bool register_traversal_benchmarks() {
   std::vector<std::shared_ptr<TraversalCase>> cases;
   for (const TraversalScene& scene : traversal_scenes())
-    for (const tracer::AccelerationKind& kind : tracer::acceleration_kinds())
+    for (const tracer::AccelKind& kind : tracer::accel_kinds())
       cases.push_back(std::make_shared<TraversalCase>(kind, scene));
   for (const auto& c : cases) {
     const std::string name = std::string(c->structure()) + "/" + c->scene_name();
@@ -274,11 +274,11 @@ bool register_traversal_benchmarks() {
 // CLI's defaults (max depth 5, default light unless the scene view sets one).
 class FrameCase {
  public:
-  FrameCase(std::string acceleration, std::string scheduler, int threads, TraversalScene scene)
+  FrameCase(std::string accel, std::string scheduler, int threads, TraversalScene scene)
       : scene_(std::move(scene)) {
     settings_.width = 256;
     settings_.height = 192;
-    settings_.acceleration = std::move(acceleration);
+    settings_.accel = std::move(accel);
     settings_.scheduler = std::move(scheduler);
     settings_.threads = threads;
     if (scene_.camera) {
@@ -315,7 +315,7 @@ class FrameCase {
     renderer_->render(settings_, image_);
     const long differing = tracer::count_differing_pixels(image_, reference);
     if (differing == 0) return {};
-    return settings_.acceleration + " + " + settings_.scheduler + " on " + scene_.file.name + ": " +
+    return settings_.accel + " + " + settings_.scheduler + " on " + scene_.file.name + ": " +
            std::to_string(differing) + " pixels differ from the sequential scheduler's image";
   }
 
@@ -329,12 +329,12 @@ class FrameCase {
 
 bool register_frame_benchmarks() {
   for (const TraversalScene& scene : traversal_scenes())
-    for (const char* acceleration : {"octree", "sah", "wide", "embree"})
+    for (const char* accel : {"octree", "sah", "wide", "embree"})
       for (const tracer::SchedulerKind& scheduler : tracer::scheduler_kinds()) {
-        if (!scheduler.uses_threads || !tracer::find_acceleration(acceleration)) continue;
+        if (!scheduler.uses_threads || !tracer::find_accel(accel)) continue;
         for (int threads : {1, 2}) {
-          auto c = std::make_shared<FrameCase>(acceleration, scheduler.name, threads, scene);
-          const std::string name = std::string("BM_Frame/") + acceleration + "+" + scheduler.name +
+          auto c = std::make_shared<FrameCase>(accel, scheduler.name, threads, scene);
+          const std::string name = std::string("BM_Frame/") + accel + "+" + scheduler.name +
                                    "/" + scene.file.name + "/threads:" + std::to_string(threads);
           benchmark::RegisterBenchmark(name.c_str(), [c](benchmark::State& state) { c->run(state); })
               ->Unit(benchmark::kMillisecond)
@@ -350,7 +350,7 @@ bool register_frame_benchmarks() {
 // the single rays' bit for bit.
 class PrimaryRaysCase {
  public:
-  PrimaryRaysCase(const tracer::AccelerationKind& kind, TraversalScene scene)
+  PrimaryRaysCase(const tracer::AccelKind& kind, TraversalScene scene)
       : kind_(kind), scene_(std::move(scene)) {}
 
   void run(benchmark::State& state, bool packets) {
@@ -408,17 +408,17 @@ class PrimaryRaysCase {
     return {};
   }
 
-  const tracer::AccelerationKind& kind_;
+  const tracer::AccelKind& kind_;
   TraversalScene scene_;
   bool prepared_ = false;
   std::string error_;
-  std::unique_ptr<tracer::Accelerator> accel_;
+  std::unique_ptr<tracer::Accel> accel_;
   std::vector<tracer::RayPacket> packets_;
 };
 
 bool register_primary_ray_benchmarks() {
   for (const TraversalScene& scene : traversal_scenes())
-    for (const tracer::AccelerationKind& kind : tracer::acceleration_kinds()) {
+    for (const tracer::AccelKind& kind : tracer::accel_kinds()) {
       if (!kind.uses_tree_settings && kind.exact) continue;  // brute force: minutes per iteration
       auto c = std::make_shared<PrimaryRaysCase>(kind, scene);
       for (const bool packets : {false, true}) {

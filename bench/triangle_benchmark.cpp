@@ -9,8 +9,8 @@
 #include <glm/vec3.hpp>
 
 #include "bench/random_samples.h"
-#include "tracer/ray.h"
-#include "tracer/triangle_intersect.h"
+#include "tracer/geometry/ray.h"
+#include "tracer/geometry/triangle_intersect.h"
 
 namespace tracelab::bench {
 namespace {

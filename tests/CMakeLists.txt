@@ -4,12 +4,15 @@
 #   tracelab_thread_tests  thread pool, schedulers, the viewer's render thread
 #                          and the parallel octree and SAH builds only: the one
 #                          CI runs under ThreadSanitizer
+#   tracelab_app_tests     the app's layers that need no GL (viewer session,
+#                          chart points, stability scenarios)
 #   tracelab_cli_tests     runs the real `tracelab` executable (when it is built)
 # Each test shows up in ctest on its own through gtest_discover_tests.
 include(GoogleTest)
 
 # Helpers every program shares: where the scenes are, loading, temp files, rendering.
-add_library(tracelab_test_scenes STATIC test_scenes.cpp)
+include(${PROJECT_SOURCE_DIR}/cmake/tracelab_layer.cmake)
+tracelab_layer(tracelab_test_scenes tests test_scenes.cpp)
 target_link_libraries(tracelab_test_scenes PUBLIC tracer GTest::gtest)
 target_compile_definitions(tracelab_test_scenes PUBLIC
   TRACELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
@@ -25,7 +28,6 @@ add_executable(tracelab_tests
   sah_bvh_test.cpp
   sampling_test.cpp
   settings_test.cpp
-  stability_test.cpp
   stage_parity_test.cpp
   triangle_box_overlap_test.cpp
   triangle_intersect8_test.cpp
@@ -45,11 +47,26 @@ add_executable(tracelab_thread_tests
   thread_pool_test.cpp
 )
 target_link_libraries(tracelab_thread_tests PRIVATE tracelab_test_scenes GTest::gtest_main)
+if(TARGET tracelab_bench)
+  target_sources(tracelab_thread_tests PRIVATE stability_parallel_build_test.cpp)
+  target_link_libraries(tracelab_thread_tests PRIVATE tracelab_bench)
+endif()
 gtest_discover_tests(tracelab_thread_tests DISCOVERY_TIMEOUT 60)
 
+# The app's layers that need no GL: the viewer's session and chart points,
+# the bench's stability scenarios.
+if(TARGET tracelab_viewer)
+  add_executable(tracelab_app_tests
+    stability_test.cpp
+    viewer_session_test.cpp)
+  target_link_libraries(tracelab_app_tests PRIVATE
+    tracelab_viewer tracelab_bench tracelab_test_scenes GTest::gtest_main)
+  gtest_discover_tests(tracelab_app_tests DISCOVERY_TIMEOUT 60)
+endif()
+
 if(TARGET tracelab)
-  add_executable(tracelab_cli_tests cli_test.cpp)
-  target_link_libraries(tracelab_cli_tests PRIVATE tracelab_test_scenes GTest::gtest_main)
+  add_executable(tracelab_cli_tests cli_test.cpp render_options_test.cpp)
+  target_link_libraries(tracelab_cli_tests PRIVATE tracelab_cli tracelab_test_scenes GTest::gtest_main)
   target_compile_definitions(tracelab_cli_tests PRIVATE TRACELAB_EXE="$<TARGET_FILE:tracelab>")
   add_dependencies(tracelab_cli_tests tracelab)
   gtest_discover_tests(tracelab_cli_tests DISCOVERY_TIMEOUT 60)

@@ -7,7 +7,7 @@
 #include <glm/common.hpp>
 #include <gtest/gtest.h>
 
-#include "tracer/aabb.h"
+#include "tracer/geometry/aabb.h"
 
 namespace tracer {
 namespace {

@@ -3,7 +3,7 @@
 // and starts again; finished rows can be taken before the frame ends; bad
 // settings come back as an error, not a crash. In tracelab_thread_tests, which
 // CI runs under ThreadSanitizer.
-#include "tracer/background_renderer.h"
+#include "tracer/render/background_renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "tests/test_scenes.h"
-#include "tracer/renderer.h"
+#include "tracer/render/renderer.h"
 
 namespace tracer {
 namespace {
@@ -31,7 +31,7 @@ RenderSettings slow_frame() {
   RenderSettings s;
   s.width = 400;
   s.height = 300;
-  s.acceleration = "nested";
+  s.accel = "nested";
   s.scheduler = "sequential";
   return s;
 }

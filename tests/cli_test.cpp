@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "tests/test_scenes.h"
-#include "tracer/image.h"
-#include "tracer/stage_table.h"
+#include "tracer/image/image.h"
+#include "tracer/render/stage_table.h"
 
 namespace tracer {
 namespace {
@@ -285,7 +285,7 @@ TEST(Cli, BenchChecksEveryStage) {
   for (const StagePreset& stage : stage_presets()) {
     bool found = false;
     // Embree is not bit-exact: its row gives its difference instead.
-    const bool exact = find_acceleration(stage.acceleration)->exact;
+    const bool exact = find_accel(stage.accel)->exact;
     for (const std::string& row : rows)
       if (row.rfind("| " + std::string(stage.name) + " |", 0) == 0) {
         found = true;
@@ -324,7 +324,7 @@ TEST(Cli, BenchRaysTableTimesEveryKind) {
   ASSERT_TRUE(contains(run.out, "### Rays by kind")) << run.out;
   EXPECT_TRUE(contains(run.out, "1728 primary")) << run.out;  // 48 x 36, one per pixel
   std::vector<std::string> structures{"octree", "sah", "wide"};
-  if (find_acceleration("embree")) structures.push_back("embree");
+  if (find_accel("embree")) structures.push_back("embree");
   for (const std::string& structure : structures) {
     const size_t row = run.out.find("\n| " + structure + " |");
     ASSERT_NE(row, std::string::npos) << structure << "\n" << run.out;
@@ -354,7 +354,7 @@ TEST(Cli, BenchGrowthTablePrintsEveryRow) {
   EXPECT_TRUE(contains(run.out, "7088 triangles")) << run.out;
   EXPECT_TRUE(contains(run.out, "Targets (issue 5")) << run.out;
   std::vector<std::string> structures{"sah", "wide"};
-  if (find_acceleration("embree")) structures.push_back("embree");
+  if (find_accel("embree")) structures.push_back("embree");
   std::istringstream lines(run.out.substr(table));
   std::vector<std::string> rows;
   for (std::string line; std::getline(lines, line);)

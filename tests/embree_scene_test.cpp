@@ -8,16 +8,16 @@
 #include <vector>
 
 #include "tests/test_scenes.h"
-#include "tracer/camera.h"
-#include "tracer/embree_scene.h"
-#include "tracer/flat_triangles.h"
-#include "tracer/stage_table.h"
+#include "tracer/geometry/camera.h"
+#include "tracer/accel/embree_scene.h"
+#include "tracer/accel/flat_triangles.h"
+#include "tracer/render/stage_table.h"
 
 namespace tracer {
 namespace {
 
 TEST(EmbreeScene, MarkedNotExact) {
-  const AccelerationKind* embree = find_acceleration("embree");
+  const AccelKind* embree = find_accel("embree");
   ASSERT_NE(embree, nullptr);
   EXPECT_FALSE(embree->exact);
 }

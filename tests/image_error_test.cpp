@@ -1,7 +1,7 @@
 // Error measures and float images (image_error.h, float_image.h): identical
 // images measure zero, known differences measure what they are, PFM files
 // round-trip, and bad files say what is wrong.
-#include "tracer/image_error.h"
+#include "tracer/image/image_error.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <fstream>
 
 #include "tests/test_scenes.h"
-#include "tracer/error.h"
-#include "tracer/float_image.h"
+#include "tracer/base/error.h"
+#include "tracer/image/float_image.h"
 
 namespace tracer {
 namespace {

@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "tests/test_scenes.h"
-#include "tracer/error.h"
-#include "tracer/material.h"
-#include "tracer/obj_loader.h"
+#include "tracer/base/error.h"
+#include "tracer/scene/material.h"
+#include "tracer/scene/obj_loader.h"
 
 namespace tracer {
 namespace {

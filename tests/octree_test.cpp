@@ -15,19 +15,19 @@
 #include <gtest/gtest.h>
 
 #include "tests/test_scenes.h"
-#include "tracer/flat_triangles.h"
-#include "tracer/octree_bvh.h"
-#include "tracer/stage_table.h"
-#include "tracer/triangle_box_overlap.h"
+#include "tracer/accel/flat_triangles.h"
+#include "tracer/accel/octree_bvh.h"
+#include "tracer/render/stage_table.h"
+#include "tracer/geometry/triangle_box_overlap.h"
 
 namespace tracer {
 namespace {
 
 using Node = OctreeBvh::Node;
 
-OctreeSettings octree_settings(int max_depth, int max_leaf_triangles = 8) {
+OctreeSettings octree_settings(int bvh_depth, int max_leaf_triangles = 8) {
   OctreeSettings settings;
-  settings.max_depth = max_depth;
+  settings.bvh_depth = bvh_depth;
   settings.max_leaf_triangles = max_leaf_triangles;
   return settings;
 }
@@ -192,7 +192,7 @@ TEST(Octree, DepthLimitRespected) {
   for (int limit = 0; limit <= 8; ++limit) {
     SCOPED_TRACE("depth limit " + std::to_string(limit));
     const OctreeBvh tree(*scene, octree_settings(limit));
-    const AccelerationStats stats = tree.stats();
+    const AccelStats stats = tree.stats();
     EXPECT_EQ(stats.depth_limit, limit);
     EXPECT_LE(stats.depth, limit);
     unsigned deepest = 0;
@@ -262,19 +262,19 @@ TEST(Octree, ParallelBuildEqualsSequential) {
   const auto scene = tests::load_scene(tests::scene_path("default.obj"));
   // Each setting changes where the std::async tasks stop and how deep they go.
   struct Setting {
-    int max_depth;
+    int bvh_depth;
     int parallel_task_depth;
   };
   const Setting settings[] = {{-1, 2}, {-1, 1}, {3, 3}, {7, 2}};
   for (const Setting& setting : settings) {
-    OctreeSettings octree = octree_settings(setting.max_depth);
+    OctreeSettings octree = octree_settings(setting.bvh_depth);
     octree.parallel_task_depth = setting.parallel_task_depth;
     const OctreeBvh sequential(*scene, octree);
     octree.build = BuildMode::parallel;
     for (int run = 0; run < 50; ++run) {
       const OctreeBvh parallel(*scene, octree);
       ASSERT_TRUE(parallel.same_tree(sequential))
-          << "run " << run << ", max_depth " << setting.max_depth << ", parallel_task_depth "
+          << "run " << run << ", bvh_depth " << setting.bvh_depth << ", parallel_task_depth "
           << setting.parallel_task_depth;
     }
   }
@@ -333,8 +333,8 @@ TEST(Octree, TieBreaksToLowerId) {
                    {p, p + glm::vec3(0.3f, 0.0f, 0.0f), p + glm::vec3(0.0f, 0.3f, 0.0f)});
   }
   const Scene scene = make_triangle_scene(corners, "coplanar twins");
-  std::vector<std::unique_ptr<Accelerator>> structures;
-  for (const AccelerationKind& kind : acceleration_kinds())
+  std::vector<std::unique_ptr<Accel>> structures;
+  for (const AccelKind& kind : accel_kinds())
     for (int depth : {0, 2, 6}) {
       RenderSettings settings;
       settings.bvh_depth = depth;
@@ -372,7 +372,7 @@ TEST(Octree, DuplicateTrianglesStayBounded) {
       corners.insert(corners.end(), {test_case.a, test_case.b, test_case.c});
     const Scene scene = make_triangle_scene(corners, test_case.name);
     const OctreeBvh tree(scene, OctreeSettings{});
-    const AccelerationStats stats = tree.stats();
+    const AccelStats stats = tree.stats();
     EXPECT_LE(stats.triangle_references, 16 * scene.triangle_count())
         << stats.leaves << " leaves at depth " << stats.depth << " (limit " << stats.depth_limit
         << ") hold " << stats.triangle_references << " references to " << scene.triangle_count()
@@ -389,7 +389,7 @@ TEST(Octree, SizeBudgetBoundsDeepTrees) {
   const size_t budget = kOctreeBudgetPerTriangle * (scene->triangle_count() + 1);
   OctreeSettings settings = octree_settings(kMaxOctreeDepth, 1);
   const OctreeBvh tree(*scene, settings);
-  const AccelerationStats stats = tree.stats();
+  const AccelStats stats = tree.stats();
   EXPECT_LE(stats.nodes + stats.triangle_references, budget);
   EXPECT_GT(stats.nodes + stats.triangle_references, budget / 2)
       << "this tree should use most of its budget, or the test checks nothing";

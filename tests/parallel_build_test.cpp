@@ -10,28 +10,27 @@
 #include <gtest/gtest.h>
 
 #include "tests/test_scenes.h"
-#include "tracer/octree_bvh.h"
-#include "tracer/sah_bvh.h"
-#include "tracer/stability_scenarios.h"
-#include "tracer/stage_table.h"
-#include "tracer/wide_bvh.h"
+#include "tracer/accel/octree_bvh.h"
+#include "tracer/accel/sah_bvh.h"
+#include "tracer/render/stage_table.h"
+#include "tracer/accel/wide_bvh.h"
 
 namespace tracer {
 namespace {
 
 TEST(ParallelBuild, RepeatedEqualsSequential) {
   const auto scene = tests::load_scene(tests::scene_path("default.obj"));
-  const AccelerationKind* octree = find_acceleration("octree");
+  const AccelKind* octree = find_accel("octree");
   ASSERT_NE(octree, nullptr);
   RenderSettings settings;
   settings.build = BuildMode::sequential;
-  const std::unique_ptr<Accelerator> sequential = octree->build(*scene, settings);
+  const std::unique_ptr<Accel> sequential = octree->build(*scene, settings);
   const auto* sequential_tree = dynamic_cast<const OctreeBvh*>(sequential.get());
   ASSERT_NE(sequential_tree, nullptr);
   ASSERT_GT(sequential_tree->nodes().size(), 1u);
   settings.build = BuildMode::parallel;
   for (int run = 0; run < 200; ++run) {
-    const std::unique_ptr<Accelerator> parallel = octree->build(*scene, settings);
+    const std::unique_ptr<Accel> parallel = octree->build(*scene, settings);
     const auto* parallel_tree = dynamic_cast<const OctreeBvh*>(parallel.get());
     ASSERT_NE(parallel_tree, nullptr);
     ASSERT_TRUE(parallel_tree->same_tree(*sequential_tree)) << "parallel build " << run;
@@ -40,17 +39,17 @@ TEST(ParallelBuild, RepeatedEqualsSequential) {
 
 TEST(ParallelBuild, SahRepeatedEqualsSequential) {
   const auto scene = tests::load_scene(tests::scene_path("default.obj"));
-  const AccelerationKind* sah = find_acceleration("sah");
+  const AccelKind* sah = find_accel("sah");
   ASSERT_NE(sah, nullptr);
   RenderSettings settings;
   settings.build = BuildMode::sequential;
-  const std::unique_ptr<Accelerator> sequential = sah->build(*scene, settings);
+  const std::unique_ptr<Accel> sequential = sah->build(*scene, settings);
   const auto* sequential_tree = dynamic_cast<const SahBvh*>(sequential.get());
   ASSERT_NE(sequential_tree, nullptr);
   ASSERT_GT(sequential_tree->tree().pairs.size(), 1u);
   settings.build = BuildMode::parallel;
   for (int run = 0; run < 200; ++run) {
-    const std::unique_ptr<Accelerator> parallel = sah->build(*scene, settings);
+    const std::unique_ptr<Accel> parallel = sah->build(*scene, settings);
     const auto* parallel_tree = dynamic_cast<const SahBvh*>(parallel.get());
     ASSERT_NE(parallel_tree, nullptr);
     ASSERT_TRUE(parallel_tree->same_tree(*sequential_tree)) << "parallel build " << run;
@@ -61,17 +60,17 @@ TEST(ParallelBuild, SahRepeatedEqualsSequential) {
 // binary tree gives the same wide tree, node for node.
 TEST(ParallelBuild, WideRepeatedEqualsSequential) {
   const auto scene = tests::load_scene(tests::scene_path("default.obj"));
-  const AccelerationKind* wide = find_acceleration("wide");
+  const AccelKind* wide = find_accel("wide");
   ASSERT_NE(wide, nullptr);
   RenderSettings settings;
   settings.build = BuildMode::sequential;
-  const std::unique_ptr<Accelerator> sequential = wide->build(*scene, settings);
+  const std::unique_ptr<Accel> sequential = wide->build(*scene, settings);
   const auto* sequential_tree = dynamic_cast<const WideBvh<kWideBvhWidth>*>(sequential.get());
   ASSERT_NE(sequential_tree, nullptr);
   ASSERT_GT(sequential_tree->tree().nodes.size(), 1u);
   settings.build = BuildMode::parallel;
   for (int run = 0; run < 200; ++run) {
-    const std::unique_ptr<Accelerator> parallel = wide->build(*scene, settings);
+    const std::unique_ptr<Accel> parallel = wide->build(*scene, settings);
     const auto* parallel_tree = dynamic_cast<const WideBvh<kWideBvhWidth>*>(parallel.get());
     ASSERT_NE(parallel_tree, nullptr);
     ASSERT_TRUE(parallel_tree->same_tree(*sequential_tree)) << "parallel build " << run;
@@ -111,21 +110,6 @@ TEST(ParallelBuild, SahBigSceneEqualsSequential) {
   config.build = BuildMode::parallel;
   for (int run = 0; run < 3; ++run)
     ASSERT_TRUE(SahBvh(scene, config).same_tree(sequential)) << "parallel build " << run;
-}
-
-}  // namespace
-}  // namespace tracer
-
-namespace tracer {
-namespace {
-
-// The stability table's parallel-build row, in the thread tests (TSan in CI).
-TEST(ParallelBuild, StabilityScenarioRepeatedBuildsAgree) {
-  StabilityOptions o;
-  o.bundled_scenes = TRACELAB_SCENES_DIR;
-  o.quick = true;
-  for (const StabilityResult& r : run_stability_scenario("parallel-build", o))
-    EXPECT_TRUE(r.pass) << r.method << ": " << r.measured;
 }
 
 }  // namespace

@@ -1,15 +1,15 @@
 // Progressive rendering (RenderSettings::pass, progressive_accumulator.h): the
 // viewer's accumulation must be a pure function of the passes, so after k
 // passes the image is the mean of k renders anyone can repeat.
-#include "tracer/progressive_accumulator.h"
+#include "tracer/render/progressive_accumulator.h"
 
 #include <gtest/gtest.h>
 
 #include <memory>
 
 #include "tests/test_scenes.h"
-#include "tracer/error.h"
-#include "tracer/renderer.h"
+#include "tracer/base/error.h"
+#include "tracer/render/renderer.h"
 
 namespace tracer {
 namespace {

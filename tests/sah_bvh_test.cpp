@@ -14,18 +14,18 @@
 #include <gtest/gtest.h>
 
 #include "tests/test_scenes.h"
-#include "tracer/flat_triangles.h"
-#include "tracer/generated_sphere.h"
-#include "tracer/sah_bvh.h"
+#include "tracer/accel/flat_triangles.h"
+#include "tracer/scene/generated_sphere.h"
+#include "tracer/accel/sah_bvh.h"
 
 namespace tracer {
 namespace {
 
 using Config = BinnedSahBuilder::Config;
 
-Config sah_config(int max_depth, int max_leaf_triangles = 8) {
+Config sah_config(int bvh_depth, int max_leaf_triangles = 8) {
   Config config;
-  config.max_depth = max_depth;
+  config.bvh_depth = bvh_depth;
   config.max_leaf_triangles = max_leaf_triangles;
   return config;
 }
@@ -230,7 +230,7 @@ TEST(SahBvh, ChunkedBuildIsTheSameTreeInAnotherOrder) {
 TEST(SahBvh, BytesPerTriangle) {
   const auto scene = tests::load_scene(tests::scene_path("default.obj"));
   const SahBvh bvh(*scene, sah_config(-1));
-  const AccelerationStats stats = bvh.stats();
+  const AccelStats stats = bvh.stats();
   EXPECT_EQ(stats.nodes, 2 * bvh.tree().pairs.size() - 1);
   EXPECT_GT(stats.bytes, scene->triangle_count() * 40) << "v0, e1, e2 and an id per triangle";
   // Not a speed check: the structure's size, which the issue caps at 64.

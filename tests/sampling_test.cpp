@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "tests/test_scenes.h"
-#include "tracer/area_lights.h"
-#include "tracer/pixel_samples.h"
-#include "tracer/ray_offset.h"
-#include "tracer/sample_stream.h"
+#include "tracer/render/area_lights.h"
+#include "tracer/render/pixel_samples.h"
+#include "tracer/geometry/ray_offset.h"
+#include "tracer/render/sample_stream.h"
 
 namespace tracer {
 namespace {

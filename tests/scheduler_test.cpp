@@ -15,13 +15,13 @@
 
 #include <gtest/gtest.h>
 
-#include "tracer/queue_scheduler.h"
-#include "tracer/row_thread_scheduler.h"
-#include "tracer/sequential_scheduler.h"
+#include "tracer/schedule/queue_scheduler.h"
+#include "tracer/schedule/row_thread_scheduler.h"
+#include "tracer/schedule/sequential_scheduler.h"
 #if defined(TRACELAB_HAS_TBB)
-#include "tracer/tbb_scheduler.h"
+#include "tracer/schedule/tbb_scheduler.h"
 #endif
-#include "tracer/tile_scheduler.h"
+#include "tracer/schedule/tile_scheduler.h"
 
 namespace tracer {
 namespace {

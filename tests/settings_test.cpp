@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include "tracer/error.h"
-#include "tracer/render_settings.h"
-#include "tracer/renderer.h"
-#include "tracer/stage_table.h"
+#include "tracer/base/error.h"
+#include "tracer/render/render_settings.h"
+#include "tracer/render/renderer.h"
+#include "tracer/render/stage_table.h"
 
 namespace tracer {
 namespace {
@@ -65,13 +65,13 @@ TEST(Settings, RejectsBadLeafSizeAndMaxDepth) {
   s.leaf_size = 0;
   expect_rejected(s, "--leaf-size");
   s = RenderSettings{};
-  s.max_depth = -1;
-  expect_rejected(s, "--max-depth");
+  s.bounces = -1;
+  expect_rejected(s, "--bounces");
 }
 
 TEST(Settings, RejectsUnknownAccelerationAndScheduler) {
   RenderSettings s;
-  s.acceleration = "kd-tree";
+  s.accel = "kd-tree";
   expect_rejected(s, "--accel");
   expect_rejected(s, "kd-tree");
   s = RenderSettings{};
@@ -101,11 +101,11 @@ TEST(Settings, PresetsNameExistingRows) {
   ASSERT_FALSE(stage_presets().empty());
   for (const StagePreset& stage : stage_presets()) {
     SCOPED_TRACE(stage.name);
-    EXPECT_NE(find_acceleration(stage.acceleration), nullptr) << stage.acceleration;
+    EXPECT_NE(find_accel(stage.accel), nullptr) << stage.accel;
     EXPECT_NE(find_scheduler(stage.scheduler), nullptr) << stage.scheduler;
     EXPECT_EQ(find_stage(stage.name), &stage);
     RenderSettings s;
-    s.acceleration = stage.acceleration;
+    s.accel = stage.accel;
     s.scheduler = stage.scheduler;
     EXPECT_EQ(stage_of(s), &stage);
     EXPECT_NO_THROW(validate_settings(s));
@@ -113,7 +113,7 @@ TEST(Settings, PresetsNameExistingRows) {
   // The parity tests and the bench compare every stage with this one.
   const StagePreset* sequential = find_stage("sequential");
   ASSERT_NE(sequential, nullptr);
-  EXPECT_STREQ(sequential->acceleration, "nested");
+  EXPECT_STREQ(sequential->accel, "nested");
   EXPECT_STREQ(sequential->scheduler, "sequential");
   // The default settings are the last, fastest stage.
   EXPECT_NE(stage_of(RenderSettings{}), nullptr);
@@ -121,11 +121,11 @@ TEST(Settings, PresetsNameExistingRows) {
 
 TEST(Settings, UnknownNamesNotFound) {
   EXPECT_EQ(find_stage("nope"), nullptr);
-  EXPECT_EQ(find_acceleration("nope"), nullptr);
+  EXPECT_EQ(find_accel("nope"), nullptr);
   EXPECT_EQ(find_scheduler("nope"), nullptr);
   EXPECT_EQ(find_stage(""), nullptr);
   RenderSettings s;
-  s.acceleration = "flat";
+  s.accel = "flat";
   s.scheduler = "sequential";
   EXPECT_EQ(stage_of(s), nullptr) << "a custom pair is no preset";
 }
@@ -141,7 +141,7 @@ void expect_unique_listed_names(std::span<const Row> rows, const std::string& li
 }
 
 TEST(Settings, NamesUnique) {
-  expect_unique_listed_names(acceleration_kinds(), acceleration_names());
+  expect_unique_listed_names(accel_kinds(), accel_names());
   expect_unique_listed_names(scheduler_kinds(), scheduler_names());
   expect_unique_listed_names(stage_presets(), stage_names());
 }

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/test_scenes.h"
-#include "tracer/stability_scenarios.h"
+#include "app/bench/stability_scenarios.h"
 
 namespace tracer {
 namespace {

@@ -15,14 +15,14 @@
 #include <vector>
 
 #include "tests/test_scenes.h"
-#include "tracer/camera.h"
-#include "tracer/flat_triangles.h"
-#include "tracer/nested_shapes.h"
-#include "tracer/octree_bvh.h"
-#include "tracer/renderer.h"
-#include "tracer/sah_bvh.h"
-#include "tracer/stage_table.h"
-#include "tracer/wide_bvh.h"
+#include "tracer/geometry/camera.h"
+#include "tracer/accel/flat_triangles.h"
+#include "tracer/accel/nested_shapes.h"
+#include "tracer/accel/octree_bvh.h"
+#include "tracer/render/renderer.h"
+#include "tracer/accel/sah_bvh.h"
+#include "tracer/render/stage_table.h"
+#include "tracer/accel/wide_bvh.h"
 
 namespace tracer {
 namespace {
@@ -42,24 +42,24 @@ ParityScene bundled(const std::string& relative) {
   ParityScene parity{tests::scene_path(relative), {}, ""};
   parity.settings.width = 48;
   parity.settings.height = 36;
-  parity.settings.max_depth = 5;
+  parity.settings.bounces = 5;
   return parity;
 }
 
 // Every preset's pair first, then every other pair the two tables allow.
 std::vector<std::pair<std::string, std::string>> pairs_to_check() {
   std::vector<std::pair<std::string, std::string>> pairs;
-  const auto add = [&](const std::string& acceleration, const std::string& scheduler) {
-    const std::pair<std::string, std::string> pair{acceleration, scheduler};
+  const auto add = [&](const std::string& accel, const std::string& scheduler) {
+    const std::pair<std::string, std::string> pair{accel, scheduler};
     if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
   };
   // A structure that is not exact (Embree) has its own agreement test instead.
-  const auto exact = [](const char* name) { return find_acceleration(name)->exact; };
+  const auto exact = [](const char* name) { return find_accel(name)->exact; };
   for (const StagePreset& stage : stage_presets())
-    if (exact(stage.acceleration)) add(stage.acceleration, stage.scheduler);
-  for (const AccelerationKind& acceleration : acceleration_kinds())
+    if (exact(stage.accel)) add(stage.accel, stage.scheduler);
+  for (const AccelKind& accel : accel_kinds())
     for (const SchedulerKind& scheduler : scheduler_kinds())
-      if (acceleration.exact) add(acceleration.name, scheduler.name);
+      if (accel.exact) add(accel.name, scheduler.name);
   return pairs;
 }
 
@@ -68,8 +68,8 @@ std::string replay_command(const ParityScene& parity, const RenderSettings& s) {
   std::ostringstream out;
   const StagePreset* stage = stage_of(s);
   out << "stage " << (stage ? stage->name : "custom") << "; replay: tracelab render " << parity.path
-      << " --width " << s.width << " --height " << s.height << " --max-depth " << s.max_depth
-      << parity.replay_flags << " --accel " << s.acceleration << " --scheduler " << s.scheduler;
+      << " --width " << s.width << " --height " << s.height << " --bounces " << s.bounces
+      << parity.replay_flags << " --accel " << s.accel << " --scheduler " << s.scheduler;
   if (s.spp != 1) out << " --spp " << s.spp;
   if (s.light_samples != 0) out << " --light-samples " << s.light_samples;
   if (s.offset != OffsetMethod::epsilon) out << " --offset " << offset_method_name(s.offset);
@@ -77,7 +77,7 @@ std::string replay_command(const ParityScene& parity, const RenderSettings& s) {
     out << " --intersector " << intersector_name(s.intersector);
   if (s.seed != 0) out << " --seed " << s.seed;
   if (find_scheduler(s.scheduler)->uses_threads) out << " --threads " << s.threads;
-  if (find_acceleration(s.acceleration)->uses_tree_settings) {
+  if (find_accel(s.accel)->uses_tree_settings) {
     if (s.bvh_depth >= 0) out << " --bvh-depth " << s.bvh_depth;
     out << " --build " << build_mode_name(s.build);
   }
@@ -108,22 +108,22 @@ std::string first_difference(const Image& image, const Image& reference) {
 Image expect_every_stage_matches_reference(const ParityScene& parity) {
   const std::shared_ptr<const Scene> scene = tests::load_scene(parity.path);
   RenderSettings reference_settings = parity.settings;
-  reference_settings.acceleration = "nested";
+  reference_settings.accel = "nested";
   reference_settings.scheduler = "sequential";
   const Image reference = tests::render_image(scene, reference_settings);
 
   const auto pairs = pairs_to_check();
   std::vector<std::string> accelerations;
-  for (const auto& [acceleration, scheduler] : pairs)
-    if (std::find(accelerations.begin(), accelerations.end(), acceleration) == accelerations.end())
-      accelerations.push_back(acceleration);
+  for (const auto& [accel, scheduler] : pairs)
+    if (std::find(accelerations.begin(), accelerations.end(), accel) == accelerations.end())
+      accelerations.push_back(accel);
 
   for (const std::string& acceleration_name : accelerations) {
-    const AccelerationKind* acceleration = find_acceleration(acceleration_name);
-    EXPECT_NE(acceleration, nullptr) << acceleration_name;
-    if (!acceleration) continue;
+    const AccelKind* accel = find_accel(acceleration_name);
+    EXPECT_NE(accel, nullptr) << acceleration_name;
+    if (!accel) continue;
     std::vector<std::pair<int, BuildMode>> tree_settings{{-1, BuildMode::sequential}};
-    if (acceleration->uses_tree_settings) {
+    if (accel->uses_tree_settings) {
       tree_settings.clear();
       for (int depth : kBvhDepths)
         for (BuildMode build : kBuildModes) tree_settings.emplace_back(depth, build);
@@ -140,7 +140,7 @@ Image expect_every_stage_matches_reference(const ParityScene& parity) {
           thread_counts.assign(std::begin(kThreadCounts), std::end(kThreadCounts));
         for (int threads : thread_counts) {
           RenderSettings s = parity.settings;
-          s.acceleration = acceleration_name;
+          s.accel = acceleration_name;
           s.scheduler = scheduler_name;
           s.threads = threads;
           s.bvh_depth = depth;
@@ -229,7 +229,7 @@ TEST(StageParity, CornellBoxWater) {
   ParityScene parity{tests::shared_scene_path("CornellBox-Water.obj"), {}, ""};
   parity.settings.width = 40;
   parity.settings.height = 30;
-  parity.settings.max_depth = 5;
+  parity.settings.bounces = 5;
   parity.settings.camera =
       CameraSettings{{0.0f, 0.8f, 2.9f}, {0.0f, 0.8f, 0.0f}, {0.0f, 1.0f, 0.0f}, 45.0f};
   parity.settings.lights = {PointLight{{0.0f, 1.5f, 0.0f}, 1.0f}};
@@ -258,7 +258,7 @@ std::string describe(const Hit& hit) {
 // Camera rays over a width x height frame, rays from the centre in every direction (the six
 // axis directions with +0.0 and -0.0 components among them), and rays that
 // start on a surface: continuing through the hit point, and towards a light.
-std::vector<Ray> rays_for(const Scene& scene, const Accelerator& reference, int width, int height) {
+std::vector<Ray> rays_for(const Scene& scene, const Accel& reference, int width, int height) {
   std::vector<Ray> rays;
   const Aabb bounds = scene.bounds();
   const Camera camera(frame_bounds(bounds, 45.0f, float(width) / float(height)), width, height);
@@ -298,7 +298,7 @@ std::vector<Ray> rays_for(const Scene& scene, const Accelerator& reference, int 
 
 struct NamedStructure {
   std::string name;
-  std::unique_ptr<Accelerator> structure;
+  std::unique_ptr<Accel> structure;
 };
 
 std::vector<NamedStructure> structures_under_test(const Scene& scene) {
@@ -307,7 +307,7 @@ std::vector<NamedStructure> structures_under_test(const Scene& scene) {
   for (int leaf : {1, 8})
     for (int depth : {0, 1, 4, 8, -1}) {
       OctreeSettings settings;
-      settings.max_depth = depth;
+      settings.bvh_depth = depth;
       settings.max_leaf_triangles = leaf;
       structures.push_back(
           {"octree depth " + std::to_string(depth) + " leaf " + std::to_string(leaf),
@@ -317,7 +317,7 @@ std::vector<NamedStructure> structures_under_test(const Scene& scene) {
     for (int depth : {0, 1, 4, -1})
       for (BuildMode build : kBuildModes) {
         BinnedSahBuilder::Config config;
-        config.max_depth = depth;
+        config.bvh_depth = depth;
         config.max_leaf_triangles = leaf;
         config.build = build;
         structures.push_back({"sah depth " + std::to_string(depth) + " leaf " +

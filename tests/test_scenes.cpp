@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "tracer/obj_loader.h"
-#include "tracer/renderer.h"
+#include "tracer/scene/obj_loader.h"
+#include "tracer/render/renderer.h"
 
 namespace tracer::tests {
 

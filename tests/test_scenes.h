@@ -1,14 +1,15 @@
 #pragma once
 // What the tests share: where the scenes live, loading one with its warnings
 // kept, small OBJ files written on the fly, and rendering in one call.
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "tracer/image.h"
-#include "tracer/render_settings.h"
-#include "tracer/scene.h"
+#include "tracer/image/image.h"
+#include "tracer/render/render_settings.h"
+#include "tracer/scene/scene.h"
 
 namespace tracer::tests {
 
@@ -46,6 +47,27 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// The cache of references in a directory of the test's own, so a reference
+// cached by an earlier run never stands in for the one the test renders.
+class PrivateCache {
+ public:
+  PrivateCache() { setenv("TRACELAB_CACHE_DIR", dir_.path().c_str(), 1); }
+  ~PrivateCache() { unsetenv("TRACELAB_CACHE_DIR"); }
+  const TempDir& dir() const { return dir_; }
+
+ private:
+  TempDir dir_;
+};
+
+// A small view on 2 threads, for the viewer's tests.
+inline RenderSettings tiny_view(int width, int height) {
+  RenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.threads = 2;
+  return s;
+}
 
 // One frame through tracer::Renderer, as the CLI would render it.
 Image render_image(std::shared_ptr<const Scene> scene, const RenderSettings& settings);

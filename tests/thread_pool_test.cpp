@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tracer/thread_pool.h"
+#include "tracer/schedule/thread_pool.h"
 
 namespace tracer {
 namespace {

@@ -6,7 +6,7 @@
 #include <glm/common.hpp>
 #include <gtest/gtest.h>
 
-#include "tracer/triangle_box_overlap.h"
+#include "tracer/geometry/triangle_box_overlap.h"
 
 namespace tracer {
 namespace {

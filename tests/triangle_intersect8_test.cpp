@@ -1,4 +1,4 @@
-#include "tracer/triangle_intersect8.h"
+#include "tracer/geometry/triangle_intersect8.h"
 
 #include <cstring>
 #include <random>

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "tests/test_scenes.h"
-#include "tracer/camera.h"
-#include "tracer/flat_triangles.h"
-#include "tracer/renderer.h"
-#include "tracer/triangle_intersect.h"
-#include "tracer/watertight_intersect.h"
+#include "tracer/geometry/camera.h"
+#include "tracer/accel/flat_triangles.h"
+#include "tracer/render/renderer.h"
+#include "tracer/geometry/triangle_intersect.h"
+#include "tracer/geometry/watertight_intersect.h"
 
 namespace tracer {
 namespace {

@@ -12,17 +12,17 @@
 #include <gtest/gtest.h>
 
 #include "tests/test_scenes.h"
-#include "tracer/sah_bvh.h"
-#include "tracer/wide_bvh.h"
+#include "tracer/accel/sah_bvh.h"
+#include "tracer/accel/wide_bvh.h"
 
 namespace tracer {
 namespace {
 
 using Config = BinnedSahBuilder::Config;
 
-Config config_with(int max_depth, int max_leaf_triangles) {
+Config config_with(int bvh_depth, int max_leaf_triangles) {
   Config config;
-  config.max_depth = max_depth;
+  config.bvh_depth = bvh_depth;
   config.max_leaf_triangles = max_leaf_triangles;
   return config;
 }
@@ -87,7 +87,7 @@ void expect_invariants(const TreeCase& test_case) {
       if (node.count[lane] > 0) {
         ++leaves;
         deepest = std::max(deepest, visit.depth + 1);
-        if (test_case.config.max_depth < 0) {  // a depth limit may leave bigger leaves
+        if (test_case.config.bvh_depth < 0) {  // a depth limit may leave bigger leaves
           EXPECT_LE(node.count[lane], uint32_t(test_case.config.max_leaf_triangles));
         }
         for (uint32_t i = node.child[lane]; i < node.child[lane] + node.count[lane]; ++i) {
@@ -121,7 +121,7 @@ void expect_invariants(const TreeCase& test_case) {
   EXPECT_EQ(tree.leaves, leaves);
   EXPECT_EQ(tree.depth, deepest);
   EXPECT_LE(tree.depth, std::max(binary.tree().depth, 1));
-  const AccelerationStats stats = wide.stats();
+  const AccelStats stats = wide.stats();
   EXPECT_EQ(stats.nodes, tree.nodes.size());
   EXPECT_EQ(stats.bytes, tree.nodes.size() * sizeof(WideNode<Width>) + wide.triangles().bytes());
 }

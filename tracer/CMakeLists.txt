@@ -1,39 +1,71 @@
-# The tracer library: geometry, acceleration structures, schedulers, shading.
-# It links no GL, GLFW or ImGui: the viewer in app/ depends on it, never back.
-add_library(tracer STATIC
-  area_lights.cpp
-  background_renderer.cpp
-  binned_sah_builder.cpp
-  camera.cpp
-  flat_triangles.cpp
-  generated_sphere.cpp
-  float_image.cpp
-  image.cpp
-  image_error.cpp
-  leaf_triangles.cpp
-  nested_shapes.cpp
-  obj_loader.cpp
-  octree_bvh.cpp
-  progressive_accumulator.cpp
-  queue_scheduler.cpp
-  render_settings.cpp
-  renderer.cpp
-  row_thread_scheduler.cpp
-  sah_bvh.cpp
-  scene.cpp
-  sequential_scheduler.cpp
-  stability_scenarios.cpp
-  stage_table.cpp
-  thread_pool.cpp
-  tile_scheduler.cpp
-  triangle_box_overlap.cpp
-  whitted_shader.cpp
-  wide_bvh.cpp
-  wide_bvh_collapse.cpp
-)
-target_include_directories(tracer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tracer PUBLIC glm::glm Threads::Threads
-  PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB)
+# The tracer library, one target per layer. Each layer links only the layers
+# below it and sees only their headers (cmake/tracelab_layer.cmake):
+#
+#   render    settings, stage table, renderer, shader, sampling, lights,
+#      |      the viewer's render thread, progressive accumulation
+#   accel     the acceleration structures, their builders and leaf tests
+#    |   \
+#  scene  schedule   scene: triangles, materials, loaders; schedule:
+#    |      |        schedulers, the thread pool, the executor
+#  geometry |        rays, boxes, camera, triangle tests
+#     \     |
+#      base          errors, memory          image (beside them): images,
+#                                            error metrics, atomic files
+#
+# No layer links GL, GLFW, ImGui or MPI: the viewer in app/ depends on the
+# tracer, never back. `tracer` is all of it, for app/, tests/ and bench/.
+include(${PROJECT_SOURCE_DIR}/cmake/tracelab_layer.cmake)
+
+tracelab_layer(tracer_base tracer/base)
+
+tracelab_layer(tracer_geometry tracer/geometry
+  geometry/camera.cpp
+  geometry/triangle_box_overlap.cpp)
+target_link_libraries(tracer_geometry PUBLIC tracer_base glm::glm)
+
+tracelab_layer(tracer_scene tracer/scene
+  scene/generated_sphere.cpp
+  scene/obj_loader.cpp
+  scene/scene.cpp)
+target_link_libraries(tracer_scene PUBLIC tracer_geometry PRIVATE tinyobjloader::tinyobjloader)
+
+tracelab_layer(tracer_schedule tracer/schedule
+  schedule/queue_scheduler.cpp
+  schedule/row_thread_scheduler.cpp
+  schedule/sequential_scheduler.cpp
+  schedule/thread_pool.cpp
+  schedule/tile_scheduler.cpp)
+target_link_libraries(tracer_schedule PUBLIC tracer_base Threads::Threads)
+
+tracelab_layer(tracer_accel tracer/accel
+  accel/binned_sah_builder.cpp
+  accel/flat_triangles.cpp
+  accel/leaf_triangles.cpp
+  accel/nested_shapes.cpp
+  accel/octree_bvh.cpp
+  accel/sah_bvh.cpp
+  accel/wide_bvh.cpp
+  accel/wide_bvh_collapse.cpp)
+target_link_libraries(tracer_accel PUBLIC tracer_scene tracer_schedule)
+
+tracelab_layer(tracer_image tracer/image
+  image/float_image.cpp
+  image/image.cpp
+  image/image_error.cpp)
+target_link_libraries(tracer_image PUBLIC tracer_base PRIVATE PkgConfig::STB)
+
+tracelab_layer(tracer_render tracer/render
+  render/area_lights.cpp
+  render/background_renderer.cpp
+  render/progressive_accumulator.cpp
+  render/render_settings.cpp
+  render/renderer.cpp
+  render/stage_table.cpp
+  render/whitted_shader.cpp)
+target_link_libraries(tracer_render PUBLIC tracer_accel tracer_image)
+
+add_library(tracer INTERFACE)
+target_link_libraries(tracer INTERFACE tracer_render)
 
 # Optional third-party references, each behind a compile definition so the
 # build works without them: oneTBB (the `tbb` scheduler) and Embree 3 (the
@@ -42,9 +74,9 @@ if(TRACELAB_TBB)
   find_package(TBB CONFIG QUIET)
 endif()
 if(TBB_FOUND)
-  target_sources(tracer PRIVATE tbb_scheduler.cpp)
-  target_link_libraries(tracer PRIVATE TBB::tbb)
-  target_compile_definitions(tracer PUBLIC TRACELAB_HAS_TBB=1)
+  target_sources(tracer_schedule PRIVATE schedule/tbb_scheduler.cpp)
+  target_link_libraries(tracer_schedule PRIVATE TBB::tbb)
+  target_compile_definitions(tracer_schedule PUBLIC TRACELAB_HAS_TBB=1)
   message(STATUS "tracelab: oneTBB ${TBB_VERSION}: the tbb scheduler is built")
 else()
   message(STATUS "tracelab: no oneTBB (libtbb-dev): no tbb scheduler")
@@ -54,9 +86,9 @@ if(TRACELAB_EMBREE)
   find_package(embree 3 CONFIG QUIET)
 endif()
 if(embree_FOUND)
-  target_sources(tracer PRIVATE embree_scene.cpp)
-  target_link_libraries(tracer PRIVATE embree)
-  target_compile_definitions(tracer PUBLIC TRACELAB_HAS_EMBREE=1)
+  target_sources(tracer_accel PRIVATE accel/embree_scene.cpp)
+  target_link_libraries(tracer_accel PRIVATE embree)
+  target_compile_definitions(tracer_accel PUBLIC TRACELAB_HAS_EMBREE=1)
   set(TRACELAB_WITH_EMBREE ON PARENT_SCOPE)  # tests/ adds the agreement test
   message(STATUS "tracelab: Embree ${embree_VERSION}: the embree structure is built")
 else()

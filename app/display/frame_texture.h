@@ -3,8 +3,8 @@
 // channel (boxes or triangles tested) for the heat map. Rows are uploaded as
 // they arrive, with glTexSubImage2D; a new size reallocates.
 #include "app/display/gl_api.h"
-#include "tracer/image.h"
-#include "tracer/traversal_image.h"
+#include "tracer/image/image.h"
+#include "tracer/render/traversal_image.h"
 
 namespace tracelab::display {
 

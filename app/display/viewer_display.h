@@ -12,7 +12,7 @@
 #include "app/display/image_pass.h"
 #include "app/display/screen_rect.h"
 #include "app/display/viewer_panel.h"
-#include "app/viewer_session.h"
+#include "app/viewer/viewer_session.h"
 
 namespace tracelab::display {
 

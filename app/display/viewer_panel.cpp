@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <string>
 
-#include "tracer/build_mode.h"
-#include "tracer/octree_bvh.h"
-#include "tracer/stage_table.h"
+#include "tracer/accel/build_mode.h"
+#include "tracer/accel/octree_bvh.h"
+#include "tracer/render/stage_table.h"
 
 namespace tracelab::display {
 namespace {
@@ -53,7 +53,7 @@ const char* stage_summary(const std::string& name) {
   return stage ? stage->summary : "";
 }
 const char* structure_summary(const std::string& name) {
-  const tracer::AccelerationKind* kind = tracer::find_acceleration(name);
+  const tracer::AccelKind* kind = tracer::find_accel(name);
   return kind ? kind->summary : "";
 }
 const char* scheduler_summary(const std::string& name) {
@@ -68,13 +68,13 @@ void stage_section(ViewerSession& session, const PanelChoices& choices) {
   const std::string shown = preset ? stage : "custom pair";
   if (name_combo("stage", stage, choices.stages, shown.c_str(), stage_summary)) {
     const tracer::StagePreset* picked = tracer::find_stage(stage);
-    s.acceleration = picked->acceleration;
+    s.accel = picked->accel;
     s.scheduler = picked->scheduler;
   }
   if (preset && preset->report_ms > 0)
     ImGui::TextColored(kDimColour, "report: %.0f ms (1024x768, CornellBox-Water)",
                        preset->report_ms);
-  name_combo("structure", s.acceleration, choices.structures, s.acceleration.c_str(),
+  name_combo("structure", s.accel, choices.structures, s.accel.c_str(),
              structure_summary);
   name_combo("scheduler", s.scheduler, choices.schedulers, s.scheduler.c_str(), scheduler_summary);
 
@@ -90,13 +90,13 @@ void stage_section(ViewerSession& session, const PanelChoices& choices) {
   ImGui::EndDisabled();
   if (!pooled) ImGui::TextColored(kDimColour, "%s", scheduler ? scheduler->summary : "");
 
-  const tracer::AccelerationKind* structure = tracer::find_acceleration(s.acceleration);
+  const tracer::AccelKind* structure = tracer::find_accel(s.accel);
   ImGui::BeginDisabled(!(structure && structure->uses_tree_settings));
   char depth_format[48] = "%d";
   if (s.bvh_depth < 0) {
     const auto& last = session.last_complete();
     const int automatic =
-        last && last->settings.bvh_depth < 0 ? last->stats.acceleration.depth_limit
+        last && last->settings.bvh_depth < 0 ? last->stats.accel.depth_limit
         : session.scene()
             ? tracer::auto_octree_depth(session.scene()->triangle_count(), s.leaf_size)
             : 0;
@@ -118,7 +118,7 @@ void stage_section(ViewerSession& session, const PanelChoices& choices) {
   ImGui::RadioButton("parallel", &build, 1);
   s.build = build == 1 ? tracer::BuildMode::parallel : tracer::BuildMode::sequential;
   ImGui::EndDisabled();
-  ImGui::SliderInt("bounces", &s.max_depth, 0, 16, "%d", ImGuiSliderFlags_AlwaysClamp);
+  ImGui::SliderInt("bounces", &s.bounces, 0, 16, "%d", ImGuiSliderFlags_AlwaysClamp);
 }
 
 // The knobs that trade accuracy for speed (see README, "Speed against accuracy").
@@ -270,7 +270,7 @@ void scene_section(ViewerSession& session, PanelActions& actions, std::string& s
       ImGui::TextColored(kDimColour, "BVH: after the first frame");
       ImGui::NewLine();
     } else {
-      const tracer::AccelerationStats& a = frame->stats.acceleration;
+      const tracer::AccelStats& a = frame->stats.accel;
       if (a.nodes > 0) {
         ImGui::Text("BVH %zu nodes, %zu leaves, depth %d (limit %d)", a.nodes, a.leaves, a.depth,
                     a.depth_limit);
@@ -487,7 +487,7 @@ PanelChoices panel_choices() {
   PanelChoices choices;
   for (const tracer::StagePreset& stage : tracer::stage_presets())
     choices.stages.push_back(stage.name);
-  for (const tracer::AccelerationKind& kind : tracer::acceleration_kinds())
+  for (const tracer::AccelKind& kind : tracer::accel_kinds())
     choices.structures.push_back(kind.name);
   for (const tracer::SchedulerKind& kind : tracer::scheduler_kinds())
     choices.schedulers.push_back(kind.name);

@@ -8,7 +8,7 @@
 
 #include "app/display/display_settings.h"
 #include "app/display/screen_rect.h"
-#include "app/viewer_session.h"
+#include "app/viewer/viewer_session.h"
 
 namespace tracelab::display {
 

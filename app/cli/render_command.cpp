@@ -1,0 +1,99 @@
+#include "app/cli/render_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <optional>
+
+#include "app/cli/render_options.h"
+#include "app/io/reference_images.h"
+#include "app/io/scene_files.h"
+#include "app/io/stats_json.h"
+#include "tracer/image/image_error.h"
+#include "tracer/render/renderer.h"
+#include "tracer/render/stage_table.h"
+
+namespace tracelab {
+
+CLI::App* add_render_command(CLI::App& app, RenderCommand& command) {
+  CLI::App* sub = app.add_subcommand("render", "Render one frame to a PNG and print its stats");
+  add_render_options(*sub, command.options, OptionSet::render);
+  sub->add_option("-o,--output", command.output, "PNG to write")->capture_default_str();
+  sub->add_option("--stats", command.stats_path, "Write the frame's stats as JSON here");
+  sub->add_flag("--reference", command.reference,
+                "Render this view's reference (256 spp, 16 light samples, depth 16, robust "
+                "offsets), cached as PFM; -o gets its PNG");
+  sub->add_flag("--error", command.measure_error,
+                "Measure the frame against its view's reference (rendered once, then cached)");
+  return sub;
+}
+
+int run_render_command(const RenderCommand& command) {
+  const tracer::RenderSettings view = resolve_settings(command.options);
+  const std::string scene_file =
+      command.options.scene.empty() ? default_scene_path() : command.options.scene;
+  const auto scene = load_scene(scene_file);
+  if (command.reference) {
+    const Reference reference = load_or_render_reference(scene_file, scene, view);
+    tracer::Image encoded(reference.image.width, reference.image.height);
+    for (int y = 0; y < encoded.height; ++y)
+      for (int x = 0; x < encoded.width; ++x)
+        for (int c = 0; c < 3; ++c)
+          encoded.pixel(x, y)[c] = tracer::encode_channel(reference.image.at(x, y)[c]);
+    for (size_t i = 3; i < encoded.rgba.size(); i += 4) encoded.rgba[i] = 255;
+    tracer::write_png(encoded, command.output);
+    if (reference.cached)
+      std::printf("reference  cached: %s\n", reference.path.c_str());
+    else
+      std::printf("reference  rendered in %.1f s: %s\n", reference.render_ms / 1e3,
+                  reference.path.c_str());
+    std::printf("wrote      %s\n", command.output.c_str());
+    return 0;
+  }
+  const tracer::RenderSettings& settings = view;
+  tracer::Renderer renderer(scene);
+  const double build_ms = renderer.prepare(settings);
+  tracer::Image image;
+  tracer::FloatImage linear;
+  const tracer::FrameStats frame = renderer.render(settings, image, nullptr, nullptr, &linear);
+  tracer::write_png(image, command.output);
+  std::optional<tracer::ImageError> error;
+  if (command.measure_error) {
+    const Reference reference = load_or_render_reference(scene_file, scene, view);
+    error = tracer::measure_error(tracer::to_display(image), tracer::to_display(reference.image));
+  }
+
+  const tracer::StagePreset* stage = tracer::stage_of(settings);
+  const tracer::AccelStats& a = frame.accel;
+  const double n = double(std::max<size_t>(scene->triangle_count(), 1));
+  std::printf("scene      %s: %zu triangles, %zu shapes, %zu materials, %.1f bytes/triangle\n",
+              scene->source.c_str(), scene->triangle_count(), scene->shapes.size(),
+              scene->materials.size(), double(scene->memory_bytes()) / n);
+  std::printf("stage      %s (%s + %s), %d thread%s\n", stage ? stage->name : "custom",
+              settings.accel.c_str(), settings.scheduler.c_str(), frame.threads,
+              frame.threads == 1 ? "" : "s");
+  if (a.nodes > 0)
+    std::printf(
+        "bvh        depth limit %d%s (deepest leaf %d), %zu nodes, %zu leaves, "
+        "<= %zu triangles/leaf, %.1f bytes/triangle, %s build %.2f ms\n",
+        a.depth_limit, settings.bvh_depth < 0 ? " (auto)" : "", a.depth, a.nodes, a.leaves,
+        a.max_leaf_triangles, double(a.bytes) / n, tracer::build_mode_name(settings.build),
+        build_ms);
+  std::printf("frame      %dx%d in %.1f ms, %.2f Mrays/s\n", settings.width, settings.height,
+              frame.render_ms, frame.mrays_per_second());
+  std::printf("rays       %llu primary, %llu shadow, %llu secondary\n",
+              static_cast<unsigned long long>(frame.rays.primary),
+              static_cast<unsigned long long>(frame.rays.shadow),
+              static_cast<unsigned long long>(frame.rays.secondary));
+  if (error)
+    std::printf("error      rmse %.6f, psnr %.2f dB, %ld of %ld pixels differ from the reference\n",
+                error->rmse, error->psnr_db, error->differing_pixels, error->pixels);
+  std::printf("wrote      %s\n", command.output.c_str());
+  if (!command.stats_path.empty()) {
+    write_text_file(command.stats_path,
+                    frame_stats_json(*scene, settings, frame, build_ms, error ? &*error : nullptr));
+    std::printf("wrote      %s\n", command.stats_path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace tracelab

@@ -1,0 +1,135 @@
+#include "app/io/reference_images.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tracer/render/area_lights.h"
+#include "tracer/base/error.h"
+#include "tracer/render/renderer.h"
+#include "tracer/render/sample_stream.h"
+
+namespace tracelab {
+namespace {
+
+// FNV-1a over bytes, then mixed: a cache key, not a defence against anyone.
+class KeyHash {
+ public:
+  void add(const void* data, size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) hash_ = (hash_ ^ bytes[i]) * 0x100000001b3ull;
+  }
+  template <typename T>
+  void add_value(const T& value) {
+    add(&value, sizeof value);
+  }
+  uint64_t value() const { return tracer::mix_bits(hash_); }
+
+ private:
+  uint64_t hash_ = 0xcbf29ce484222325ull;
+};
+
+}  // namespace
+
+tracer::RenderSettings reference_settings(const tracer::RenderSettings& view,
+                                          const tracer::Scene& scene) {
+  tracer::RenderSettings r = view;
+  r.spp = kReferenceSpp;
+  r.light_samples = tracer::AreaLights(scene).empty() ? 0 : kReferenceLightSamples;
+  r.bounces = kReferenceBounces;
+  r.offset = tracer::OffsetMethod::robust;
+  r.intersector = tracer::Intersector::watertight;
+  r.seed = 0x7ef;  // not the default seed: the reference's noise is independent of the images'
+  r.pass = 0;
+  // Any exact stage gives the same image: the fastest one.
+  r.accel = "wide";
+  r.scheduler = "tiles";
+  r.threads = 0;
+  r.bvh_depth = -1;
+  r.build = tracer::BuildMode::parallel;
+  return r;
+}
+
+std::string cache_directory() {
+  if (const char* dir = std::getenv("TRACELAB_CACHE_DIR"); dir && *dir) return dir;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+    return std::string(xdg) + "/tracelab";
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return std::string(home) + "/.cache/tracelab";
+  return ".tracelab-cache";
+}
+
+std::string reference_path(const std::string& scene_file, const tracer::RenderSettings& r) {
+  KeyHash key;
+  const std::string version = "tracelab-reference-3";
+  key.add(version.data(), version.size());
+  std::ifstream in(scene_file, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  const std::string text = bytes.str();
+  key.add(text.data(), text.size());
+  // What changes the picture; the structure and scheduler cannot (exact stages).
+  for (int v : {r.width, r.height, r.spp, r.light_samples, r.bounces, int(r.offset),
+                int(r.intersector), int(r.seed)})
+    key.add_value(v);
+  key.add_value(r.ambient);
+  key.add_value(r.vertical_fov_degrees);
+  key.add_value(r.camera.has_value());
+  if (r.camera) {
+    key.add_value(r.camera->eye);
+    key.add_value(r.camera->target);
+    key.add_value(r.camera->up);
+    key.add_value(r.camera->vertical_fov_degrees);
+  }
+  for (const tracer::PointLight& light : r.lights) {
+    key.add_value(light.position);
+    key.add_value(light.intensity);
+  }
+  char name[64];
+  std::snprintf(name, sizeof name, "%016llx", static_cast<unsigned long long>(key.value()));
+  const std::string stem = std::filesystem::path(scene_file).stem().string();
+  return cache_directory() + "/references/" + stem + "-" + std::to_string(r.width) + "x" +
+         std::to_string(r.height) + "-" + name + ".pfm";
+}
+
+Reference load_or_render_reference(const std::string& scene_file,
+                                   std::shared_ptr<const tracer::Scene> scene,
+                                   const tracer::RenderSettings& view) {
+  const tracer::RenderSettings settings = reference_settings(view, *scene);
+  Reference reference;
+  reference.path = reference_path(scene_file, settings);
+  if (std::filesystem::is_regular_file(reference.path)) {
+    try {
+      reference.image = tracer::read_pfm(reference.path);
+      if (reference.image.width == settings.width && reference.image.height == settings.height) {
+        reference.cached = true;
+        return reference;
+      }
+    } catch (const tracer::InputError& e) {
+      std::fprintf(stderr, "tracelab: warning: %s; rendering the reference again\n", e.what());
+    }
+  }
+  std::fprintf(stderr,
+               "tracelab: rendering the reference (%dx%d, %d spp, %d light samples, "
+               "depth %d, robust offsets, watertight test) for %s\n",
+               settings.width, settings.height, settings.spp, settings.light_samples,
+               settings.bounces, reference.path.c_str());
+  tracer::Renderer renderer(std::move(scene));
+  tracer::Image encoded;
+  const auto start = std::chrono::steady_clock::now();
+  renderer.render(settings, encoded, nullptr, nullptr, &reference.image);
+  reference.render_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::error_code error;
+  std::filesystem::create_directories(std::filesystem::path(reference.path).parent_path(), error);
+  if (error)
+    throw tracer::InputError(cache_directory() +
+                             ": cannot create the cache directory: " + error.message());
+  tracer::write_pfm(reference.image, reference.path);
+  return reference;
+}
+
+}  // namespace tracelab

@@ -1,0 +1,48 @@
+#pragma once
+// Reference images: the same renderer, at settings beyond every knob, for a
+// scene and a view; the ground truth that errors are measured against.
+// Computed once, kept on disk as PFM (linear float) under the cache directory,
+// keyed by the scene file's bytes, the view, the lights and these settings.
+//
+// The reference settings (chosen so that a 256x192 reference of
+// CornellBox-Water takes about a minute on 2 cores, and its own noise sits
+// far below every configuration the accuracy bench sweeps):
+//   256 samples per pixel, 16 area-light samples per shading point where the
+//   scene has emissive triangles (4096 light paths per pixel), 16 bounces,
+//   robust ray offsets, the watertight triangle test (no ray slips through an
+//   edge).
+#include <memory>
+#include <string>
+
+#include "tracer/image/float_image.h"
+#include "tracer/render/render_settings.h"
+#include "tracer/scene/scene.h"
+
+namespace tracelab {
+
+inline constexpr int kReferenceSpp = 256;
+inline constexpr int kReferenceLightSamples = 16;
+inline constexpr int kReferenceBounces = 16;
+
+// The view of `view` (size, camera, lights, stage) at reference quality.
+tracer::RenderSettings reference_settings(const tracer::RenderSettings& view,
+                                          const tracer::Scene& scene);
+
+// $TRACELAB_CACHE_DIR, else $XDG_CACHE_HOME/tracelab, else ~/.cache/tracelab.
+std::string cache_directory();
+// Where the reference for this scene file and these settings lives.
+std::string reference_path(const std::string& scene_file, const tracer::RenderSettings& reference);
+
+struct Reference {
+  tracer::FloatImage image;
+  std::string path;
+  bool cached = false;  // read from disk, not rendered now
+  double render_ms = 0.0;
+};
+
+// Reads the cached reference or renders and caches it (progress on stderr).
+Reference load_or_render_reference(const std::string& scene_file,
+                                   std::shared_ptr<const tracer::Scene> scene,
+                                   const tracer::RenderSettings& view);
+
+}  // namespace tracelab

@@ -1,0 +1,19 @@
+#pragma once
+// The --stats JSON of one rendered frame.
+#include <string>
+
+#include "tracer/image/image_error.h"
+#include "tracer/render/render_settings.h"
+#include "tracer/render/renderer.h"
+
+namespace tracelab {
+
+// error: the frame's error against its view's reference, when measured.
+std::string frame_stats_json(const tracer::Scene& scene, const tracer::RenderSettings& settings,
+                             const tracer::FrameStats& frame, double build_ms,
+                             const tracer::ImageError* error = nullptr);
+void write_text_file(const std::string& path, const std::string& text);
+// {"rmse": ..., "psnr_db": ..., ...}: one object, for stats and compare.
+std::string image_error_json(const tracer::ImageError& error);
+
+}  // namespace tracelab

@@ -1,0 +1,86 @@
+#include "app/viewer/accuracy_points.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "tracer/geometry/ray_offset.h"
+#include "tracer/render/stage_table.h"
+
+namespace tracelab {
+
+std::string configuration_label(const tracer::RenderSettings& s) {
+  const tracer::StagePreset* stage = tracer::stage_of(s);
+  const std::string method = stage ? stage->name : s.accel + "+" + s.scheduler;
+  char lights[32];
+  if (s.light_samples > 0)
+    std::snprintf(lights, sizeof lights, "%d light samples", s.light_samples);
+  else
+    std::snprintf(lights, sizeof lights, "point lights");
+  char label[160];
+  std::snprintf(label, sizeof label, "%s, %d spp, %s, %s, depth %d", method.c_str(), s.spp, lights,
+                s.offset == tracer::OffsetMethod::robust ? "robust" : "epsilon", s.bounces);
+  return label;
+}
+
+void AccuracyPoints::measure(AccuracyPoint& point) const {
+  if (reference_.rgb.empty() || point.view != view_ || point.image.width != reference_.width ||
+      point.image.height != reference_.height)
+    return;
+  point.error = tracer::measure_error(tracer::to_display(point.image), reference_);
+  point.reference_spp = reference_spp_;
+  if (complete_) point.image = {};  // the reference will not change: the image is not needed
+}
+
+void AccuracyPoints::add(AccuracyPoint point) {
+  measure(point);
+  // A moving camera makes a new view every frame: keep only the last one of
+  // those, beside the reference's view.
+  std::erase_if(points_,
+                [&](const AccuracyPoint& p) { return p.view != point.view && p.view != view_; });
+  for (AccuracyPoint& old : points_)
+    if (old.configuration == point.configuration && old.passes == point.passes &&
+        old.view == point.view) {
+      point.render_ms = std::min(point.render_ms, old.render_ms);
+      old = std::move(point);
+      return;
+    }
+  points_.push_back(std::move(point));
+  if (points_.size() > kMaxPoints) points_.erase(points_.begin());
+}
+
+void AccuracyPoints::set_reference(const tracer::RenderSettings& view,
+                                   const tracer::DisplayImage& reference, int reference_spp,
+                                   bool complete) {
+  view_ = view;
+  reference_ = reference;
+  reference_spp_ = reference_spp;
+  complete_ = complete;
+  std::erase_if(points_, [&](const AccuracyPoint& p) { return p.view != view_; });
+  for (AccuracyPoint& point : points_)
+    if (!point.image.rgba.empty()) measure(point);
+}
+
+void AccuracyPoints::clear() {
+  points_.clear();
+  reference_ = {};
+  reference_spp_ = 0;
+  complete_ = false;
+}
+
+std::vector<size_t> AccuracyPoints::pareto_front() const {
+  std::vector<size_t> order;
+  for (size_t i = 0; i < points_.size(); ++i)
+    if (points_[i].error) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    if (points_[a].render_ms != points_[b].render_ms)
+      return points_[a].render_ms < points_[b].render_ms;
+    return points_[a].error->rmse < points_[b].error->rmse;
+  });
+  std::vector<size_t> front;
+  for (size_t i : order)
+    if (front.empty() || points_[i].error->rmse < points_[front.back()].error->rmse)
+      front.push_back(i);
+  return front;
+}
+
+}  // namespace tracelab

@@ -1,0 +1,133 @@
+#include "app/viewer/view_reference.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include "app/io/reference_images.h"
+#include "tracer/base/error.h"
+#include "tracer/image/float_image.h"
+
+namespace tracelab {
+
+tracer::RenderSettings view_of(const tracer::RenderSettings& s) {
+  const tracer::RenderSettings defaults;
+  tracer::RenderSettings v = s;
+  v.accel = defaults.accel;
+  v.scheduler = defaults.scheduler;
+  v.threads = defaults.threads;
+  v.bvh_depth = defaults.bvh_depth;
+  v.leaf_size = defaults.leaf_size;
+  v.build = defaults.build;
+  v.bounces = defaults.bounces;
+  v.spp = defaults.spp;
+  v.light_samples = defaults.light_samples;
+  v.offset = defaults.offset;
+  v.intersector = defaults.intersector;
+  v.seed = defaults.seed;
+  v.pass = defaults.pass;
+  v.packets = defaults.packets;
+  return v;
+}
+
+ViewReference::ViewReference() : renderer_(kRenderNice) {}
+
+int ViewReference::samples_per_pixel() const {
+  return cached_ ? reference_.spp : accumulator_.passes() * kPassSpp;
+}
+
+int ViewReference::target_samples_per_pixel() const { return reference_.spp; }
+
+bool ViewReference::complete() const {
+  return scene_ && (cached_ || samples_per_pixel() >= reference_.spp);
+}
+
+bool ViewReference::update(std::shared_ptr<const tracer::Scene> scene,
+                           const std::string& scene_file, const tracer::RenderSettings& settings) {
+  const tracer::RenderSettings view = view_of(settings);
+  const bool new_view = scene != scene_ || view != view_;
+  if (new_view) {
+    renderer_.stop();
+    in_flight_ = false;
+    accumulator_.reset();
+    cached_ = false;
+    cached_image_.reset();
+    error_.clear();
+    ++version_;
+    scene_ = std::move(scene);
+    view_ = view;
+    reference_ = reference_settings(settings, *scene_);
+    renderer_.set_scene(scene_);
+    // The CLI's cache is keyed by the scene file's bytes: hashing a large
+    // OBJ and reading a PFM must not stall the UI thread.
+    cache_lookup_ = std::async(std::launch::async, [scene_file, reference = reference_] {
+      std::optional<tracer::FloatImage> image;
+      try {
+        const std::string path = reference_path(scene_file, reference);
+        if (std::filesystem::is_regular_file(path)) {
+          tracer::FloatImage read = tracer::read_pfm(path);
+          if (read.width == reference.width && read.height == reference.height)
+            image = std::move(read);
+        }
+      } catch (const tracer::InputError&) {
+        // An unreadable cache entry: render the reference here instead.
+      }
+      return image;
+    });
+  }
+  take_cached();
+  take_finished_pass();
+  if (!complete() && !in_flight_ && error_.empty()) {
+    tracer::RenderSettings pass = reference_;
+    pass.spp = kPassSpp;
+    pass.pass = accumulator_.passes();
+    generation_ = renderer_.request(pass);
+    in_flight_ = true;
+  }
+  return new_view;
+}
+
+void ViewReference::pause() {
+  if (!scene_) return;
+  take_cached();
+  take_finished_pass();
+  if (in_flight_) renderer_.stop();
+  in_flight_ = false;
+}
+
+void ViewReference::take_cached() {
+  if (!cache_lookup_.valid() ||
+      cache_lookup_.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+    return;
+  std::optional<tracer::FloatImage> image = cache_lookup_.get();
+  if (!image) return;
+  renderer_.stop();
+  in_flight_ = false;
+  cached_ = true;
+  cached_image_ = std::move(image);
+  ++version_;
+}
+
+void ViewReference::take_finished_pass() {
+  auto frame = renderer_.take_finished_frame();
+  if (!frame || !in_flight_ || frame->generation != generation_) return;
+  in_flight_ = false;
+  if (!frame->error.empty()) {
+    error_ = frame->error;  // not retried: the same settings would fail again
+    return;
+  }
+  if (cached_) return;
+  accumulator_.add(frame->linear);
+  ++version_;
+}
+
+const tracer::DisplayImage& ViewReference::display() const {
+  if (display_version_ != version_) {
+    display_ = cached_image_           ? tracer::to_display(*cached_image_)
+               : accumulator_.passes() ? tracer::to_display(accumulator_.mean())
+                                       : tracer::DisplayImage{};
+    display_version_ = version_;
+  }
+  return display_;
+}
+
+}  // namespace tracelab

@@ -1,0 +1,81 @@
+#pragma once
+// The reference for the view on screen, against which the panel's speed vs
+// accuracy chart measures each frame. The CLI's reference quality
+// (reference_images.h: 256 spp, 16 light samples, depth 16, robust offsets),
+// but rendered progressively: passes of kPassSpp samples on a render thread
+// of its own at nice 19, only while the camera rests, so the chart gets a
+// first error after one pass instead of after minutes. A reference the CLI
+// cached for exactly this view and size is read instead. Changing a setting
+// that does not change the picture's ground truth (stage, samples, depth,
+// offsets) keeps it; a new camera, size, light or scene starts again.
+#include <cstdint>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "tracer/render/background_renderer.h"
+#include "tracer/image/image_error.h"
+#include "tracer/render/progressive_accumulator.h"
+#include "tracer/render/render_settings.h"
+#include "tracer/scene/scene.h"
+
+namespace tracelab {
+
+// What of the settings fixes the reference: the size, camera, lights and
+// shading constants. Everything a reference overrides is reset to defaults.
+tracer::RenderSettings view_of(const tracer::RenderSettings& settings);
+
+class ViewReference {
+ public:
+  // Samples per pixel in one pass: 2, stratified (1 would put pass 0's
+  // sample at the pixel centre), so the first error comes soon.
+  static constexpr int kPassSpp = 2;
+  static constexpr int kRenderNice = 19;  // below the viewer's own frames (nice 5)
+
+  ViewReference();
+
+  // While the camera rests: the reference for this scene and view (the
+  // frame on screen's settings). Returns true when the view is new, i.e.
+  // everything measured against the old reference means nothing any more.
+  bool update(std::shared_ptr<const tracer::Scene> scene, const std::string& scene_file,
+              const tracer::RenderSettings& settings);
+  // While the camera moves: stops the pass in flight; the passes done stay
+  // for when the same view comes back.
+  void pause();
+
+  const tracer::RenderSettings& view() const { return view_; }
+  bool has_view() const { return scene_ != nullptr; }
+  int samples_per_pixel() const;  // 0: no pass yet
+  int target_samples_per_pixel() const;
+  bool complete() const;  // at the CLI's quality (rendered here or read from its cache)
+  bool cached() const { return cached_; }
+  bool rendering() const { return in_flight_; }
+  // Changes whenever display() does.
+  uint64_t version() const { return version_; }
+  // The reference as errors compare it (tracer::to_display of its mean),
+  // converted when asked for: a pass need not cost the UI thread anything.
+  const tracer::DisplayImage& display() const;
+  const std::string& error() const { return error_; }
+
+ private:
+  void take_finished_pass();
+  void take_cached();
+
+  tracer::BackgroundRenderer renderer_;
+  std::shared_ptr<const tracer::Scene> scene_;
+  tracer::RenderSettings view_;       // view_of(the settings it is for)
+  tracer::RenderSettings reference_;  // the full reference's settings (reference_settings)
+  tracer::ProgressiveAccumulator accumulator_;
+  std::future<std::optional<tracer::FloatImage>> cache_lookup_;
+  bool cached_ = false;
+  bool in_flight_ = false;
+  uint64_t generation_ = 0;  // of the pass in flight
+  uint64_t version_ = 0;
+  std::optional<tracer::FloatImage> cached_image_;
+  mutable tracer::DisplayImage display_;
+  mutable uint64_t display_version_ = 0;  // the version display_ shows
+  std::string error_;
+};
+
+}  // namespace tracelab

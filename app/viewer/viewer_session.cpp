@@ -1,0 +1,266 @@
+#include "app/viewer/viewer_session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+
+#include "app/io/scene_files.h"
+#include "tracer/geometry/camera.h"
+#include "tracer/base/error.h"
+#include "tracer/scene/obj_loader.h"
+#include "tracer/render/stage_table.h"
+
+namespace tracelab {
+namespace {
+
+constexpr int kMaxRenderEdge = 16384;  // validate_settings' limit
+
+int scaled_edge(int edge, float scale) {
+  return std::clamp(int(std::lround(double(edge) * double(scale))), 1, kMaxRenderEdge);
+}
+
+}  // namespace
+
+ViewerSession::ViewerSession(const tracer::RenderSettings& initial, bool fixed_resolution,
+                             int render_nice)
+    : settings(initial),
+      follow_window(!fixed_resolution),
+      camera(initial.camera),
+      initial_camera_(initial.camera),
+      background_(render_nice) {
+  settings.camera.reset();  // the session's camera is the one that moves
+}
+
+void ViewerSession::set_scene(std::shared_ptr<const tracer::Scene> scene, const std::string& path) {
+  const bool first = scene_ == nullptr;
+  scene_ = std::move(scene);
+  scene_path_ = path;
+  if (!first) initial_camera_.reset();  // a camera given for the first scene means nothing here
+  camera = initial_camera_;
+  last_complete_.reset();
+  full_frame_ms_ = 0.0;
+  accumulator_.reset();
+  background_.set_scene(scene_);
+  has_request_ = false;  // the next update sends pass 0 for the new scene
+}
+
+void ViewerSession::open_scene(const std::string& path) {
+  if (loading_.valid()) return;  // one load at a time
+  loading_path_ = path.empty() ? default_scene_path() : path;
+  scene_message_ = "loading " + loading_path_ + " ...";
+  loading_ = std::async(std::launch::async, [file = loading_path_] {
+    LoadedScene loaded;
+    loaded.scene = std::make_shared<const tracer::Scene>(tracer::load_obj(
+        file, [&](const std::string& warning) { loaded.warnings.push_back(warning); }));
+    return loaded;
+  });
+}
+
+void ViewerSession::accept_loaded_scene() {
+  if (!loading_.valid() || loading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+    return;
+  try {
+    LoadedScene loaded = loading_.get();
+    scene_message_.clear();
+    for (const std::string& warning : loaded.warnings)
+      scene_message_ += (scene_message_.empty() ? "warning: " : "\nwarning: ") + warning;
+    set_scene(std::move(loaded.scene), loading_path_);
+  } catch (const tracer::InputError& e) {
+    scene_message_ = std::string("not loaded (the scene shown is unchanged): ") + e.what();
+  } catch (const std::bad_alloc&) {
+    scene_message_ = "not loaded (the scene shown is unchanged): out of memory: " + loading_path_;
+  }
+}
+
+tracer::CameraSettings ViewerSession::shown_camera() const {
+  if (camera) return *camera;
+  // What Renderer::camera_for does for an unset camera, at the request's aspect.
+  const float aspect = request_.height > 0 ? float(request_.width) / float(request_.height) : 1.0f;
+  return tracer::frame_bounds(scene_ ? scene_->bounds() : tracer::Aabb{},
+                              settings.vertical_fov_degrees, aspect);
+}
+
+tracer::CameraSettings& ViewerSession::editable_camera() {
+  if (!camera) camera = shown_camera();
+  return *camera;
+}
+
+tracer::RenderSettings ViewerSession::make_request(int area_width, int area_height,
+                                                   double now_seconds) {
+  tracer::RenderSettings r = settings;
+  const int width = follow_window ? std::max(area_width, 1) : settings.width;
+  const int height = follow_window ? std::max(area_height, 1) : settings.height;
+  float scale = resolution_scale;
+  previewing_ = false;
+  const bool moving = now_seconds < moving_until_;
+  if (moving && preview_while_moving && full_frame_ms_ > kPreviewTargetMs) {
+    // Halve the edge until the frame should take about kPreviewTargetMs.
+    float preview = 1.0f;
+    while (preview > 0.125f && full_frame_ms_ * preview * preview > kPreviewTargetMs)
+      preview *= 0.5f;
+    previewing_ = preview < 1.0f;
+    scale *= preview;
+  }
+  r.width = scaled_edge(width, scale);
+  r.height = scaled_edge(height, scale);
+  r.camera = camera;
+  return r;
+}
+
+void ViewerSession::send(const tracer::RenderSettings& request, double now) {
+  request_ = request;
+  has_request_ = true;
+  request_generation_ = background_.request(request_);
+  request_time_ = now;
+  pending_upload_ms_ = 0.0;
+}
+
+void ViewerSession::restart(double now) {
+  accumulator_.reset();
+  if (request_.pass != 0) {
+    send(configuration_, now);
+  } else {
+    request_generation_ = background_.restart();
+    request_time_ = now;
+    pending_upload_ms_ = 0.0;
+  }
+  configuration_generation_ = request_generation_;
+}
+
+ViewerSession::Update ViewerSession::update(int area_width, int area_height, double now) {
+  Update u;
+  const tracer::Scene* before = scene_.get();
+  accept_loaded_scene();
+  u.scene_changed = scene_.get() != before;
+  if (!scene_) return u;
+
+  // Any change of camera, setting, size or scene: pass 0 of the new configuration.
+  const tracer::RenderSettings configuration = make_request(area_width, area_height, now);
+  if (!has_request_ || configuration != configuration_) {
+    configuration_ = configuration;
+    configuration_label_ = configuration_label(configuration_);
+    accumulator_.reset();
+    accumulated_ms_ = 0.0;
+    send(configuration_, now);
+    configuration_generation_ = request_generation_;
+  }
+
+  if (auto frame = background_.take_finished_frame()) frame_finished(std::move(*frame), now, u);
+  // A later pass's rows stay off screen: the mean replaces the image when the pass completes.
+  if (request_.pass == 0)
+    if (auto rows = background_.take_finished_rows(shown_, shown_costs_)) {
+      if (u.rows) {
+        u.rows->y0 = std::min(u.rows->y0, rows->y0);
+        u.rows->y1 = std::max(u.rows->y1, rows->y1);
+        u.rows->resized |= rows->resized;
+      } else {
+        u.rows = rows;
+      }
+    }
+  update_reference(now, u);
+  request_next_pass(now);
+  return u;
+}
+
+void ViewerSession::frame_finished(tracer::BackgroundRenderer::FinishedFrame frame, double now,
+                                   Update& u) {
+  u.frame_finished = true;
+  ++frames_finished_;
+  if (frame.generation != request_generation_) return;  // a stale frame
+  received_generation_ = frame.generation;
+  if (!frame.error.empty()) {
+    render_error_ = frame.error;
+    return;
+  }
+  render_error_.clear();
+  history_.push_back({frame.stats.build_ms, frame.stats.render_ms, pending_upload_ms_,
+                      (now - request_time_) * 1e3});
+  if (history_.size() > kHistoryFrames) history_.pop_front();
+  pending_upload_ms_ = 0.0;
+  if (frame.settings.pass == 0) {
+    // The whole frame, in case rows of it went by while a request changed.
+    shown_ = frame.image;
+    shown_costs_ = frame.costs;
+    u.rows = tracer::BackgroundRenderer::RowSpan{0, shown_.height, true};
+    if (previewing_) return;
+    full_frame_ms_ = frame.stats.render_ms;
+    accumulator_.reset();
+    accumulator_.add(frame.linear);
+    accumulated_ms_ = frame.stats.render_ms;
+    add_point(shown_, accumulated_ms_);
+    last_complete_ = std::move(frame);
+    return;
+  }
+  accumulator_.add(frame.linear);
+  accumulated_ms_ += frame.stats.render_ms;
+  accumulator_.encode(shown_);
+  u.rows = tracer::BackgroundRenderer::RowSpan{0, shown_.height, false};
+  // The accumulated state as points too, at 2, 4, 8, ... passes and the last.
+  const int k = accumulator_.passes();
+  const bool last = (k + 1) * configuration_.spp > max_accumulated_spp;
+  if ((k & (k - 1)) == 0 || last) add_point(shown_, accumulated_ms_);
+}
+
+void ViewerSession::request_next_pass(double now) {
+  if (!accumulate || !current_frame_complete() || !pass_received() || !render_error_.empty())
+    return;
+  const int next = accumulator_.passes();
+  if (next < 1 || (next + 1) * configuration_.spp > max_accumulated_spp) return;
+  if (accumulation_waits_for_reference()) return;
+  tracer::RenderSettings pass = configuration_;
+  pass.pass = next;
+  send(pass, now);
+}
+
+void ViewerSession::add_point(const tracer::Image& image, double render_ms) {
+  AccuracyPoint point;
+  point.configuration = configuration_label_;
+  point.view = view_of(configuration_);
+  point.passes = accumulator_.passes();
+  point.samples_per_pixel = accumulated_spp();
+  point.render_ms = render_ms;
+  point.image = image;
+  points_.add(std::move(point));
+}
+
+void ViewerSession::update_reference(double now, Update& u) {
+  // Only while the camera rests at full resolution: moving, the view changes
+  // every frame and the CPU belongs to the previews.
+  const bool resting = now >= moving_until_ && !previewing_;
+  if (!resting) {
+    reference_.pause();
+    return;
+  }
+  if (reference_.update(scene_, scene_path_, configuration_)) {
+    points_.set_reference(reference_.view(), {}, 0, false);  // the old view's points go
+    reference_version_ = reference_.version();
+    measured_reference_spp_ = 0;
+  }
+  if (reference_.version() == reference_version_) return;
+  reference_version_ = reference_.version();
+  u.accuracy_changed = true;
+  // Measuring every point costs a few ms each on this thread: again only
+  // when the reference's samples doubled, or it is complete.
+  const int spp = reference_.samples_per_pixel();
+  if (spp == 0 || (spp < 2 * measured_reference_spp_ && !reference_.complete())) return;
+  measured_reference_spp_ = spp;
+  points_.set_reference(reference_.view(), reference_.display(), spp, reference_.complete());
+}
+
+std::string ViewerSession::screenshot_name(const std::string& suffix) const {
+  const std::string scene = std::filesystem::path(scene_path_).stem().string();
+  const tracer::StagePreset* stage = tracer::stage_of(configuration_);
+  const std::string method =
+      stage ? stage->name : configuration_.accel + "+" + configuration_.scheduler;
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  return "tracelab-" + (scene.empty() ? std::string("scene") : scene) + "-" + method + "-" + stamp +
+         suffix + ".png";
+}
+
+}  // namespace tracelab

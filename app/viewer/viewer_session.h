@@ -1,0 +1,194 @@
+#pragma once
+// What the viewer shows and edits, without any window: the scene (loaded in
+// the background), the settings the panel and the mouse edit, the render
+// thread, the frame on screen, timings and screenshots. The GLFW window and
+// the headless OSMesa test both drive one of these, once per UI frame.
+#include <deque>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/viewer/accuracy_points.h"
+#include "app/io/reference_images.h"
+#include "app/viewer/view_reference.h"
+#include "tracer/render/background_renderer.h"
+#include "tracer/image/image.h"
+#include "tracer/render/progressive_accumulator.h"
+#include "tracer/render/render_settings.h"
+#include "tracer/scene/scene.h"
+#include "tracer/render/traversal_image.h"
+
+namespace tracelab {
+
+// One finished frame's timings, for the panel's plot.
+struct FrameTimes {
+  double build_ms = 0.0;
+  double render_ms = 0.0;
+  double upload_ms = 0.0;  // texture uploads of its rows, on the UI thread
+  double frame_ms = 0.0;   // from the request to its last row on screen
+};
+
+class ViewerSession {
+ public:
+  static constexpr size_t kHistoryFrames = 300;
+
+  // fixed_resolution: render at settings.width x height whatever the window
+  // (the CLI gave a size); otherwise follow the window's image area.
+  // render_nice: the render threads' nice increment (BackgroundRenderer).
+  ViewerSession(const tracer::RenderSettings& settings, bool fixed_resolution, int render_nice = 0);
+
+  // --- The scene -----------------------------------------------------------
+  void set_scene(std::shared_ptr<const tracer::Scene> scene, const std::string& path);
+  // Loads on a thread of its own; the current scene stays until it succeeds.
+  void open_scene(const std::string& path);
+  bool loading_scene() const { return loading_.valid(); }
+  const tracer::Scene* scene() const { return scene_.get(); }
+  const std::string& scene_path() const { return scene_path_; }
+  // The last load's error (the scene in place is unchanged) or its warnings.
+  const std::string& scene_message() const { return scene_message_; }
+
+  // --- What the user edits (the panel writes these directly) ---------------
+  tracer::RenderSettings settings;   // width x height: the fixed resolution
+  bool follow_window = true;         // render at the image area's size
+  float resolution_scale = 1.0f;     // of that resolution
+  bool preview_while_moving = true;  // lower resolution while the camera moves
+  // Progressive accumulation: while the camera and settings stay still, more
+  // passes (RenderSettings::pass) refine the frame on screen, up to this many
+  // samples per pixel in all (default: the reference's, beyond which the
+  // chart's errors would measure the reference's noise).
+  bool accumulate = true;
+  int max_accumulated_spp = kReferenceSpp;
+  // The camera; unset: framed from the scene's box as `tracelab render` frames it.
+  std::optional<tracer::CameraSettings> camera;
+
+  // The camera as it renders now, made explicit so it can be moved.
+  tracer::CameraSettings& editable_camera();
+  tracer::CameraSettings shown_camera() const;
+  void reset_camera() { camera = initial_camera_; }
+  // The user moved the camera during this UI frame.
+  void camera_moved(double now_seconds) { moving_until_ = now_seconds + kMovingGraceSeconds; }
+
+  // --- Once per UI frame -----------------------------------------------------
+  struct Update {
+    std::optional<tracer::BackgroundRenderer::RowSpan> rows;  // of shown_image() that changed
+    bool frame_finished = false;                              // a frame completed or failed
+    bool scene_changed = false;
+    bool accuracy_changed = false;  // the reference improved or points were measured
+  };
+  // Sends the request for an image area of area_width x area_height pixels,
+  // then collects finished rows and frames.
+  Update update(int area_width, int area_height, double now_seconds);
+  void record_upload_ms(double ms) { pending_upload_ms_ += ms; }
+  // Renders the current configuration's pass 0 again (scripted runs count
+  // whole frames); what was accumulated starts again.
+  void restart(double now_seconds);
+
+  // --- What is on screen -----------------------------------------------------
+  const tracer::Image& shown_image() const { return shown_; }
+  const tracer::TraversalImage& shown_costs() const { return shown_costs_; }
+  // The settings of the frame on screen (at pass 0; its size is the frame in flight's).
+  const tracer::RenderSettings& request() const { return configuration_; }
+  // The pass of the frame requested last: 0, or the accumulation's next pass.
+  int requested_pass() const { return request_.pass; }
+  bool previewing() const { return previewing_; }
+  tracer::BackgroundRenderer::Progress progress() const { return background_.progress(); }
+  // The last frame that completed with the settings on screen now, at full
+  // resolution; the one screenshots save.
+  const std::optional<tracer::BackgroundRenderer::FinishedFrame>& last_complete() const {
+    return last_complete_;
+  }
+  // Pass 0 of the configuration on screen now has completed (passes may follow).
+  bool current_frame_complete() const {
+    return last_complete_ && last_complete_->generation == configuration_generation_ &&
+           !previewing_;
+  }
+  // What a screenshot saves: the shown image once complete, accumulated passes included.
+  const tracer::Image& screenshot_image() const {
+    return passes() > 1 ? shown_ : last_complete_->image;
+  }
+  const std::string& render_error() const { return render_error_; }
+  const std::deque<FrameTimes>& history() const { return history_; }
+  uint64_t frames_finished() const { return frames_finished_; }
+
+  // --- Accumulation and accuracy ---------------------------------------------
+  // Passes in the image on screen (0 until pass 0 completes; previews: 0).
+  int passes() const { return accumulator_.passes(); }
+  int accumulated_spp() const { return passes() * configuration_.spp; }
+  // A pass after the first is rendering.
+  bool accumulating() const { return request_.pass > 0 && !pass_received(); }
+  // The reference's first pass goes first: at nice 19 it would get almost
+  // no CPU beside the passes (nice 5), and the chart no error for minutes.
+  // A new configuration's pass 0 never waits.
+  bool accumulation_waits_for_reference() const {
+    return reference_.rendering() && reference_.samples_per_pixel() == 0;
+  }
+  // The mean of the passes on screen, in linear colour (tests compare it).
+  tracer::FloatImage accumulated_linear() const { return accumulator_.mean(); }
+  const ViewReference& reference() const { return reference_; }
+  const AccuracyPoints& accuracy_points() const { return points_; }
+  // configuration_label() of the settings on screen now.
+  const std::string& configuration() const { return configuration_label_; }
+
+  // --- Screenshots -------------------------------------------------------------
+  // "tracelab-<scene>-<stage>-<YYYYmmdd-HHMMSS>.png": saved by the viewer once
+  // the current frame is complete.
+  std::string screenshot_name(const std::string& suffix) const;
+
+ private:
+  static constexpr double kMovingGraceSeconds = 0.2;  // still "moving" this long after input
+  static constexpr double kPreviewTargetMs = 30.0;    // a preview frame should take about this
+
+  tracer::RenderSettings make_request(int area_width, int area_height, double now_seconds);
+  void accept_loaded_scene();
+  void send(const tracer::RenderSettings& request, double now_seconds);
+  bool pass_received() const { return received_generation_ == request_generation_; }
+  void frame_finished(tracer::BackgroundRenderer::FinishedFrame frame, double now_seconds,
+                      Update& update);
+  void request_next_pass(double now_seconds);
+  void update_reference(double now_seconds, Update& update);
+  void add_point(const tracer::Image& image, double render_ms);
+
+  std::shared_ptr<const tracer::Scene> scene_;
+  std::string scene_path_;
+  std::string scene_message_;
+  struct LoadedScene {
+    std::shared_ptr<const tracer::Scene> scene;
+    std::vector<std::string> warnings;
+  };
+  std::future<LoadedScene> loading_;
+  std::string loading_path_;
+
+  std::optional<tracer::CameraSettings> initial_camera_;
+  double moving_until_ = -1.0;
+  bool previewing_ = false;
+  double full_frame_ms_ = 0.0;  // the last full-resolution frame's render time
+
+  tracer::BackgroundRenderer background_;
+  tracer::RenderSettings configuration_;  // what is on screen: the request at pass 0
+  std::string configuration_label_;
+  uint64_t configuration_generation_ = 0;  // of its pass 0
+  tracer::RenderSettings request_;         // the last request sent (pass 0 or a later pass)
+  bool has_request_ = false;
+  uint64_t request_generation_ = 0;
+  uint64_t received_generation_ = 0;  // of the last frame taken that was asked for
+  double request_time_ = 0.0;
+  double pending_upload_ms_ = 0.0;
+
+  tracer::Image shown_;
+  tracer::TraversalImage shown_costs_;
+  std::optional<tracer::BackgroundRenderer::FinishedFrame> last_complete_;
+  std::string render_error_;
+  std::deque<FrameTimes> history_;
+  uint64_t frames_finished_ = 0;
+
+  tracer::ProgressiveAccumulator accumulator_;
+  double accumulated_ms_ = 0.0;  // render time of the passes on screen
+  ViewReference reference_;
+  uint64_t reference_version_ = 0;  // the last one the points were measured against
+  int measured_reference_spp_ = 0;
+  AccuracyPoints points_;
+};
+
+}  // namespace tracelab

@@ -1,0 +1,29 @@
+#pragma once
+// The viewer's GLFW window: GL 3.3 core context, ImGui's GLFW and OpenGL3
+// backends, mouse and keyboard camera, drag and drop, screenshots, and a loop
+// that draws only when something changed.
+#include <string>
+
+#include "app/viewer/viewer_session.h"
+
+namespace tracelab {
+
+struct WindowOptions {
+  int width = 1280;
+  int height = 800;
+  int frames = 0;           // > 0: exit after this many complete frames
+  // Scripted: the frames are accumulated passes of one frame (and the run
+  // also waits for the reference's first pass); otherwise pass 0, N times.
+  bool accumulate = false;
+  std::string screenshot;   // scripted: traced image path
+  std::string window_shot;  // scripted: whole-window path
+};
+
+// Why a window could not open ("" when it can): no display, no GL 3.3.
+std::string display_unavailable_reason();
+
+// Runs the window until it closes (or the scripted frames are done). Returns
+// the process exit code. Throws display::DisplayError when GL cannot start.
+int run_viewer_window(ViewerSession& session, const WindowOptions& options);
+
+}  // namespace tracelab

@@ -1,0 +1,316 @@
+// The viewer's session and its speed-vs-accuracy points, without a window
+// or GL: what the panel edits, how frames restart, accumulate and are measured.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "app/io/reference_images.h"
+#include "app/viewer/accuracy_points.h"
+#include "app/viewer/viewer_session.h"
+#include "tests/test_scenes.h"
+#include "tracer/base/error.h"
+#include "tracer/render/renderer.h"
+#include "tracer/render/stage_table.h"
+
+namespace tracelab {
+namespace {
+
+namespace tests = tracer::tests;
+using tests::PrivateCache;
+using tests::tiny_view;
+
+// A setting changed in the session's struct (as the panel changes it) cancels
+// the frame in flight and renders the new one; no window needed.
+TEST(ViewerSession, ChangedSettingCancelsTheFrameAndRestarts) {
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  tracer::RenderSettings slow;
+  slow.width = 400;
+  slow.height = 300;
+  slow.accel = "nested";
+  slow.scheduler = "sequential";
+  ViewerSession session(slow, true);
+  session.set_scene(scene, "default.obj");
+  double now = 0.0;
+  session.update(0, 0, now);
+  while (session.progress().pixels_done == 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    session.update(0, 0, now += 0.001);
+  }
+  const uint64_t slow_generation = session.progress().generation;
+
+  session.settings.accel = "octree";
+  session.settings.scheduler = "queue";
+  session.settings.threads = 2;
+  while (!session.current_frame_complete()) {
+    session.update(0, 0, now += 0.001);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_GT(session.last_complete()->generation, slow_generation);
+  EXPECT_EQ(session.last_complete()->settings.accel, "octree");
+  EXPECT_EQ(session.progress().frames_completed, 1u) << "the slow frame ran to its end";
+  EXPECT_EQ(session.last_complete()->image, tests::render_image(scene, session.request()));
+}
+
+
+// What a drop on the window or the panel's file field does: a scene that
+// fails to load leaves the current one in place and says why; one that loads
+// replaces it and renders.
+TEST(ViewerSession, OpenSceneKeepsTheCurrentOneWhenTheNewOneFails) {
+  const tracer::tests::TempDir dir;
+  const std::string broken = dir.write("broken.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+  const auto first = tracer::tests::load_scene(tracer::tests::scene_path("tests/cube.obj"));
+  tracer::RenderSettings settings;
+  settings.width = 32;
+  settings.height = 24;
+  ViewerSession session(settings, true);
+  session.set_scene(first, "cube.obj");
+
+  const auto wait_for_load = [&] {
+    double now = 0.0;
+    while (session.loading_scene()) {
+      session.update(0, 0, now += 0.01);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  };
+  session.open_scene(broken);
+  EXPECT_TRUE(session.loading_scene());
+  wait_for_load();
+  EXPECT_EQ(session.scene(), first.get());
+  EXPECT_NE(session.scene_message().find("not loaded"), std::string::npos)
+      << session.scene_message();
+  EXPECT_NE(session.scene_message().find(broken + ":4"), std::string::npos)
+      << session.scene_message();
+
+  const std::string sphere = tracer::tests::scene_path("tests/sphere.obj");
+  session.open_scene(sphere);
+  wait_for_load();
+  ASSERT_NE(session.scene(), first.get());
+  EXPECT_EQ(session.scene_path(), sphere);
+  EXPECT_EQ(session.scene()->triangle_count(), 1280u);
+  double now = 1.0;
+  while (!session.current_frame_complete()) {
+    session.update(0, 0, now += 0.01);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(session.last_complete()->image,
+            tracer::tests::render_image(tracer::tests::load_scene(sphere), session.request()));
+}
+
+
+// Updates the session (no window) until done() holds; fails after 120 s.
+template <typename Done>
+void update_until(ViewerSession& session, double& now, Done done) {
+  const auto start = std::chrono::steady_clock::now();
+  while (!done()) {
+    session.update(0, 0, now += 0.01);
+    ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(120))
+        << "still waiting; render error: " << session.render_error();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+bool passes_done(const ViewerSession& session, int passes) {
+  return session.current_frame_complete() && session.passes() == passes && !session.accumulating();
+}
+
+// While nothing changes the session renders passes 1, 2, ... and shows their
+// mean; after k passes that mean is the mean of the k renders with pass =
+// 0 .. k - 1, pass 0 is `tracelab render`'s frame, and any change of setting
+// or camera starts again from pass 0.
+// The mean of passes 0 .. k - 1 of `settings`, each rendered on its own.
+void expect_mean_of_passes(const ViewerSession& session, std::shared_ptr<const tracer::Scene> scene,
+                           int k) {
+  tracer::RenderSettings pass = session.request();
+  ASSERT_EQ(pass.pass, 0);
+  std::vector<glm::dvec3> sum(size_t(pass.width) * size_t(pass.height), glm::dvec3(0.0));
+  for (pass.pass = 0; pass.pass < k; ++pass.pass) {
+    tracer::Renderer renderer(scene);
+    tracer::Image image;
+    tracer::FloatImage linear;
+    renderer.render(pass, image, nullptr, nullptr, &linear);
+    for (size_t i = 0; i < sum.size(); ++i) sum[i] += glm::dvec3(linear.rgb[i]);
+  }
+  const tracer::FloatImage mean = session.accumulated_linear();
+  ASSERT_EQ(mean.rgb.size(), sum.size());
+  long wrong = 0;
+  for (size_t i = 0; i < sum.size(); ++i) {
+    const glm::vec3 want(sum[i] * (1.0 / k));
+    if (mean.rgb[i] != want) ++wrong;
+    const uint8_t* shown = &session.shown_image().rgba[i * 4];
+    for (int c = 0; c < 3; ++c)
+      if (shown[c] != tracer::encode_channel(want[c])) ++wrong;
+  }
+  EXPECT_EQ(wrong, 0) << "the image on screen is not the mean of the " << k << " passes";
+}
+
+// While nothing changes the session renders passes 1, 2, ... and shows their
+// mean; after k passes that mean is the mean of the k renders with pass =
+// 0 .. k - 1, pass 0 is `tracelab render`'s frame, and any change of setting
+// or camera starts again from pass 0.
+TEST(ViewerSession, AccumulatesTheMeanOfItsPassesAndResetsOnAnyChange) {
+  const PrivateCache cache;
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  ViewerSession session(tiny_view(40, 30), true);
+  session.max_accumulated_spp = 4;
+  session.set_scene(scene, tests::scene_path("default.obj"));
+  double now = 0.0;
+  update_until(session, now, [&] { return passes_done(session, 4); });
+  ASSERT_EQ(session.requested_pass(), 3);
+  for (int i = 0; i < 20; ++i) session.update(0, 0, now += 0.01);
+  EXPECT_EQ(session.passes(), 4) << "accumulated past max_accumulated_spp";
+  EXPECT_EQ(session.accumulated_spp(), 4);
+  EXPECT_EQ(session.last_complete()->image, tests::render_image(scene, session.request()));
+  expect_mean_of_passes(session, scene, 4);
+  EXPECT_EQ(session.screenshot_image(), session.shown_image());
+
+  // A change: the passes so far go (pass 0 of the new settings may already be in).
+  session.settings.bounces = 2;
+  session.update(0, 0, now += 0.01);
+  EXPECT_LE(session.passes(), 1) << "a setting changed and the passes stayed";
+  update_until(session, now, [&] { return passes_done(session, 4); });
+  EXPECT_EQ(session.request().bounces, 2);
+  expect_mean_of_passes(session, scene, 4);
+
+  session.editable_camera().eye.x += 0.1f;
+  session.camera_moved(now);
+  session.update(0, 0, now += 0.01);
+  EXPECT_LE(session.passes(), 1) << "the camera moved and the passes stayed";
+  update_until(session, now, [&] { return passes_done(session, 4); });
+  expect_mean_of_passes(session, scene, 4);
+
+  session.accumulate = false;
+  session.settings.bounces = 3;
+  session.update(0, 0, now += 0.01);
+  update_until(session, now, [&] { return session.current_frame_complete(); });
+  for (int i = 0; i < 20; ++i) {
+    session.update(0, 0, now += 0.01);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(session.passes(), 1) << "accumulate off, and a pass followed";
+}
+
+// While the camera rests the reference renders in passes to the CLI's 256
+// spp; every frame shown (pass 0, and the accumulated 2 passes) becomes a
+// point whose error is measured against it.
+TEST(ViewerSession, ReferenceCompletesAndEveryPointGetsAnError) {
+  const PrivateCache cache;
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  ViewerSession session(tiny_view(16, 12), true);
+  session.max_accumulated_spp = 2;
+  session.set_scene(scene, tests::scene_path("default.obj"));
+  double now = 0.0;
+  update_until(session, now, [&] {
+    return session.reference().complete() && passes_done(session, 2) &&
+           session.accuracy_points().reference_spp() == kReferenceSpp;
+  });
+  EXPECT_FALSE(session.reference().cached());
+  EXPECT_EQ(session.reference().samples_per_pixel(), kReferenceSpp);
+  const auto& points = session.accuracy_points().points();
+  ASSERT_EQ(points.size(), 2u);
+  for (const AccuracyPoint& p : points) {
+    SCOPED_TRACE(p.configuration + ", " + std::to_string(p.passes) + " passes");
+    EXPECT_EQ(p.configuration, session.configuration());
+    ASSERT_TRUE(p.error.has_value());
+    EXPECT_EQ(p.reference_spp, kReferenceSpp);
+    EXPECT_GT(p.error->rmse, 0.0);
+    EXPECT_LT(p.error->rmse, 0.5);
+    EXPECT_TRUE(p.image.rgba.empty()) << "kept an image the complete reference no longer needs";
+  }
+  EXPECT_EQ(points[0].passes, 1);
+  EXPECT_EQ(points[1].passes, 2);
+  EXPECT_EQ(points[1].samples_per_pixel, 2);
+  // The first point's error is the CLI's measure of pass 0 against the reference.
+  const tracer::ImageError direct =
+      tracer::measure_error(tracer::to_display(tests::render_image(scene, session.request())),
+                            session.reference().display());
+  EXPECT_EQ(points[0].error->rmse, direct.rmse);
+
+  // Another configuration of the same view keeps the reference and adds a point.
+  session.settings.bounces = 1;
+  session.update(0, 0, now += 0.01);
+  update_until(session, now, [&] { return session.accuracy_points().points().size() == 4u; });
+  EXPECT_EQ(session.reference().samples_per_pixel(), kReferenceSpp);
+  EXPECT_TRUE(session.accuracy_points().points().back().error.has_value());
+  // A new view starts the reference again, and the old view's points go.
+  session.editable_camera().eye.y += 0.1f;
+  session.update(0, 0, now += 0.01);
+  update_until(session, now, [&] {
+    return session.reference().samples_per_pixel() > 0 &&
+           session.accuracy_points().points().size() <= 2u && passes_done(session, 2);
+  });
+  EXPECT_LT(session.reference().samples_per_pixel(), kReferenceSpp);
+}
+
+// A reference the CLI cached for exactly this view is read, not rendered.
+TEST(ViewerSession, ReadsTheReferenceTheCliCachedForThisView) {
+  const PrivateCache cache;
+  const std::string file = tests::scene_path("default.obj");
+  const auto scene = tests::load_scene(file);
+  ViewerSession session(tiny_view(16, 12), true);
+  session.accumulate = false;
+  session.set_scene(scene, file);
+  double now = 0.0;
+  update_until(session, now, [&] { return session.current_frame_complete(); });
+  const tracer::RenderSettings reference = reference_settings(session.request(), *scene);
+  tracer::FloatImage grey(16, 12);
+  for (glm::vec3& c : grey.rgb) c = glm::vec3(0.25f);
+  const std::string path = reference_path(file, reference);
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  tracer::write_pfm(grey, path);
+  ViewerSession reader(tiny_view(16, 12), true);
+  reader.accumulate = false;
+  reader.set_scene(scene, file);
+  update_until(reader, now, [&] {
+    return reader.reference().cached() && !reader.accuracy_points().points().empty() &&
+           reader.accuracy_points().points()[0].error.has_value();
+  });
+  EXPECT_EQ(reader.reference().samples_per_pixel(), kReferenceSpp);
+  const tracer::ImageError want = tracer::measure_error(
+      tracer::to_display(reader.last_complete()->image), tracer::to_display(grey));
+  EXPECT_EQ(reader.accuracy_points().points()[0].error->rmse, want.rmse);
+}
+
+// The chart's bookkeeping: measured against the reference of its view,
+// replaced when the same frame comes again (the faster time stays), other
+// views dropped, the Pareto front fastest first with falling error.
+TEST(AccuracyPoints, MeasureReplaceAndParetoFront) {
+  tracer::RenderSettings view = view_of(tiny_view(2, 1));
+  tracer::DisplayImage reference{2, 1, std::vector<float>(6, 0.5f)};
+  const auto point = [&](const std::string& name, double ms, uint8_t grey) {
+    AccuracyPoint p;
+    p.configuration = name;
+    p.view = view;
+    p.render_ms = ms;
+    p.image = tracer::Image(2, 1);
+    for (size_t i = 0; i < p.image.rgba.size(); ++i) p.image.rgba[i] = i % 4 == 3 ? 255 : grey;
+    return p;
+  };
+  AccuracyPoints points;
+  points.add(point("slow exact", 100.0, 128));  // 128/255: 0.00196 from 0.5
+  points.add(point("fast rough", 1.0, 200));
+  points.add(point("slower rough", 50.0, 220));
+  EXPECT_FALSE(points.points()[0].error.has_value()) << "measured with no reference";
+  points.set_reference(view, reference, 8, false);
+  for (const AccuracyPoint& p : points.points()) {
+    ASSERT_TRUE(p.error.has_value()) << p.configuration;
+    EXPECT_EQ(p.reference_spp, 8);
+    EXPECT_FALSE(p.image.rgba.empty()) << "the reference may still improve";
+  }
+  EXPECT_EQ(points.pareto_front(), (std::vector<size_t>{1, 0}));
+  points.add(point("fast rough", 3.0, 200));
+  ASSERT_EQ(points.points().size(), 3u);
+  EXPECT_EQ(points.points()[1].render_ms, 1.0);
+  points.set_reference(view, reference, 256, true);
+  EXPECT_TRUE(points.points()[0].image.rgba.empty()) << "kept after the reference completed";
+  tracer::RenderSettings other = view;
+  other.width = 3;
+  points.set_reference(view_of(other), {}, 0, false);
+  EXPECT_TRUE(points.points().empty()) << "points of another view stayed";
+}
+
+}  // namespace
+}  // namespace tracelab

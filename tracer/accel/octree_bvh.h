@@ -1,0 +1,85 @@
+#pragma once
+// The report's BVH (stage 5): an octree of axis-aligned boxes. Each box splits
+// into 8 equal children; a triangle goes to every child it really overlaps;
+// empty children are dropped. Subdivision stops at the depth limit, at
+// max_leaf_triangles or fewer, when a box gets too small, when splitting
+// two levels further would not part any of its triangles (copies of one
+// triangle would otherwise fill 8^depth cells), or when the split would pass
+// the tree's size budget (kOctreeBudgetPerTriangle).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "tracer/geometry/aabb.h"
+#include "tracer/accel/accel.h"
+#include "tracer/accel/build_mode.h"
+#include "tracer/accel/child_boxes.h"
+#include "tracer/accel/flat_triangles.h"
+#include "tracer/accel/intersector.h"
+#include "tracer/scene/scene.h"
+#include "tracer/geometry/triangle_intersect8.h"
+#include "tracer/accel/watertight_triangles.h"
+
+namespace tracer {
+
+struct OctreeSettings {
+  int bvh_depth = -1;           // depth limit; -1: auto_octree_depth(); 0: the root is the only leaf
+  int max_leaf_triangles = 8;   // a box with this many or fewer triangles is a leaf
+  float min_box_fraction = 1.0f / 4096.0f;  // stop below this share of the root's largest edge
+  BuildMode build = BuildMode::sequential;
+  int parallel_task_depth = 1;  // std::async tasks for the root's 8 children (more lose on 2 cores)
+};
+
+inline constexpr int kMaxOctreeDepth = 16;
+// Nodes plus leaf triangle references, at most, per triangle of the scene.
+// CornellBox-Water at depth 16 uses 8, default.obj at depth 8 with leaves of
+// 2 uses 45; without the budget, default.obj at depth 16 with leaves of 1
+// grew to 7,000 (36 M nodes and references) and a 10,000-triangle fan at
+// depth 16 passed 7 GB (the stability bench's octree-pathological).
+inline constexpr size_t kOctreeBudgetPerTriangle = 64;
+
+// No deeper than the scene needs: surfaces (what meshes are) fill about 4^d
+// cells at depth d, so d = log4(triangles / leaf size), rounded up, plus one.
+int auto_octree_depth(size_t triangles, int max_leaf_triangles);
+
+class OctreeBvh final : public Accel {
+ public:
+  struct Node {
+    Aabb box;  // the octree cell, padded (traversal tests the tighter child_boxes_)
+    uint32_t first = 0;  // first child (inner node) or first entry of leaf_triangles_ (leaf)
+    uint32_t block = 0;  // inner: index into child_boxes_; leaf: first of its packets_
+    uint32_t count : 26 = 0;  // children or triangles
+    uint32_t is_leaf : 1 = 0;
+    uint32_t depth : 5 = 0;   // root = 0
+    bool operator==(const Node&) const = default;
+  };
+
+  OctreeBvh(const Scene& scene, const OctreeSettings& settings,
+            Intersector intersector = Intersector::moller_trumbore);
+  Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
+  bool occluded(const Ray& ray, TraversalCounters& counters) const override;
+  AccelStats stats() const override;
+
+  // Breadth-first: a node's children are contiguous; the root is node 0.
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<uint32_t>& leaf_triangles() const { return leaf_triangles_; }
+  bool same_tree(const OctreeBvh& other) const {
+    return nodes_ == other.nodes_ && leaf_triangles_ == other.leaf_triangles_;
+  }
+
+ private:
+  std::vector<Node> nodes_;
+  std::vector<uint32_t> leaf_triangles_;
+  // What traversal tests: each inner node's children as cells clipped to the
+  // bounds of their triangles, padded; and the same for the root.
+  std::vector<ChildBoxes> child_boxes_;
+  Aabb root_bounds_;
+  // Each leaf's triangles again, 8 to a packet, so one load-only 8-wide test
+  // covers them (a gather from the flat arrays costs more than the test).
+  std::vector<TrianglePacket> packets_;
+  std::unique_ptr<const WatertightTriangles> watertight_;  // null: Moller-Trumbore (packets_)
+  int depth_limit_ = 0;
+  int depth_ = 0;
+};
+
+}  // namespace tracer

@@ -1,0 +1,62 @@
+#pragma once
+// A wide BVH: the binned SAH binary tree (binned_sah_builder.h) collapsed into
+// nodes of Width children (wide_bvh_collapse.h), traced one ray at a time with
+// all of a node's child boxes tested in one SIMD pass (Wald, Benthin & Boulos,
+// "Getting Rid of Packets", 2008; Afra et al., "Embree's 8-wide BVH"/"Faster
+// incoherent ray traversal using 8-wide AVX instructions", 2013). The hit
+// children are visited nearest first (a sort of at most Width entry
+// distances), and a popped entry that starts beyond the best hit is skipped.
+// Leaves are the binary leaves: up to 8 consecutive triangles, one 8-wide
+// Moller-Trumbore pass (leaf_triangles.h), so the hits are the scalar test's
+// bit for bit. occluded() has its own any-hit loop, with no sort.
+//
+// Width 8 is the one the stage table uses: on this machine (AVX2 Zen, 2
+// cores) it traced CornellBox-Water's Whitted frame faster than width 4
+// (README, "wide: 4 or 8").
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "tracer/accel/accel.h"
+#include "tracer/accel/binned_sah_builder.h"
+#include "tracer/accel/intersector.h"
+#include "tracer/accel/leaf_triangles.h"
+#include "tracer/scene/scene.h"
+#include "tracer/accel/watertight_triangles.h"
+#include "tracer/accel/wide_bvh_collapse.h"
+
+namespace tracer {
+
+inline constexpr int kWideBvhWidth = 8;
+
+template <int Width>
+class WideBvh final : public Accel {
+ public:
+  WideBvh(const Scene& scene, const BinnedSahBuilder::Config& config,
+          Intersector intersector = Intersector::moller_trumbore);
+  Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
+  bool occluded(const Ray& ray, TraversalCounters& counters) const override;
+  AccelStats stats() const override;
+  // Width 8 with AVX2 and Moller-Trumbore: a packet kernel (rays in lanes,
+  // see closest_hit_packet in wide_bvh.cpp); otherwise the rays one by one.
+  void closest_hit_packet(const RayPacket& packet, Hit* hits,
+                          TraversalCounters& counters) const override;
+  bool traces_packets() const override;
+
+  const WideTree<Width>& tree() const { return tree_; }
+  const LeafTriangles& triangles() const { return triangles_; }
+  bool same_tree(const WideBvh& other) const {
+    return tree_ == other.tree_ && triangles_.order() == other.triangles_.order();
+  }
+
+ private:
+  WideTree<Width> tree_;
+  LeafTriangles triangles_;
+  std::unique_ptr<const WatertightTriangles> watertight_;  // null: Moller-Trumbore (triangles_)
+  int depth_limit_ = 0;
+};
+
+extern template class WideBvh<4>;
+extern template class WideBvh<8>;
+
+}  // namespace tracer

@@ -1,0 +1,55 @@
+#include "tracer/geometry/camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "tracer/base/error.h"
+
+namespace tracer {
+
+CameraSettings frame_bounds(const Aabb& bounds, float vertical_fov_degrees, float aspect) {
+  CameraSettings camera;
+  camera.vertical_fov_degrees = vertical_fov_degrees;
+  if (bounds.empty()) return camera;
+  const glm::vec3 extent = bounds.extent();
+  const float half_tan = std::tan(glm::radians(vertical_fov_degrees) * 0.5f);
+  const float half_size = 0.5f * std::max(extent.y, extent.x / std::max(aspect, 1e-3f));
+  const float distance = half_size / half_tan * 1.05f + 0.5f * extent.z;
+  camera.target = bounds.center();
+  // A point-sized scene still needs the eye off the target; any real box keeps
+  // its own distance, however small (a floor of 1e-3 broke scenes 1e-4 in size).
+  camera.eye = camera.target + glm::vec3(0.0f, 0.0f, distance > 0.0f ? distance : 1e-3f);
+  return camera;
+}
+
+Camera::Camera(const CameraSettings& s, int width, int height)
+    : eye_(s.eye), inv_width_(1.0f / float(width)), inv_height_(1.0f / float(height)) {
+  const glm::vec3 view = s.target - s.eye;
+  const glm::vec3 side = glm::cross(view, s.up);
+  if (!(glm::length(view) > 0.0f) || !(glm::length(side) > 0.0f))
+    throw InputError("camera: eye, target and up must not be collinear");
+  forward_ = glm::normalize(view);
+  const glm::vec3 right = glm::normalize(side);
+  const glm::vec3 up = glm::cross(right, forward_);
+  const float half_height = std::tan(glm::radians(s.vertical_fov_degrees) * 0.5f);
+  const float half_width = half_height * float(width) / float(height);
+  right_ = right * half_width;
+  up_ = up * half_height;
+}
+
+Ray Camera::primary_ray(int x, int y) const {
+  return primary_ray_through(float(x) + 0.5f, float(y) + 0.5f);
+}
+
+Ray Camera::primary_ray_through(float px, float py) const {
+  const float sx = 2.0f * px * inv_width_ - 1.0f;
+  const float sy = 1.0f - 2.0f * py * inv_height_;
+  Ray ray;
+  ray.origin = eye_;
+  ray.direction = glm::normalize(forward_ + sx * right_ + sy * up_);
+  return ray;
+}
+
+}  // namespace tracer

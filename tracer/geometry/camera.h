@@ -1,0 +1,40 @@
+#pragma once
+// A pinhole camera: one ray through the centre of each pixel.
+#include <glm/vec3.hpp>
+
+#include "tracer/geometry/aabb.h"
+#include "tracer/geometry/ray.h"
+
+namespace tracer {
+
+struct CameraSettings {
+  glm::vec3 eye{0.0f, 0.0f, 3.0f};
+  glm::vec3 target{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float vertical_fov_degrees = 45.0f;
+  bool operator==(const CameraSettings&) const = default;
+};
+
+// Looks at the box from +z (the open side of a Cornell box), far enough back
+// that the whole box fits the vertical field of view.
+CameraSettings frame_bounds(const Aabb& bounds, float vertical_fov_degrees, float aspect);
+
+class Camera {
+ public:
+  Camera(const CameraSettings& settings, int width, int height);
+  // Through the centre of pixel (x, y), y = 0 the top row.
+  Ray primary_ray(int x, int y) const;
+  // Through the point (px, py) of the image, in pixels from its top-left
+  // corner: primary_ray(x, y) is primary_ray_through(x + 0.5, y + 0.5).
+  Ray primary_ray_through(float px, float py) const;
+
+ private:
+  glm::vec3 eye_;
+  glm::vec3 forward_;
+  glm::vec3 right_;  // scaled to the half-width of the image plane at distance 1
+  glm::vec3 up_;     // scaled to its half-height
+  float inv_width_;
+  float inv_height_;
+};
+
+}  // namespace tracer

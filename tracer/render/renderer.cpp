@@ -1,0 +1,258 @@
+#include "tracer/render/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <mutex>
+#include <vector>
+
+#include "tracer/geometry/camera.h"
+#include "tracer/base/error.h"
+#include "tracer/accel/octree_bvh.h"
+#include "tracer/render/pixel_samples.h"
+#include "tracer/render/sample_stream.h"
+#include "tracer/render/stage_table.h"
+
+namespace tracer {
+namespace {
+
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw InputError(message);
+}
+
+uint32_t saturate_u32(uint64_t n) { return n > UINT32_MAX ? UINT32_MAX : uint32_t(n); }
+
+bool finite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// The primary hits of rows y and y + 1 (if inside rect) in 4x2 packets, row
+// by row into band (width rect.x1 - rect.x0).
+void trace_primary_band(const Accel& accel, const Camera& camera, const PixelRect& rect,
+                        int y, std::vector<Hit>& band, TraversalCounters& traversal) {
+  const int width = rect.x1 - rect.x0;
+  const int rows = std::min(2, rect.y1 - y);
+  band.resize(size_t(width) * 2);
+  for (int x0 = rect.x0; x0 < rect.x1; x0 += 4) {
+    const int columns = std::min(4, rect.x1 - x0);
+    RayPacket packet;
+    for (int row = 0; row < rows; ++row)
+      for (int column = 0; column < columns; ++column)
+        packet.rays[packet.count++] = camera.primary_ray(x0 + column, y + row);
+    Hit hits[RayPacket::kSize];
+    accel.closest_hit_packet(packet, hits, traversal);
+    for (int row = 0, lane = 0; row < rows; ++row)
+      for (int column = 0; column < columns; ++column)
+        band[size_t(row) * size_t(width) + size_t(x0 - rect.x0 + column)] = hits[lane++];
+  }
+}
+
+}  // namespace
+
+inline constexpr int kMaxImageEdge = 16384;
+inline constexpr int kMaxThreads = 1024;
+inline constexpr int kMaxSamples = 1 << 16;
+
+void validate_settings(const RenderSettings& s) {
+  const auto range = [](int lo, int hi, int got) {
+    return " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " +
+           std::to_string(got) + ")";
+  };
+  require(s.width >= 1 && s.width <= kMaxImageEdge, "--width" + range(1, kMaxImageEdge, s.width));
+  require(s.height >= 1 && s.height <= kMaxImageEdge,
+          "--height" + range(1, kMaxImageEdge, s.height));
+  require(s.threads >= 0 && s.threads <= kMaxThreads,
+          "--threads" + range(1, kMaxThreads, s.threads));
+  require(s.bvh_depth >= -1 && s.bvh_depth <= kMaxOctreeDepth,
+          "--bvh-depth" + range(0, kMaxOctreeDepth, s.bvh_depth));
+  require(s.leaf_size >= 1 && s.leaf_size <= 1 << 20,
+          "--leaf-size" + range(1, 1 << 20, s.leaf_size));
+  require(s.bounces >= 0 && s.bounces <= 64, "--bounces" + range(0, 64, s.bounces));
+  require(s.spp >= 1 && s.spp <= kMaxSamples, "--spp" + range(1, kMaxSamples, s.spp));
+  require(s.light_samples >= 0 && s.light_samples <= kMaxSamples,
+          "--light-samples" + range(0, kMaxSamples, s.light_samples));
+  // Sample indices pass * spp + i must fit the 32 bits SampleStream takes.
+  require(s.pass >= 0 && (int64_t(s.pass) + 1) * int64_t(s.spp) <= int64_t(INT32_MAX),
+          "pass " + std::to_string(s.pass) + " at " + std::to_string(s.spp) +
+              " spp: sample index out of range");
+  require(
+      find_accel(s.accel) != nullptr,
+      "--accel: unknown structure '" + s.accel + "' (known: " + accel_names() + ")");
+  require(find_scheduler(s.scheduler) != nullptr, "--scheduler: unknown scheduler '" + s.scheduler +
+                                                      "' (known: " + scheduler_names() + ")");
+  require(std::isfinite(s.vertical_fov_degrees) && s.vertical_fov_degrees > 0.0f &&
+              s.vertical_fov_degrees < 180.0f,
+          "--fov must be between 0 and 180 degrees");
+  if (s.camera) {
+    require(finite(s.camera->eye) && finite(s.camera->target) && finite(s.camera->up),
+            "--eye/--target/--up must be finite numbers");
+    require(s.camera->vertical_fov_degrees > 0.0f && s.camera->vertical_fov_degrees < 180.0f,
+            "--fov must be between 0 and 180 degrees");
+  }
+  for (const PointLight& light : s.lights)
+    require(finite(light.position) && std::isfinite(light.intensity) && light.intensity >= 0.0f,
+            "--light must be finite x,y,z with a non-negative intensity");
+}
+
+uint8_t encode_channel(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);  // NaN-free: the shader never makes NaN
+  return uint8_t(std::pow(c, 1.0f / 2.2f) * 255.0f + 0.5f);
+}
+
+Renderer::Renderer(std::shared_ptr<const Scene> scene)
+    : scene_(std::move(scene)),
+      bounds_(scene_->bounds()),
+      default_light_(scene_->default_light()),
+      area_lights_(*scene_) {
+  if (!bounds_.empty()) {
+    const glm::vec3 magnitude = glm::max(glm::abs(bounds_.lo), glm::abs(bounds_.hi));
+    ray_offset_ = 1e-4f * std::max(glm::length(bounds_.extent()),
+                                   std::max({magnitude.x, magnitude.y, magnitude.z}));
+  }
+}
+Renderer::~Renderer() = default;
+
+double Renderer::prepare(const RenderSettings& s) {
+  validate_settings(s);
+  if (s.light_samples > 0 && area_lights_.empty())
+    throw InputError(
+        "--light-samples: " + scene_->source +
+        " has no emissive triangles (Ke) to sample; use point lights (--light-samples 0)");
+  const AccelKind& accel = *find_accel(s.accel);
+  std::string accel_key = s.accel + "/" + intersector_name(s.intersector);
+  if (accel.uses_tree_settings)
+    accel_key += "/" + std::to_string(s.bvh_depth) + "/" + std::to_string(s.leaf_size) + "/" +
+                 build_mode_name(s.build);
+  double build_ms = 0.0;
+  if (!accel_ || accel_key != accel_key_) {
+    accel_.reset();  // free the old structure before building the new one
+    const auto start = std::chrono::steady_clock::now();
+    accel_ = accel.build(*scene_, s);
+    build_ms = milliseconds_since(start);
+    accel_key_ = accel_key;
+  }
+  const SchedulerKind& scheduler = *find_scheduler(s.scheduler);
+  std::string scheduler_key = s.scheduler;
+  if (scheduler.uses_threads) scheduler_key += "/" + std::to_string(s.resolved_threads());
+  if (!scheduler_ || scheduler_key != scheduler_key_) {
+    scheduler_.reset();  // join the old pool first
+    scheduler_key_.clear();
+    scheduler_ = scheduler.make(s.resolved_threads());
+    scheduler_key_ = scheduler_key;
+  }
+  return build_ms;
+}
+
+CameraSettings Renderer::camera_for(const RenderSettings& s) const {
+  if (s.camera) return *s.camera;
+  return frame_bounds(bounds_, s.vertical_fov_degrees, float(s.width) / float(s.height));
+}
+
+ShadingSettings Renderer::shading_for(const RenderSettings& s) const {
+  ShadingSettings shading;
+  shading.lights = s.lights.empty() ? std::vector<PointLight>{default_light_} : s.lights;
+  shading.ambient = s.ambient;
+  shading.bounces = s.bounces;
+  shading.ray_offset = ray_offset_;
+  shading.offset = s.offset;
+  shading.light_samples = s.light_samples;
+  shading.area_lights = &area_lights_;
+  return shading;
+}
+
+FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl* control,
+                            TraversalImage* costs, FloatImage* linear) {
+  FrameStats stats;
+  stats.build_ms = prepare(s);
+  const Camera camera(camera_for(s), s.width, s.height);
+  const WhittedShader shader(*scene_, *accel_, shading_for(s));
+  if (image.width != s.width || image.height != s.height) image = Image(s.width, s.height);
+  if (costs && (costs->width != s.width || costs->height != s.height))
+    costs->resize(s.width, s.height);
+  if (linear && (linear->width != s.width || linear->height != s.height))
+    *linear = FloatImage(s.width, s.height);
+  // One sample at the pixel centre and no area lights: the report's tracer,
+  // with no random number drawn at all. A later progressive pass jitters.
+  const bool sampled = s.spp > 1 || s.light_samples > 0 || s.pass > 0;
+  const uint32_t first_sample = uint32_t(s.pass) * uint32_t(s.spp);
+  const float inverse_spp = 1.0f / float(s.spp);
+  // Primary rays in 4x2 packets when the structure has a packet kernel: the
+  // same hits (ray_packet.h), traced a band of two rows ahead of shading.
+  // Not with the cost image, which needs each pixel's own traversal work.
+  const bool packets = !sampled && !costs && s.packets && accel_->traces_packets();
+
+  std::mutex totals_mutex;
+  const auto start = std::chrono::steady_clock::now();
+  const RectJob job = [&](const PixelRect& rect) {
+    RayCounts rays;
+    TraversalCounters traversal;
+    const auto cancelled = [control] {
+      return control && control->cancel.load(std::memory_order_relaxed);
+    };
+    std::vector<Hit> band;  // packets: the primary hits of rows band_y, band_y + 1
+    int band_y = rect.y0;
+    for (int y = rect.y0; y < rect.y1 && !cancelled(); ++y) {
+      if (packets && (y - rect.y0) % 2 == 0) {
+        band_y = y;
+        trace_primary_band(*accel_, camera, rect, y, band, traversal);
+      }
+      int x = rect.x0;
+      for (; x < rect.x1 && !cancelled(); ++x) {
+        const TraversalCounters before = traversal;
+        glm::vec3 colour(0.0f);
+        if (packets) {
+          const Hit& hit = band[size_t(y - band_y) * size_t(rect.x1 - rect.x0) + size_t(x - rect.x0)];
+          colour = shader.shade_primary_hit(camera.primary_ray(x, y), hit, rays, traversal);
+        } else if (!sampled) {
+          colour = shader.trace_primary(camera.primary_ray(x, y), rays, traversal);
+        } else {
+          const uint64_t pixel = uint64_t(y) * uint64_t(s.width) + uint64_t(x);
+          for (int sample = 0; sample < s.spp; ++sample) {
+            SampleStream stream(s.seed, pixel, first_sample + uint32_t(sample));
+            const glm::vec2 offset =
+                render_sample(s.seed, pixel, s.pass, uint32_t(sample), uint32_t(s.spp));
+            colour += shader.trace_primary(
+                camera.primary_ray_through(float(x) + offset.x, float(y) + offset.y), rays,
+                traversal, &stream);
+          }
+          colour *= inverse_spp;
+        }
+        if (linear) linear->at(x, y) = colour;
+        uint8_t* out = image.pixel(x, y);
+        out[0] = encode_channel(colour.r);
+        out[1] = encode_channel(colour.g);
+        out[2] = encode_channel(colour.b);
+        out[3] = 255;
+        if (costs) {
+          const size_t i = costs->index(x, y);
+          costs->boxes[i] = saturate_u32(traversal.boxes_tested - before.boxes_tested);
+          costs->triangles[i] = saturate_u32(traversal.triangles_tested - before.triangles_tested);
+        }
+      }
+      if (control && x == rect.x1) {
+        control->pixels_done.fetch_add(rect.x1 - rect.x0, std::memory_order_relaxed);
+        if (control->on_row_done) control->on_row_done({rect.x0, y, rect.x1, y + 1});
+      }
+    }
+    std::lock_guard lock(totals_mutex);
+    stats.rays += rays;
+    stats.traversal.boxes_tested += traversal.boxes_tested;
+    stats.traversal.triangles_tested += traversal.triangles_tested;
+  };
+  scheduler_->run(s.width, s.height, job);
+  stats.render_ms = milliseconds_since(start);
+  stats.complete = !(control && control->cancel.load());
+  stats.accel = accel_->stats();
+  stats.threads = scheduler_->threads() > 0 ? scheduler_->threads() : s.height;
+  return stats;
+}
+
+}  // namespace tracer

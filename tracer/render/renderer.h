@@ -1,0 +1,89 @@
+#pragma once
+// Renders frames of one scene. Keeps the accel structure and the
+// scheduler (with its thread pool) alive between frames and rebuilds each only
+// when a setting it depends on changes.
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "tracer/accel/accel.h"
+#include "tracer/render/area_lights.h"
+#include "tracer/image/float_image.h"
+#include "tracer/image/image.h"
+#include "tracer/render/render_settings.h"
+#include "tracer/scene/scene.h"
+#include "tracer/schedule/scheduler.h"
+#include "tracer/render/traversal_image.h"
+#include "tracer/render/whitted_shader.h"
+
+namespace tracer {
+
+// Shared with whoever watches a frame (the viewer's UI thread).
+struct RenderControl {
+  // Set to stop the frame: every worker checks it before each pixel, so a
+  // minute-long sequential frame stops within a pixel's time.
+  std::atomic<bool> cancel{false};
+  std::atomic<long long> pixels_done{0};
+  // Called on a worker thread after it finished a row of a rectangle. Those
+  // pixels are not written again during this frame.
+  std::function<void(const PixelRect&)> on_row_done;
+};
+
+struct FrameStats {
+  double build_ms = 0.0;  // time to build the accel structure; 0 if it was reused
+  double render_ms = 0.0;
+  bool complete = true;  // false when cancelled
+  RayCounts rays;
+  TraversalCounters traversal;
+  AccelStats accel;
+  int threads = 1;  // workers the scheduler used (row-threads: one per row)
+
+  double mrays_per_second() const {
+    return render_ms > 0.0 ? double(rays.total()) / (render_ms * 1e3) : 0.0;
+  }
+};
+
+class Renderer {
+ public:
+  explicit Renderer(std::shared_ptr<const Scene> scene);
+  ~Renderer();
+
+  // Builds what the settings need; returns the build time in ms (0 if reused).
+  // Throws InputError for unknown names or impossible numbers.
+  double prepare(const RenderSettings& settings);
+  // Renders into image (resized to the settings), and each pixel's traversal
+  // cost into costs when given. Throws RenderError when the scheduler cannot
+  // run (e.g. the system refuses a thread).
+  // linear, when given, receives each pixel's linear radiance (the mean of
+  // its samples) before clamping and encoding: for references and errors.
+  FrameStats render(const RenderSettings& settings, Image& image, RenderControl* control = nullptr,
+                    TraversalImage* costs = nullptr, FloatImage* linear = nullptr);
+
+  const Scene& scene() const { return *scene_; }
+  const Accel& accelerator() const { return *accel_; }
+  // The camera and shading a frame with these settings uses.
+  CameraSettings camera_for(const RenderSettings& settings) const;
+  ShadingSettings shading_for(const RenderSettings& settings) const;
+
+ private:
+  std::shared_ptr<const Scene> scene_;
+  std::unique_ptr<Accel> accel_;
+  std::string accel_key_;
+  std::unique_ptr<Scheduler> scheduler_;
+  std::string scheduler_key_;
+  // What every frame derives from the scene, computed once: each is a pass
+  // over all triangles.
+  Aabb bounds_;
+  PointLight default_light_;
+  float ray_offset_ = 1e-4f;
+  AreaLights area_lights_;
+};
+
+// Checks every number and name; throws InputError naming the offending field.
+void validate_settings(const RenderSettings& settings);
+
+// Linear radiance to an 8-bit sRGB-like value (clamp, then gamma 1/2.2).
+uint8_t encode_channel(float linear);
+
+}  // namespace tracer

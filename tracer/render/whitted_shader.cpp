@@ -1,0 +1,147 @@
+#include "tracer/render/whitted_shader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace tracer {
+
+WhittedShader::WhittedShader(const Scene& scene, const Accel& accel,
+                             const ShadingSettings& settings)
+    : scene_(scene),
+      accel_(accel),
+      settings_(settings),
+      secondary_rays_(scene.has_secondary_rays() && settings.bounces > 0) {}
+
+glm::vec3 WhittedShader::trace_primary(const Ray& ray, RayCounts& rays,
+                                       TraversalCounters& traversal, SampleStream* samples) const {
+  ++rays.primary;
+  Path path{rays, traversal, samples};
+  const Hit hit = accel_.closest_hit(ray, traversal);
+  return hit.found() ? shade(ray, hit, 0, path) : glm::vec3(0.0f);
+}
+
+glm::vec3 WhittedShader::shade_primary_hit(const Ray& ray, const Hit& hit, RayCounts& rays,
+                                           TraversalCounters& traversal) const {
+  ++rays.primary;
+  Path path{rays, traversal, nullptr};
+  return hit.found() ? shade(ray, hit, 0, path) : glm::vec3(0.0f);
+}
+
+glm::vec3 WhittedShader::trace(const Ray& ray, int depth, Path& path) const {
+  ++path.rays.secondary;
+  const Hit hit = accel_.closest_hit(ray, path.traversal);
+  return hit.found() ? shade(ray, hit, depth, path) : glm::vec3(0.0f);
+}
+
+glm::vec3 WhittedShader::area_light(const glm::vec3& normal, const glm::vec3& shadow_origin,
+                                    Path& path) const {
+  glm::vec3 sum(0.0f);
+  const int n = settings_.light_samples;
+  for (int i = 0; i < n; ++i) {
+    const float u0 = path.samples->next(), u1 = path.samples->next(), u2 = path.samples->next();
+    const LightSample light = settings_.area_lights->sample(u0, u1, u2);
+    const glm::vec3 to_light = light.position - shadow_origin;
+    const float distance2 = glm::dot(to_light, to_light);
+    if (!(distance2 > 0.0f)) continue;
+    const glm::vec3 l = to_light / std::sqrt(distance2);
+    const float cos_surface = glm::dot(normal, l);
+    const float cos_light = std::fabs(glm::dot(light.normal, l));
+    if (!(cos_surface > 0.0f) || !(cos_light > 0.0f)) continue;
+    Ray shadow;
+    shadow.origin = shadow_origin;
+    shadow.direction = to_light;
+    shadow.t_min = 0.0f;
+    shadow.t_max = 1.0f - 1e-4f;  // short of the emitter, which must not shadow itself
+    ++path.rays.shadow;
+    if (!accel_.occluded(shadow, path.traversal))
+      sum += light.emission * (cos_surface * cos_light / (distance2 * light.pdf_area));
+  }
+  return sum * (1.0f / (float(M_PI) * float(n)));
+}
+
+glm::vec3 WhittedShader::direct_light(const glm::vec3& point, const glm::vec3& normal,
+                                      const glm::vec3& shadow_origin, Path& path) const {
+  glm::vec3 sum(settings_.ambient);
+  if (settings_.light_samples > 0 && settings_.area_lights && path.samples)
+    return sum + area_light(normal, shadow_origin, path);
+  RayCounts& rays = path.rays;
+  TraversalCounters& traversal = path.traversal;
+  for (const PointLight& light : settings_.lights) {
+    const glm::vec3 to_light = light.position - point;
+    const float distance = glm::length(to_light);
+    if (!(distance > 0.0f)) continue;
+    const glm::vec3 l = to_light / distance;
+    const float cosine = glm::dot(normal, l);
+    if (!(cosine > 0.0f)) continue;  // facing away: no shadow ray needed
+    Ray shadow;
+    shadow.origin = shadow_origin;
+    shadow.direction = light.position - shadow_origin;
+    shadow.t_min = 0.0f;
+    shadow.t_max = 1.0f;  // the light itself, with an unnormalised direction
+    ++rays.shadow;
+    if (!accel_.occluded(shadow, traversal)) sum += light.intensity * cosine;
+  }
+  return sum;
+}
+
+glm::vec3 WhittedShader::shade(const Ray& ray, const Hit& hit, int depth, Path& path) const {
+  const uint32_t id = hit.triangle;
+  const TriangleIndices& tri = scene_.triangles[id];
+  const Material& material = scene_.materials[tri.material];
+  const glm::vec3 p0 = scene_.positions[tri.vertex[0]];
+  const glm::vec3 e1 = scene_.positions[tri.vertex[1]] - p0;
+  const glm::vec3 e2 = scene_.positions[tri.vertex[2]] - p0;
+  // The hit point from barycentrics: more accurate than origin + t * direction.
+  const glm::vec3 point = p0 + hit.u * e1 + hit.v * e2;
+
+  glm::vec3 geometric = glm::normalize(glm::cross(e1, e2));
+  const bool front = glm::dot(geometric, ray.direction) < 0.0f;  // entering, for glass
+  if (!front) geometric = -geometric;                            // two-sided: face the viewer
+  glm::vec3 normal = geometric;
+  if (tri.normal[0] != kNoNormal) {
+    const float w = 1.0f - hit.u - hit.v;
+    const glm::vec3 smooth = w * scene_.normals[tri.normal[0]] +
+                             hit.u * scene_.normals[tri.normal[1]] +
+                             hit.v * scene_.normals[tri.normal[2]];
+    const float length = glm::length(smooth);
+    if (length > 0.0f) {
+      normal = smooth / length;
+      if (glm::dot(normal, geometric) < 0.0f) normal = -normal;
+    }
+  }
+  const float size = settings_.ray_offset * 1e4f;  // ray_offset is 1e-4 of the scene's size
+  const glm::vec3 above = offset_origin(settings_.offset, point, geometric, settings_.ray_offset, size);
+  const glm::vec3 below = offset_origin(settings_.offset, point, -geometric, settings_.ray_offset, size);
+
+  glm::vec3 colour = material.emission;
+  if (material.diffuse != glm::vec3(0.0f))
+    colour += material.diffuse * direct_light(point, normal, above, path);
+  if (!secondary_rays_ || depth >= settings_.bounces || material.kind == MaterialKind::diffuse)
+    return colour;
+
+  const glm::vec3 d = glm::normalize(ray.direction);
+  const float cos_i = std::min(1.0f, -glm::dot(d, normal));
+  const glm::vec3 reflected_direction = d + 2.0f * cos_i * normal;
+  Ray reflected;
+  reflected.origin = above;
+  reflected.direction = reflected_direction;
+  if (material.kind == MaterialKind::mirror)
+    return colour + material.specular * trace(reflected, depth + 1, path);
+
+  // Dielectric: exact Fresnel for unpolarised light, total internal reflection.
+  const float eta = front ? 1.0f / material.index_of_refraction : material.index_of_refraction;
+  const float sin2_t = eta * eta * std::max(0.0f, 1.0f - cos_i * cos_i);
+  if (sin2_t >= 1.0f) return colour + trace(reflected, depth + 1, path);
+  const float cos_t = std::sqrt(1.0f - sin2_t);
+  const float r_s = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+  const float r_p = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
+  const float fresnel = std::clamp(0.5f * (r_s * r_s + r_p * r_p), 0.0f, 1.0f);
+  Ray refracted;
+  refracted.origin = below;
+  refracted.direction = eta * d + (eta * cos_i - cos_t) * normal;
+  return colour + fresnel * trace(reflected, depth + 1, path) +
+         (1.0f - fresnel) * trace(refracted, depth + 1, path);
+}
+
+}  // namespace tracer

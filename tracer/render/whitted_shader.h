@@ -1,0 +1,78 @@
+#pragma once
+// The per-pixel shading, written once for every stage (Whitted 1980):
+//   colour = Ke + Kd * (ambient + sum over lights of I * max(0, N.L) * visible)
+//          + Ks * reflected                     (mirror: illum 3, 5)
+//          + F * reflected + (1 - F) * refracted (dielectric: illum 4, 6, 7)
+// with one shadow ray per light, no distance fall-off, and Fresnel F from Ni.
+// With light_samples > 0 the emissive triangles are the lights instead (area
+// lights, soft shadows): the sum becomes the Monte Carlo estimate of
+//   (1/pi) * integral over the emitters of Ke * cos(surface) * cos(light) / d^2
+// with light_samples shadow rays to points drawn by AreaLights.
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <vector>
+
+#include "tracer/accel/accel.h"
+#include "tracer/render/area_lights.h"
+#include "tracer/geometry/ray_offset.h"
+#include "tracer/render/sample_stream.h"
+#include "tracer/scene/scene.h"
+
+namespace tracer {
+
+struct RayCounts {
+  uint64_t primary = 0;
+  uint64_t shadow = 0;
+  uint64_t secondary = 0;  // reflection and refraction
+  uint64_t total() const { return primary + shadow + secondary; }
+  RayCounts& operator+=(const RayCounts& o) {
+    primary += o.primary;
+    shadow += o.shadow;
+    secondary += o.secondary;
+    return *this;
+  }
+};
+
+struct ShadingSettings {
+  std::vector<PointLight> lights;
+  float ambient = 0.1f;
+  int bounces = 5;
+  // Secondary rays start this far off the surface along the geometric normal,
+  // against self-intersection ("shadow acne"). Scaled to the scene's size.
+  float ray_offset = 1e-4f;
+  OffsetMethod offset = OffsetMethod::epsilon;
+  int light_samples = 0;                    // 0: the point lights above
+  const AreaLights* area_lights = nullptr;  // used when light_samples > 0
+};
+
+class WhittedShader {
+ public:
+  WhittedShader(const Scene& scene, const Accel& accel, const ShadingSettings& settings);
+  // Linear radiance along a primary ray. samples supplies the path's random
+  // numbers (area lights); without them only the point-light model runs.
+  glm::vec3 trace_primary(const Ray& ray, RayCounts& rays, TraversalCounters& traversal,
+                          SampleStream* samples = nullptr) const;
+  // The same, for a primary ray whose closest hit was already traced (a ray
+  // packet): hit must be accel.closest_hit(ray).
+  glm::vec3 shade_primary_hit(const Ray& ray, const Hit& hit, RayCounts& rays,
+                              TraversalCounters& traversal) const;
+
+ private:
+  struct Path {  // what every bounce of one primary ray shares
+    RayCounts& rays;
+    TraversalCounters& traversal;
+    SampleStream* samples;
+  };
+  glm::vec3 trace(const Ray& ray, int depth, Path& path) const;
+  glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, Path& path) const;
+  glm::vec3 direct_light(const glm::vec3& point, const glm::vec3& normal,
+                         const glm::vec3& shadow_origin, Path& path) const;
+  glm::vec3 area_light(const glm::vec3& normal, const glm::vec3& shadow_origin, Path& path) const;
+
+  const Scene& scene_;
+  const Accel& accel_;
+  ShadingSettings settings_;
+  bool secondary_rays_;  // false for scenes without mirror or glass
+};
+
+}  // namespace tracer

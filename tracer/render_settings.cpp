@@ -1,9 +1,0 @@
-#include "tracer/render_settings.h"
-
-#include "tracer/scheduler.h"
-
-namespace tracer {
-
-int RenderSettings::resolved_threads() const { return threads > 0 ? threads : hardware_threads(); }
-
-}  // namespace tracer

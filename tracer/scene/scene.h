@@ -1,0 +1,68 @@
+#pragma once
+// The loaded scene, indexed by triangle id (the triangle's order in the file).
+// Acceleration structures derive their own layouts from it (the report's list
+// of shapes, a flat array, trees); shading reads normals and materials here.
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "tracer/geometry/aabb.h"
+#include "tracer/scene/material.h"
+
+namespace tracer {
+
+inline constexpr uint32_t kNoNormal = std::numeric_limits<uint32_t>::max();
+
+struct TriangleIndices {
+  uint32_t vertex[3];
+  uint32_t normal[3];  // kNoNormal when the face has no vn: flat shading
+  uint32_t material;
+  uint32_t shape;
+};
+
+// A named group of triangles (an OBJ `o`/`g` with one material), as in the report.
+struct Shape {
+  std::string name;
+  uint32_t material = 0;
+  std::vector<uint32_t> triangles;  // ids, increasing
+};
+
+struct PointLight {
+  glm::vec3 position{0.0f};
+  float intensity = 1.0f;
+  bool operator==(const PointLight&) const = default;
+};
+
+struct Scene {
+  std::string source;  // the file it came from, or a description
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<TriangleIndices> triangles;
+  std::vector<Shape> shapes;
+  std::vector<Material> materials;  // never empty: index 0 may be the default
+
+  size_t triangle_count() const { return triangles.size(); }
+  glm::vec3 vertex(uint32_t triangle, int corner) const {
+    return positions[triangles[triangle].vertex[corner]];
+  }
+  const Material& material_of(uint32_t triangle) const {
+    return materials[triangles[triangle].material];
+  }
+  Aabb bounds() const;
+  bool has_secondary_rays() const;  // any mirror or glass material in use
+  size_t memory_bytes() const;      // what the arrays above hold
+  // The light used when the user gives none: just below the centroid of the
+  // emissive triangles, else above the scene's bounding box.
+  PointLight default_light() const;
+  // Checks the invariants a hand-built scene (tests) must share with a loaded one.
+  void validate() const;
+};
+
+// Builds a scene straight from triangle corners, one shape, default material.
+Scene make_triangle_scene(const std::vector<glm::vec3>& corners, std::string source);
+
+}  // namespace tracer

@@ -38,7 +38,7 @@ render() {  # scene, flags...
   if "$exe" render "$scene" "${size[@]}" "$@" -o "$out/image.png" >/dev/null 2>"$out/err"; then
     sha256sum "$out/image.png" | cut -c1-16
   else
-    echo "error: $(head -c 200 "$out/err" | tr '\n' ' ')"
+    echo "error: $(head -c 200 "$out/err" | tr '\n' ' ' | sed "s|$root/||g")"
   fi
 }
 

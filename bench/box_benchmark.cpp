@@ -5,9 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "bench/random_samples.h"
 #include "tracer/geometry/aabb.h"

@@ -4,9 +4,8 @@
 // are not, so the conversion to float is done here: every machine times the
 // same inputs.
 #include <cstdint>
-#include <random>
-
 #include <glm/vec3.hpp>
+#include <random>
 
 namespace tracelab::bench {
 

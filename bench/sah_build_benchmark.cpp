@@ -63,7 +63,8 @@ void sah_build(benchmark::State& state, SahBuildCase& c) {
 }
 
 bool register_sah_build_benchmarks() {
-  std::vector<std::pair<std::string, std::function<std::shared_ptr<const tracer::Scene>(std::string&)>>>
+  std::vector<
+      std::pair<std::string, std::function<std::shared_ptr<const tracer::Scene>(std::string&)>>>
       scenes;
   for (const SceneFile& file : {shared_scene("CornellBox-Water"), shared_scene("dragon")})
     scenes.emplace_back(file.name, [file](std::string& error) { return load_scene(file, error); });

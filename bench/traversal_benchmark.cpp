@@ -2,11 +2,10 @@
 // row of tracer::accel_kinds() on a fixed set of primary camera rays.
 // BM_Frame/<structure>+<scheduler>/<scene>/threads:N: whole Whitted frames
 // through tracer::Renderer, for the pooled schedulers side by side on the
-// octree, the SAH BVH, the wide BVH and Embree (when built); each image must first equal the one the same
-// structure gives with the sequential scheduler.
-// Items are rays. Before any time is taken, each structure's answers on those
-// rays must equal the flat structure's bit for bit (tinybvh's rule, STYLE.md
-// point 5); otherwise the benchmark reports an error instead of a time.
+// octree, the SAH BVH, the wide BVH and Embree (when built); each image must first equal the one
+// the same structure gives with the sequential scheduler. Items are rays. Before any time is taken,
+// each structure's answers on those rays must equal the flat structure's bit for bit (tinybvh's
+// rule, STYLE.md point 5); otherwise the benchmark reports an error instead of a time.
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -20,8 +19,8 @@
 
 #include "bench/benchmark_scenes.h"
 #include "tracer/accel/accel.h"
-#include "tracer/geometry/camera.h"
 #include "tracer/accel/flat_triangles.h"
+#include "tracer/geometry/camera.h"
 #include "tracer/render/render_settings.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
@@ -180,8 +179,8 @@ class TraversalCase {
         other_triangle +=
             accel_->closest_hit(rays_.rays[i], unused).triangle != reference.closest[i].triangle;
       if (double(other_triangle) > 1e-4 * double(rays_.rays.size()))
-        return what + std::to_string(other_triangle) + " of " +
-               std::to_string(rays_.rays.size()) + " rays hit another triangle than flat";
+        return what + std::to_string(other_triangle) + " of " + std::to_string(rays_.rays.size()) +
+               " rays hit another triangle than flat";
       return {};
     }
     if (closest_mismatches > 0) {
@@ -334,9 +333,10 @@ bool register_frame_benchmarks() {
         if (!scheduler.uses_threads || !tracer::find_accel(accel)) continue;
         for (int threads : {1, 2}) {
           auto c = std::make_shared<FrameCase>(accel, scheduler.name, threads, scene);
-          const std::string name = std::string("BM_Frame/") + accel + "+" + scheduler.name +
-                                   "/" + scene.file.name + "/threads:" + std::to_string(threads);
-          benchmark::RegisterBenchmark(name.c_str(), [c](benchmark::State& state) { c->run(state); })
+          const std::string name = std::string("BM_Frame/") + accel + "+" + scheduler.name + "/" +
+                                   scene.file.name + "/threads:" + std::to_string(threads);
+          benchmark::RegisterBenchmark(name.c_str(),
+                                       [c](benchmark::State& state) { c->run(state); })
               ->Unit(benchmark::kMillisecond)
               ->UseRealTime();  // the work is on the scheduler's threads
         }
@@ -369,7 +369,8 @@ class PrimaryRaysCase {
         if (packets) {
           accel_->closest_hit_packet(packet, hits, counters);
         } else {
-          for (int i = 0; i < packet.count; ++i) hits[i] = accel_->closest_hit(packet.rays[i], counters);
+          for (int i = 0; i < packet.count; ++i)
+            hits[i] = accel_->closest_hit(packet.rays[i], counters);
         }
         benchmark::DoNotOptimize(hits);
       }
@@ -391,7 +392,8 @@ class PrimaryRaysCase {
         tracer::RayPacket packet;
         for (int row = 0; row < 2; ++row)
           for (int column = 0; column < 4; ++column)
-            packet.rays[packet.count++] = rays.rays[size_t(y + row) * size_t(grid.width) + size_t(x + column)];
+            packet.rays[packet.count++] =
+                rays.rays[size_t(y + row) * size_t(grid.width) + size_t(x + column)];
         packets_.push_back(packet);
       }
     tracer::TraversalCounters unused;

@@ -4,9 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "bench/random_samples.h"
 #include "tracer/geometry/ray.h"

@@ -1,13 +1,13 @@
 // The slab test (aabb.h): a ray that really passes through a box must be told
 // so, including axis-aligned rays with +0.0 and -0.0 components, rays that
 // start on a face, and rays that run inside the plane of a face.
-#include <cstdint>
-#include <random>
+#include "tracer/geometry/aabb.h"
 
-#include <glm/common.hpp>
 #include <gtest/gtest.h>
 
-#include "tracer/geometry/aabb.h"
+#include <cstdint>
+#include <glm/common.hpp>
+#include <random>
 
 namespace tracer {
 namespace {

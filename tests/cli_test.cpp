@@ -318,8 +318,8 @@ TEST(Cli, BenchChecksEveryStage) {
 // structure, the exact ones giving sah's answers bit for bit.
 TEST(Cli, BenchRaysTableTimesEveryKind) {
   const tests::TempDir dir;
-  const CliResult run = run_tracelab(dir, {"bench", "--tables", "rays", "--width", "48",
-                                           "--height", "36", "--k", "1", "--threads", "2"});
+  const CliResult run = run_tracelab(dir, {"bench", "--tables", "rays", "--width", "48", "--height",
+                                           "36", "--k", "1", "--threads", "2"});
   ASSERT_EQ(run.exit_code, 0) << "stderr: " << run.err;
   ASSERT_TRUE(contains(run.out, "### Rays by kind")) << run.out;
   EXPECT_TRUE(contains(run.out, "1728 primary")) << run.out;  // 48 x 36, one per pixel
@@ -342,12 +342,13 @@ TEST(Cli, BenchRaysTableTimesEveryKind) {
 // A small sphere and frame and k = 1 keep it quick; no time is asserted.
 TEST(Cli, BenchGrowthTablePrintsEveryRow) {
   if (!tests::shared_scene_exists("CornellBox-Water.obj"))
-    GTEST_SKIP() << "../shared/scenes/CornellBox-Water.obj is absent (the shared scenes are optional)";
+    GTEST_SKIP()
+        << "../shared/scenes/CornellBox-Water.obj is absent (the shared scenes are optional)";
   const tests::TempDir dir;
-  const CliResult run = run_tracelab(
-      dir, {"bench", tests::shared_scene_path("CornellBox-Water.obj"), "--tables", "growth",
-            "--growth-triangles", "5000", "--width", "64", "--height", "48", "--k", "1",
-            "--csv", "growth.csv"});
+  const CliResult run =
+      run_tracelab(dir, {"bench", tests::shared_scene_path("CornellBox-Water.obj"), "--tables",
+                         "growth", "--growth-triangles", "5000", "--width", "64", "--height", "48",
+                         "--k", "1", "--csv", "growth.csv"});
   ASSERT_EQ(run.exit_code, 0) << "stderr: " << run.err;
   const size_t table = run.out.find("## Growth");
   ASSERT_NE(table, std::string::npos) << run.out;
@@ -376,7 +377,8 @@ TEST(Cli, BenchGrowthTablePrintsEveryRow) {
     }
   for (const std::string& row : rows) {
     if (contains(row, "| + sphere |") && row.rfind("| embree |", 0) != 0) {
-      EXPECT_TRUE(contains(row, "x (target <= 1.3: ")) << "the growth ratio and its target: " << row;
+      EXPECT_TRUE(contains(row, "x (target <= 1.3: "))
+          << "the growth ratio and its target: " << row;
     }
   }
   const std::string csv = read_file(dir.file("growth.csv"));

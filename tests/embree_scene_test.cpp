@@ -2,15 +2,16 @@
 // must hit the same triangle as the flat list on at least 99.99% of
 // CornellBox-Water's primary rays (issue 5), and agree on occlusion about as
 // often. Built only with Embree (TRACELAB_HAS_EMBREE).
+#include "tracer/accel/embree_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <vector>
 
 #include "tests/test_scenes.h"
-#include "tracer/geometry/camera.h"
-#include "tracer/accel/embree_scene.h"
 #include "tracer/accel/flat_triangles.h"
+#include "tracer/geometry/camera.h"
 #include "tracer/render/stage_table.h"
 
 namespace tracer {
@@ -58,8 +59,9 @@ TEST(EmbreeScene, CornellBoxWaterPrimaryHitIdsAgreeWithFlat) {
       }
     }
   const double agreement = double(same) / double(rays);
-  std::printf("embree: the same triangle as flat on %ld of %ld primary rays (%.4f%%), packets %ld\n",
-              same, rays, 100.0 * agreement, same_packet);
+  std::printf(
+      "embree: the same triangle as flat on %ld of %ld primary rays (%.4f%%), packets %ld\n", same,
+      rays, 100.0 * agreement, same_packet);
   EXPECT_GE(agreement, 0.9999);
   EXPECT_GE(double(same_packet) / double(rays), 0.9999);
 }

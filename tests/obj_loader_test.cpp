@@ -1,18 +1,19 @@
 // Loading OBJ + MTL (obj_loader.h): the bundled scenes, the errors a broken
 // file gives ("FILE:LINE: what"), the warnings a missing MTL or material
 // gives, and triangle ids in file order.
+#include "tracer/scene/obj_loader.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <set>
 #include <string>
 #include <vector>
 
-#include <glm/geometric.hpp>
-#include <gtest/gtest.h>
-
 #include "tests/test_scenes.h"
 #include "tracer/base/error.h"
 #include "tracer/scene/material.h"
-#include "tracer/scene/obj_loader.h"
 
 namespace tracer {
 namespace {

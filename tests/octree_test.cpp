@@ -2,23 +2,23 @@
 // overlapped triangle in the leaf it overlaps, the depth and leaf-size limits,
 // the parallel build giving the same tree, and the closest-hit order holding
 // for triangles that sit in several leaves.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
-#include <glm/common.hpp>
-#include <glm/geometric.hpp>
-#include <glm/vector_relational.hpp>
-#include <gtest/gtest.h>
-
 #include "tests/test_scenes.h"
 #include "tracer/accel/flat_triangles.h"
 #include "tracer/accel/octree_bvh.h"
-#include "tracer/render/stage_table.h"
 #include "tracer/geometry/triangle_box_overlap.h"
+#include "tracer/render/stage_table.h"
 
 namespace tracer {
 namespace {
@@ -401,8 +401,8 @@ TEST(Octree, SizeBudgetBoundsDeepTrees) {
     const float a = 0.01f * float(i), b = 0.0137f * float(i);
     const glm::vec3 origin = centre + 3.0f * glm::vec3(std::cos(a) * std::sin(b), std::cos(b),
                                                        std::sin(a) * std::sin(b));
-    const Ray ray{origin, centre - origin + 0.1f * glm::vec3(std::sin(b), 0.0f, std::cos(a)),
-                  0.0f, kInfinity};
+    const Ray ray{origin, centre - origin + 0.1f * glm::vec3(std::sin(b), 0.0f, std::cos(a)), 0.0f,
+                  kInfinity};
     TraversalCounters counters;
     const Hit want = flat.closest_hit(ray, counters);
     const Hit got = tree.closest_hit(ray, counters);

@@ -2,18 +2,17 @@
 // sequential tree, every time. Built through the stage table, as the Renderer does, so the
 // build mode is seen to reach the octree. In tracelab_thread_tests, which CI
 // runs under ThreadSanitizer.
-#include <memory>
-#include <vector>
+#include <gtest/gtest.h>
 
 #include <glm/vec3.hpp>
-
-#include <gtest/gtest.h>
+#include <memory>
+#include <vector>
 
 #include "tests/test_scenes.h"
 #include "tracer/accel/octree_bvh.h"
 #include "tracer/accel/sah_bvh.h"
-#include "tracer/render/stage_table.h"
 #include "tracer/accel/wide_bvh.h"
+#include "tracer/render/stage_table.h"
 
 namespace tracer {
 namespace {
@@ -99,7 +98,8 @@ TEST(ParallelBuild, SahBigSceneEqualsSequential) {
   for (int i = 0; i < cells; ++i)
     for (int j = 0; j < cells; ++j) {
       const auto height = [](int x, int y) { return 0.01f * float((x * 13 + y * 7) % 11); };
-      const glm::vec3 p00(float(i), height(i, j), float(j)), p10(float(i + 1), height(i + 1, j), float(j));
+      const glm::vec3 p00(float(i), height(i, j), float(j)),
+          p10(float(i + 1), height(i + 1, j), float(j));
       const glm::vec3 p01(float(i), height(i, j + 1), float(j + 1));
       const glm::vec3 p11(float(i + 1), height(i + 1, j + 1), float(j + 1));
       corners.insert(corners.end(), {p00, p10, p11, p00, p11, p01});

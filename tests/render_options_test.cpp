@@ -1,8 +1,9 @@
 // The CLI's render flags against the tracer's name tables: every name the
 // panel offers, the CLI takes, to the same settings.
+#include "app/cli/render_options.h"
+
 #include <gtest/gtest.h>
 
-#include "app/cli/render_options.h"
 #include "app/display/viewer_panel.h"
 #include "tracer/base/error.h"
 #include "tracer/render/stage_table.h"

@@ -2,6 +2,10 @@
 // every triangle in exactly one leaf, children inside their parent, the leaf
 // size and depth limits, a depth-first layout, and the same hits as the flat
 // list on rays of every kind, including the named robustness cases.
+#include "tracer/accel/sah_bvh.h"
+
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -11,12 +15,9 @@
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "tests/test_scenes.h"
 #include "tracer/accel/flat_triangles.h"
 #include "tracer/scene/generated_sphere.h"
-#include "tracer/accel/sah_bvh.h"
 
 namespace tracer {
 namespace {
@@ -169,7 +170,8 @@ TEST(SahBvh, DepthAndLeafSizeLimits) {
       deepest = std::max(deepest, visit.depth);
       // Only the depth limit, or triangles no border can part (the copies in
       // the crowded scene), make a leaf larger than the limit.
-      if (visit.depth < limit && visit.node->count > uint32_t(test_case.config.max_leaf_triangles)) {
+      if (visit.depth < limit &&
+          visit.node->count > uint32_t(test_case.config.max_leaf_triangles)) {
         const uint32_t first_id = bvh.tree().triangle_order[visit.node->first];
         for (uint32_t i = visit.node->first; i < visit.node->first + visit.node->count; ++i)
           for (int corner = 0; corner < 3; ++corner)
@@ -244,8 +246,8 @@ TEST(SahBvh, BytesPerTriangle) {
 // faces and shared edges), and each hit point continued and sent to a corner.
 std::vector<Ray> robustness_rays(const Scene& scene, const FlatTriangles& flat) {
   std::vector<Ray> rays;
-  const Aabb bounds = scene.bounds().empty() ? Aabb{glm::vec3(-1.0f), glm::vec3(1.0f)}
-                                             : scene.bounds();
+  const Aabb bounds =
+      scene.bounds().empty() ? Aabb{glm::vec3(-1.0f), glm::vec3(1.0f)} : scene.bounds();
   const glm::vec3 size = glm::max(bounds.extent(), glm::vec3(1e-3f));
   std::mt19937 random(5);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
@@ -338,18 +340,18 @@ TEST(SahBvh, OneTriangle) {
 // list either, so the answers still agree.
 TEST(SahBvh, NonFiniteTrianglesLeftOut) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  std::vector<glm::vec3> corners = {{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f},
-                                    {0.0f, 0.0f, 0.5f}, {nan, 0.0f, 0.5f},  {0.0f, 1.0f, 0.5f},
-                                    {0.0f, 0.0f, 0.2f}, {kInfinity, 0.0f, 0.2f},
-                                    {0.0f, 1.0f, 0.2f}, {0.5f, 0.5f, 0.1f}, {1.5f, 0.5f, 0.1f},
-                                    {0.5f, 1.5f, 0.1f}};
+  std::vector<glm::vec3> corners = {
+      {0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 0.5f},
+      {nan, 0.0f, 0.5f},  {0.0f, 1.0f, 0.5f}, {0.0f, 0.0f, 0.2f}, {kInfinity, 0.0f, 0.2f},
+      {0.0f, 1.0f, 0.2f}, {0.5f, 0.5f, 0.1f}, {1.5f, 0.5f, 0.1f}, {0.5f, 1.5f, 0.1f}};
   Scene scene;
   scene.source = "non-finite";
   scene.positions = corners;
   scene.materials.resize(1);
   scene.shapes.push_back({"all", 0, {}});
   for (uint32_t t = 0; t < 4; ++t) {
-    scene.triangles.push_back({{3 * t, 3 * t + 1, 3 * t + 2}, {kNoNormal, kNoNormal, kNoNormal}, 0, 0});
+    scene.triangles.push_back(
+        {{3 * t, 3 * t + 1, 3 * t + 2}, {kNoNormal, kNoNormal, kNoNormal}, 0, 0});
     scene.shapes[0].triangles.push_back(t);
   }
   const SahBvh bvh(scene, sah_config(-1, 1));

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "tests/test_scenes.h"
+#include "tracer/geometry/ray_offset.h"
 #include "tracer/render/area_lights.h"
 #include "tracer/render/pixel_samples.h"
-#include "tracer/geometry/ray_offset.h"
 #include "tracer/render/sample_stream.h"
 
 namespace tracer {
@@ -85,8 +85,8 @@ TEST(PixelSamples, TheRenderersSamplesOfAPassAreStratified) {
   for (uint32_t count : {4u, 16u, 64u})
     for (int pass : {0, 1, 5})
       for (uint64_t pixel : {0ull, 7ull, 99999ull}) {
-        SCOPED_TRACE(std::to_string(count) + " samples, pass " + std::to_string(pass) +
-                     ", pixel " + std::to_string(pixel));
+        SCOPED_TRACE(std::to_string(count) + " samples, pass " + std::to_string(pass) + ", pixel " +
+                     std::to_string(pixel));
         std::set<uint32_t> strips;
         std::set<std::pair<uint32_t, uint32_t>> cells;
         const uint32_t m = uint32_t(std::sqrt(double(count)));

@@ -1,19 +1,19 @@
 // The schedulers (scheduler.h): disjoint rectangles covering the frame, each
 // pixel exactly once, for any thread count, and errors passed back to run().
 // In tracelab_thread_tests, which CI runs under ThreadSanitizer.
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <utility>
 #include <memory>
 #include <mutex>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "tracer/schedule/queue_scheduler.h"
 #include "tracer/schedule/row_thread_scheduler.h"
@@ -105,14 +105,16 @@ TEST(TileScheduler, CoversEveryPixelOnce) {
     SCOPED_TRACE(std::to_string(threads) + " threads");
     TileScheduler scheduler(threads);
     EXPECT_EQ(scheduler.threads(), threads);
-    for (auto [width, height] : {std::pair{1, 1}, {1, 97}, {97, 1}, {33, 31}, {101, 67}, {1024, 768}})
+    for (auto [width, height] :
+         {std::pair{1, 1}, {1, 97}, {97, 1}, {33, 31}, {101, 67}, {1024, 768}})
       expect_covers_once(scheduler, width, height);
   }
 }
 
 TEST(TileScheduler, MoreThreadsThanTiles) {
   TileScheduler scheduler(16);
-  for (auto [width, height] : {std::pair{1, 1}, {3, 2}, {5, 9}}) expect_covers_once(scheduler, width, height);
+  for (auto [width, height] : {std::pair{1, 1}, {3, 2}, {5, 9}})
+    expect_covers_once(scheduler, width, height);
 }
 
 TEST(TileScheduler, EmptyFrame) {
@@ -165,7 +167,8 @@ TEST(TileScheduler, RethrowsAfterTheRestFinish) {
     std::vector<std::atomic<int>> done(size_t(width * height));
     try {
       scheduler.run(width, height, [&](const PixelRect& r) {
-        if (r.x0 <= 10 && 10 < r.x1 && r.y0 <= 20 && 20 < r.y1) throw std::runtime_error("pixel (10, 20)");
+        if (r.x0 <= 10 && 10 < r.x1 && r.y0 <= 20 && 20 < r.y1)
+          throw std::runtime_error("pixel (10, 20)");
         for (int y = r.y0; y < r.y1; ++y)
           for (int x = r.x0; x < r.x1; ++x) done[size_t(y * width + x)].fetch_add(1);
       });
@@ -217,7 +220,8 @@ TEST(TbbScheduler, CoversEveryPixelOnce) {
     SCOPED_TRACE(std::to_string(threads) + " threads");
     TbbScheduler scheduler(threads);
     EXPECT_EQ(scheduler.threads(), threads);
-    for (auto [width, height] : {std::pair{1, 1}, {1, 97}, {97, 1}, {33, 31}, {101, 67}, {1024, 768}})
+    for (auto [width, height] :
+         {std::pair{1, 1}, {1, 97}, {97, 1}, {33, 31}, {101, 67}, {1024, 768}})
       expect_covers_once(scheduler, width, height);
   }
 }
@@ -257,8 +261,8 @@ TEST(TbbScheduler, TwoThreadsBesideAOneThreadScheduler) {
     std::unique_lock lock(mutex);
     threads.insert(std::this_thread::get_id());
     if (threads.size() >= 2) second_thread.notify_all();
-    if (!gave_up && !second_thread.wait_for(lock, std::chrono::seconds(5),
-                                            [&] { return threads.size() >= 2; }))
+    if (!gave_up &&
+        !second_thread.wait_for(lock, std::chrono::seconds(5), [&] { return threads.size() >= 2; }))
       gave_up = true;
   });
   EXPECT_GE(threads.size(), 2u) << "the 2-thread scheduler ran its tiles on one thread";

@@ -1,11 +1,11 @@
 // RenderSettings validation (renderer.h) and the name tables (stage_table.h)
 // the CLI, the bench and the viewer share.
+#include <gtest/gtest.h>
+
 #include <memory>
 #include <set>
 #include <span>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "tracer/base/error.h"
 #include "tracer/render/render_settings.h"

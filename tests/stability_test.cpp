@@ -3,8 +3,8 @@
 // asserted here directly, so a broken rule names its case and measurement.
 #include <gtest/gtest.h>
 
-#include "tests/test_scenes.h"
 #include "app/bench/stability_scenarios.h"
+#include "tests/test_scenes.h"
 
 namespace tracer {
 namespace {

@@ -15,14 +15,14 @@
 #include <vector>
 
 #include "tests/test_scenes.h"
-#include "tracer/geometry/camera.h"
 #include "tracer/accel/flat_triangles.h"
 #include "tracer/accel/nested_shapes.h"
 #include "tracer/accel/octree_bvh.h"
-#include "tracer/render/renderer.h"
 #include "tracer/accel/sah_bvh.h"
-#include "tracer/render/stage_table.h"
 #include "tracer/accel/wide_bvh.h"
+#include "tracer/geometry/camera.h"
+#include "tracer/render/renderer.h"
+#include "tracer/render/stage_table.h"
 
 namespace tracer {
 namespace {
@@ -362,8 +362,7 @@ void expect_closest_hits_identical(const std::string& path, int width = 40, int 
     for (size_t first = 0; first < rays.size(); first += RayPacket::kSize) {
       RayPacket packet;
       packet.count = int(std::min<size_t>(RayPacket::kSize, rays.size() - first));
-      std::copy(rays.begin() + long(first), rays.begin() + long(first) + packet.count,
-                packet.rays);
+      std::copy(rays.begin() + long(first), rays.begin() + long(first) + packet.count, packet.rays);
       Hit hits[RayPacket::kSize];
       TraversalCounters counters;
       s.structure->closest_hit_packet(packet, hits, counters);

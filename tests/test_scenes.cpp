@@ -1,14 +1,14 @@
 #include "tests/test_scenes.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <fstream>
 #include <stdexcept>
 
-#include <gtest/gtest.h>
-#include <unistd.h>
-
-#include "tracer/scene/obj_loader.h"
 #include "tracer/render/renderer.h"
+#include "tracer/scene/obj_loader.h"
 
 namespace tracer::tests {
 

@@ -1,13 +1,13 @@
 // The persistent queue pool (thread_pool.h). In tracelab_thread_tests, which
 // CI runs under ThreadSanitizer.
+#include "tracer/schedule/thread_pool.h"
+
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-
-#include "tracer/schedule/thread_pool.h"
 
 namespace tracer {
 namespace {

@@ -1,12 +1,12 @@
 // The exact triangle/box test (triangle_box_overlap.h) the octree build uses:
 // each separating axis gets a case, and a sampled check that it never says
 // "apart" for a triangle with a point inside the box.
-#include <random>
+#include "tracer/geometry/triangle_box_overlap.h"
 
-#include <glm/common.hpp>
 #include <gtest/gtest.h>
 
-#include "tracer/geometry/triangle_box_overlap.h"
+#include <glm/common.hpp>
+#include <random>
 
 namespace tracer {
 namespace {

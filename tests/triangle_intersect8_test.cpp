@@ -1,10 +1,10 @@
 #include "tracer/geometry/triangle_intersect8.h"
 
+#include <gtest/gtest.h>
+
 #include <cstring>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace tracer {
 namespace {
@@ -16,7 +16,9 @@ bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 TEST(TriangleIntersect8, EqualsScalarBitForBit) {
   std::mt19937 random(7);
   std::uniform_real_distribution<float> coordinate(-1.0f, 1.0f);
-  const auto point = [&] { return glm::vec3(coordinate(random), coordinate(random), coordinate(random)); };
+  const auto point = [&] {
+    return glm::vec3(coordinate(random), coordinate(random), coordinate(random));
+  };
   std::vector<glm::vec3> v0, e1, e2;
   for (int i = 0; i < 64; ++i) {
     v0.push_back(point());

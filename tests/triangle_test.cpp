@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "tests/test_scenes.h"
-#include "tracer/geometry/camera.h"
 #include "tracer/accel/flat_triangles.h"
-#include "tracer/render/renderer.h"
+#include "tracer/geometry/camera.h"
 #include "tracer/geometry/triangle_intersect.h"
 #include "tracer/geometry/watertight_intersect.h"
+#include "tracer/render/renderer.h"
 
 namespace tracer {
 namespace {

@@ -1,5 +1,7 @@
 // The viewer's session and its speed-vs-accuracy points, without a window
 // or GL: what the panel edits, how frames restart, accumulate and are measured.
+#include "app/viewer/viewer_session.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -10,7 +12,6 @@
 
 #include "app/io/reference_images.h"
 #include "app/viewer/accuracy_points.h"
-#include "app/viewer/viewer_session.h"
 #include "tests/test_scenes.h"
 #include "tracer/base/error.h"
 #include "tracer/render/renderer.h"
@@ -55,7 +56,6 @@ TEST(ViewerSession, ChangedSettingCancelsTheFrameAndRestarts) {
   EXPECT_EQ(session.last_complete()->image, tests::render_image(scene, session.request()));
 }
 
-
 // What a drop on the window or the panel's file field does: a scene that
 // fails to load leaves the current one in place and says why; one that loads
 // replaces it and renders.
@@ -99,7 +99,6 @@ TEST(ViewerSession, OpenSceneKeepsTheCurrentOneWhenTheNewOneFails) {
   EXPECT_EQ(session.last_complete()->image,
             tracer::tests::render_image(tracer::tests::load_scene(sphere), session.request()));
 }
-
 
 // Updates the session (no window) until done() holds; fails after 120 s.
 template <typename Done>

@@ -3,17 +3,18 @@
 // its parent's lane and around its triangles, used lanes first and unused
 // lanes inverted, a pre-order layout, at most the binary tree's depth, the
 // binary tree's triangle order, and the flat list's hits ray for ray.
+#include "tracer/accel/wide_bvh.h"
+
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "tests/test_scenes.h"
 #include "tracer/accel/sah_bvh.h"
-#include "tracer/accel/wide_bvh.h"
 
 namespace tracer {
 namespace {

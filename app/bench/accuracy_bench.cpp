@@ -11,8 +11,8 @@
 #include "app/io/reference_images.h"
 #include "app/io/scene_files.h"
 #include "app/io/stats_json.h"
-#include "tracer/render/area_lights.h"
 #include "tracer/image/image_error.h"
+#include "tracer/render/area_lights.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
 
@@ -112,9 +112,10 @@ int run_accuracy_bench(const std::string& scene_path, const tracer::RenderSettin
   std::printf("# tracelab bench --accuracy: %s (%zu triangles), %dx%d, k = %d\n\n",
               scene->source.c_str(), scene->triangle_count(), base.width, base.height, bench.k);
   std::printf(
-      "Reference: %d spp, %d light samples, depth %d, robust offsets, watertight test (%s, %s).\n\n",
-              ref.spp, ref.light_samples, ref.bounces, reference.path.c_str(),
-              reference.cached ? "cached" : "rendered now");
+      "Reference: %d spp, %d light samples, depth %d, robust offsets, watertight test (%s, "
+      "%s).\n\n",
+      ref.spp, ref.light_samples, ref.bounces, reference.path.c_str(),
+      reference.cached ? "cached" : "rendered now");
   std::printf(
       "| configuration | stage | threads | best ms | Mrays/s | RMSE | PSNR dB | "
       "mean abs | max abs | differing pixels |\n");
@@ -147,13 +148,13 @@ int run_accuracy_bench(const std::string& scene_path, const tracer::RenderSettin
     std::printf("| %s | %s | %d | %.1f | %.2f | %.5f | %.2f | %.5f | %.4f | %ld |\n",
                 c.label.c_str(), stage_name.c_str(), frame.threads, best, mrays, error.rmse,
                 error.psnr_db, error.mean_absolute, error.max_absolute, error.differing_pixels);
-    csv << '"' << c.label << "\"," << stage_name << "," << s.accel << "," << s.scheduler
-        << "," << frame.threads << "," << s.bvh_depth << "," << s.spp << "," << s.light_samples
-        << "," << s.bounces << "," << tracer::offset_method_name(s.offset) << ","
-        << tracer::intersector_name(s.intersector) << "," << s.width
-        << "," << s.height << "," << samples.size() << "," << best << "," << median << "," << mrays
-        << "," << error.rmse << "," << error.psnr_db << "," << error.mean_absolute << ","
-        << error.max_absolute << "," << error.differing_pixels << "," << error.pixels << "\n";
+    csv << '"' << c.label << "\"," << stage_name << "," << s.accel << "," << s.scheduler << ","
+        << frame.threads << "," << s.bvh_depth << "," << s.spp << "," << s.light_samples << ","
+        << s.bounces << "," << tracer::offset_method_name(s.offset) << ","
+        << tracer::intersector_name(s.intersector) << "," << s.width << "," << s.height << ","
+        << samples.size() << "," << best << "," << median << "," << mrays << "," << error.rmse
+        << "," << error.psnr_db << "," << error.mean_absolute << "," << error.max_absolute << ","
+        << error.differing_pixels << "," << error.pixels << "\n";
   }
   if (!bench.csv_path.empty()) write_text_file(bench.csv_path, csv.str());
   return 0;

@@ -9,10 +9,10 @@
 #include "app/bench/bench_clock.h"
 #include "app/bench/same_tree.h"
 #include "tracer/geometry/camera.h"
-#include "tracer/scene/generated_sphere.h"
 #include "tracer/geometry/ray_packet.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
+#include "tracer/scene/generated_sphere.h"
 
 namespace tracelab {
 namespace {
@@ -42,8 +42,7 @@ struct PrimaryPackets {
   size_t rays = 0;
 };
 
-PrimaryPackets make_primary_packets(const tracer::CameraSettings& settings, int width,
-                                    int height) {
+PrimaryPackets make_primary_packets(const tracer::CameraSettings& settings, int width, int height) {
   const tracer::Camera camera(settings, width, height);
   PrimaryPackets out;
   out.columns = (width + 3) / 4;
@@ -82,7 +81,8 @@ double trace_primary(const tracer::Accel& accel, const PrimaryPackets& rays,
         if (in_packets) {
           accel.closest_hit_packet(packet, out, counters);
         } else {
-          for (int i = 0; i < packet.count; ++i) out[i] = accel.closest_hit(packet.rays[i], counters);
+          for (int i = 0; i < packet.count; ++i)
+            out[i] = accel.closest_hit(packet.rays[i], counters);
         }
       }
     if (totals) {
@@ -108,7 +108,7 @@ struct Row {
   tracer::AccelStats stats;
   bool same_tree = true;
   bool packets = false;
-  long differing_hits = 0;  // against sah on the same scene
+  long differing_hits = 0;           // against sah on the same scene
   tracer::TraversalCounters tested;  // on the check's run (Embree counts none)
 };
 
@@ -149,7 +149,8 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
   const PrimaryPackets rays =
       make_primary_packets(framing.camera_for(settings), settings.width, settings.height);
   const int threads = settings.resolved_threads();
-  const std::unique_ptr<tracer::Scheduler> scheduler = tracer::find_scheduler("tiles")->make(threads);
+  const std::unique_ptr<tracer::Scheduler> scheduler =
+      tracer::find_scheduler("tiles")->make(threads);
 
   std::vector<Row> rows;
   for (const char* name : {"sah", "wide", "embree"}) {
@@ -189,7 +190,8 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
       auto [ms, accel] = build(row, tracer::BuildMode::parallel);
       row.parallel_build_ms.push_back(ms);
       row.accel = std::move(accel);
-      if (sequential) row.same_tree = row.same_tree && same_tree(*row.accel, *sequential).value_or(true);
+      if (sequential)
+        row.same_tree = row.same_tree && same_tree(*row.accel, *sequential).value_or(true);
     }
   std::fprintf(stderr, "\n");
 
@@ -278,21 +280,23 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
   for (const Row& row : rows) {
     const double triangles = double(std::max<size_t>(scenes[row.scene]->triangle_count(), 1));
     const double per_triangle = double(row.stats.bytes) / triangles;
-    const bool ours = row.kind->exact;  // the targets are for our structures; Embree is the yardstick
+    const bool ours =
+        row.kind->exact;  // the targets are for our structures; Embree is the yardstick
     const double build_target = row.scene == 0 ? kSmallBuildTargetMs : kLargeBuildTargetMs;
     const double sequential_ms = best(row.sequential_build_ms);
     const double parallel_ms = best(row.parallel_build_ms);
     const double primary_ms = best(row.primary_ms);
     const Row* embree = find_row("embree", row.scene);
     const Row* small = find_row(row.kind->name, 0);
-    std::string sequential_text = row.sequential_build_ms.empty()
-                                      ? std::string("-")
-                                      : with_target(sequential_ms, "%.2f", build_target,
-                                                    ours && row.scene == 0);
+    std::string sequential_text =
+        row.sequential_build_ms.empty()
+            ? std::string("-")
+            : with_target(sequential_ms, "%.2f", build_target, ours && row.scene == 0);
     std::string parallel_text = with_target(parallel_ms, "%.2f", build_target, ours);
     if (!row.kind->uses_tree_settings) parallel_text += " (its own)";
     char embree_text[32] = "-";
-    if (embree) std::snprintf(embree_text, sizeof embree_text, "%.2f", primary_ms / best(embree->primary_ms));
+    if (embree)
+      std::snprintf(embree_text, sizeof embree_text, "%.2f", primary_ms / best(embree->primary_ms));
     char hits_text[64] = "sah's";
     if (std::string(row.kind->name) != "sah") {
       if (row.differing_hits == 0) {
@@ -321,18 +325,19 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
                 row.packets ? "4x2 packets" : "one by one", primary_ms, mrays, embree_text,
                 boxes_text, triangles_text, hits_text, growth_text.c_str());
     for (int mode = 0; mode < 2; ++mode) {
-      const std::vector<double>& samples = mode == 0 ? row.sequential_build_ms : row.parallel_build_ms;
+      const std::vector<double>& samples =
+          mode == 0 ? row.sequential_build_ms : row.parallel_build_ms;
       if (samples.empty()) continue;
       csv << "growth-build," << scene_labels[row.scene] << "," << row.kind->name << ","
-          << (mode == 0 ? "sequential" : "parallel") << "," << threads << ",,,"
-          << samples.size() << "," << best(samples) << "," << median(samples) << ",,,,"
-          << (row.same_tree ? 0 : 1) << ",,," << per_triangle << ",\n";
+          << (mode == 0 ? "sequential" : "parallel") << "," << threads << ",,," << samples.size()
+          << "," << best(samples) << "," << median(samples) << ",,,," << (row.same_tree ? 0 : 1)
+          << ",,," << per_triangle << ",\n";
     }
     csv << "growth-primary," << scene_labels[row.scene] << "," << row.kind->name << ",tiles,"
-        << threads << "," << settings.width << "," << settings.height << "," << row.primary_ms.size()
-        << "," << primary_ms << "," << median(row.primary_ms) << "," << growth << "," << mrays
-        << "," << rays.rays << "," << row.differing_hits << ",,," << per_triangle << ","
-        << (embree ? primary_ms / best(embree->primary_ms) : 0.0) << "\n";
+        << threads << "," << settings.width << "," << settings.height << ","
+        << row.primary_ms.size() << "," << primary_ms << "," << median(row.primary_ms) << ","
+        << growth << "," << mrays << "," << rays.rays << "," << row.differing_hits << ",,,"
+        << per_triangle << "," << (embree ? primary_ms / best(embree->primary_ms) : 0.0) << "\n";
   }
   std::printf(
       "\nTargets (issue 5, on a 2-core AVX2 machine): SAH build at most %.1f ms for "

@@ -55,7 +55,8 @@ RecordedRays record_frame(std::shared_ptr<const tracer::Scene> scene,
   tracer::RayCounts counts;
   tracer::TraversalCounters traversal;
   for (int y = 0; y < s.height; ++y)
-    for (int x = 0; x < s.width; ++x) shader.trace_primary(camera.primary_ray(x, y), counts, traversal);
+    for (int x = 0; x < s.width; ++x)
+      shader.trace_primary(camera.primary_ray(x, y), counts, traversal);
   return rays;
 }
 

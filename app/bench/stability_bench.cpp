@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "app/bench/stability_scenarios.h"
 #include "app/io/scene_files.h"
 #include "app/io/stats_json.h"
-#include "app/bench/stability_scenarios.h"
 
 #ifndef TRACELAB_SHARED_SCENES
 #define TRACELAB_SHARED_SCENES "../shared/scenes"

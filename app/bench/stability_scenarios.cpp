@@ -11,16 +11,16 @@
 #include <utility>
 
 #include "tracer/accel/binned_sah_builder.h"
-#include "tracer/geometry/camera.h"
-#include "tracer/base/error.h"
 #include "tracer/accel/flat_triangles.h"
-#include "tracer/scene/obj_loader.h"
 #include "tracer/accel/octree_bvh.h"
-#include "tracer/render/renderer.h"
 #include "tracer/accel/sah_bvh.h"
-#include "tracer/render/stage_table.h"
+#include "tracer/base/error.h"
+#include "tracer/geometry/camera.h"
 #include "tracer/geometry/triangle_intersect.h"
 #include "tracer/geometry/watertight_intersect.h"
+#include "tracer/render/renderer.h"
+#include "tracer/render/stage_table.h"
+#include "tracer/scene/obj_loader.h"
 
 namespace tracer {
 namespace {
@@ -48,8 +48,7 @@ RenderSettings small_frame(bool quick) {
 std::vector<std::pair<std::string, std::string>> stage_pairs() {
   std::vector<std::pair<std::string, std::string>> pairs;
   for (const StagePreset& stage : stage_presets())
-    if (find_accel(stage.accel)->exact)
-      pairs.emplace_back(stage.accel, stage.scheduler);
+    if (find_accel(stage.accel)->exact) pairs.emplace_back(stage.accel, stage.scheduler);
   return pairs;
 }
 
@@ -411,15 +410,14 @@ Results octree_pathological(const StabilityOptions& o) {
       char measured[160];
       std::snprintf(measured, sizeof measured,
                     "%zu nodes, %.0f B/triangle, %.1f ms%s, %ld pixels differ from flat", a.nodes,
-                    double(a.bytes) / double(n), ms,
-                    bounded ? "" : " (OVER BUDGET)", differing);
+                    double(a.bytes) / double(n), ms, bounded ? "" : " (OVER BUDGET)", differing);
       results.push_back(
           {"octree-pathological", name,
            "octree depth " +
                (depth < 0 ? "auto (" + std::to_string(a.depth_limit) + ")" : std::to_string(depth)),
            measured, double(differing),
-           "same image as flat; nodes + references <= " +
-               std::to_string(kOctreeBudgetPerTriangle) + " a triangle",
+           "same image as flat; nodes + references <= " + std::to_string(kOctreeBudgetPerTriangle) +
+               " a triangle",
            differing == 0 && bounded});
     }
   }
@@ -484,7 +482,8 @@ int differing_parallel_builds(const Scene& scene, Settings settings, int repeats
   const Tree sequential(scene, settings);
   settings.build = BuildMode::parallel;
   int different = 0;
-  for (int i = 0; i < repeats; ++i) different += Tree(scene, settings).same_tree(sequential) ? 0 : 1;
+  for (int i = 0; i < repeats; ++i)
+    different += Tree(scene, settings).same_tree(sequential) ? 0 : 1;
   return different;
 }
 
@@ -493,12 +492,11 @@ Results parallel_build(const StabilityOptions& o) {
   const int repeats = o.quick ? 20 : 1000;
   Results results;
   for (const auto& [method, different] :
-       {std::pair<const char*, int>{"octree, std::async",
-                                    differing_parallel_builds<OctreeBvh>(*scene, OctreeSettings{},
-                                                                         repeats)},
-        std::pair<const char*, int>{"sah, std::async",
-                                    differing_parallel_builds<SahBvh>(
-                                        *scene, BinnedSahBuilder::Config{}, repeats)}})
+       {std::pair<const char*, int>{"octree, std::async", differing_parallel_builds<OctreeBvh>(
+                                                              *scene, OctreeSettings{}, repeats)},
+        std::pair<const char*, int>{
+            "sah, std::async",
+            differing_parallel_builds<SahBvh>(*scene, BinnedSahBuilder::Config{}, repeats)}})
     results.push_back({"parallel-build", "default.obj", method,
                        count_text(different, repeats, "parallel builds differ from sequential"),
                        double(different), "0 differ", different == 0});

@@ -8,13 +8,13 @@
 #include <sstream>
 #include <thread>
 
-#include "app/bench/bench_clock.h"
 #include "app/bench/accuracy_bench.h"
+#include "app/bench/bench_clock.h"
 #include "app/bench/growth_bench.h"
 #include "app/bench/ray_kinds_bench.h"
 #include "app/bench/same_tree.h"
-#include "app/io/scene_files.h"
 #include "app/bench/stability_bench.h"
+#include "app/io/scene_files.h"
 #include "app/io/stats_json.h"
 #include "tracer/base/error.h"
 #include "tracer/image/image_error.h"
@@ -45,7 +45,7 @@ struct StageRow {
   Timing timing;
   tracer::FrameStats frame;
   long differing_pixels;
-  bool exact = true;                // the structure promises the sequential image
+  bool exact = true;                 // the structure promises the sequential image
   tracer::ImageError image_error{};  // against the reference, for a structure that is not exact
 };
 
@@ -193,7 +193,9 @@ int run_bench_command(const BenchCommand& command) {
       row.differing_pixels = tracer::count_differing_pixels(image, reference);
       row.exact = tracer::find_accel(stage->accel)->exact;
       if (row.exact) all_match = all_match && row.differing_pixels == 0;
-      if (!row.exact) row.image_error = tracer::measure_error(tracer::to_display(image), tracer::to_display(reference));
+      if (!row.exact)
+        row.image_error =
+            tracer::measure_error(tracer::to_display(image), tracer::to_display(reference));
       rows.push_back(row);
       timed.push_back(std::move(t));
     }
@@ -252,16 +254,17 @@ int run_bench_command(const BenchCommand& command) {
         std::snprintf(report_ms_text, sizeof report_ms_text, "%.0f", row.stage->report_ms);
         std::snprintf(report_speedup_text, sizeof report_speedup_text, "%.2fx", report_speedup);
       }
-      std::printf("| %s | %s + %s | %d | %d | %.1f | %.1f | %s | %.2f | %.1f | %s | %s | %s | %s |\n",
-                  row.stage->name, row.stage->accel, row.stage->scheduler, row.threads,
-                  row.timing.runs, row.timing.best_ms, row.timing.median_ms, speedup_text, mrays,
-                  per_triangle, embree_text, check, report_ms_text, report_speedup_text);
-      csv << "stages," << row.stage->name << "," << row.stage->accel << ","
-          << row.stage->scheduler << "," << row.threads << "," << base.width << "," << base.height
-          << "," << row.timing.runs << "," << row.timing.best_ms << "," << row.timing.median_ms
-          << "," << (sequential ? speedup : 0.0) << "," << mrays << "," << row.frame.rays.total()
-          << "," << row.differing_pixels << "," << row.stage->report_ms << "," << report_speedup
-          << "," << per_triangle << "," << to_embree << "\n";
+      std::printf(
+          "| %s | %s + %s | %d | %d | %.1f | %.1f | %s | %.2f | %.1f | %s | %s | %s | %s |\n",
+          row.stage->name, row.stage->accel, row.stage->scheduler, row.threads, row.timing.runs,
+          row.timing.best_ms, row.timing.median_ms, speedup_text, mrays, per_triangle, embree_text,
+          check, report_ms_text, report_speedup_text);
+      csv << "stages," << row.stage->name << "," << row.stage->accel << "," << row.stage->scheduler
+          << "," << row.threads << "," << base.width << "," << base.height << "," << row.timing.runs
+          << "," << row.timing.best_ms << "," << row.timing.median_ms << ","
+          << (sequential ? speedup : 0.0) << "," << mrays << "," << row.frame.rays.total() << ","
+          << row.differing_pixels << "," << row.stage->report_ms << "," << report_speedup << ","
+          << per_triangle << "," << to_embree << "\n";
     }
     if (!rows.empty()) {
       const tracer::RayCounts& r = rows.front().frame.rays;
@@ -316,12 +319,14 @@ int run_bench_command(const BenchCommand& command) {
     std::fprintf(stderr, "\n");
     std::printf("## Schedulers on %s (k-best of %d, %dx%d, timed round-robin)\n\n",
                 command.scheduler_structure.c_str(), command.k, base.width, base.height);
-    std::printf("| scheduler | threads | best ms | median ms | scaling |\n|---|---:|---:|---:|---:|\n");
+    std::printf(
+        "| scheduler | threads | best ms | median ms | scaling |\n|---|---:|---:|---:|---:|\n");
     for (const Timed& t : timed) {
       const Timing timing = summarise(t.samples);
       double one_thread_ms = 0.0;
       for (const Timed& u : timed)
-        if (u.label == t.label && u.settings.threads == 1) one_thread_ms = summarise(u.samples).best_ms;
+        if (u.label == t.label && u.settings.threads == 1)
+          one_thread_ms = summarise(u.samples).best_ms;
       std::printf("| %s | %d | %.1f | %.1f | %.2fx |\n", t.label.c_str(), t.settings.threads,
                   timing.best_ms, timing.median_ms, one_thread_ms / timing.best_ms);
       csv << "schedulers," << t.label << "," << command.scheduler_structure << "," << t.label << ","
@@ -368,10 +373,13 @@ int run_bench_command(const BenchCommand& command) {
         std::printf("| %s | %s | %d | %.2f | %.2f | %d | %zu | %zu | %.1f | %s |\n", kind.name,
                     kind.uses_tree_settings ? tracer::build_mode_name(mode) : "its own", t.runs,
                     t.best_ms, t.median_ms, stats.depth_limit, stats.nodes, stats.leaves,
-                    per_triangle, !same ? "-" : *same ? "yes" : "NO");
-        csv << "build," << tracer::build_mode_name(mode) << "," << kind.name << ",,,,,"
-            << t.runs << "," << t.best_ms << "," << t.median_ms << ",,,,,"
-            << (same.value_or(true) ? 0 : 1) << ",,," << per_triangle << ",\n";
+                    per_triangle,
+                    !same   ? "-"
+                    : *same ? "yes"
+                            : "NO");
+        csv << "build," << tracer::build_mode_name(mode) << "," << kind.name << ",,,,," << t.runs
+            << "," << t.best_ms << "," << t.median_ms << ",,,,," << (same.value_or(true) ? 0 : 1)
+            << ",,," << per_triangle << ",\n";
       }
     }
     std::printf("\nThe report: 22 ms sequential for its octree; its parallel build lost a box.\n");

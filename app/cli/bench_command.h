@@ -22,9 +22,9 @@ struct BenchCommand {
   size_t growth_triangles = 1000000;         // the growth table's generated sphere (about)
   std::string csv_path;
   std::string reference_stage = "sequential";  // whose image the others must equal
-  bool accuracy = false;   // speed against accuracy instead (accuracy_bench.h)
-  bool stability = false;  // the failure scenarios instead (stability_bench.h)
-  bool quick = false;      // --stability: the tests' smaller cases
+  bool accuracy = false;                       // speed against accuracy instead (accuracy_bench.h)
+  bool stability = false;                      // the failure scenarios instead (stability_bench.h)
+  bool quick = false;                          // --stability: the tests' smaller cases
   CLI::App* command = nullptr;
 };
 

@@ -68,7 +68,8 @@ void add_render_options(CLI::App& command, RenderOptions& o, OptionSet set) {
   command.add_option("--up", o.up, "Camera up vector x,y,z")->delimiter(',')->expected(3);
   command.add_option("--fov", o.fov, "Vertical field of view, degrees")->default_str("45");
   command.add_option("--light", o.lights, "Point light x,y,z[,intensity] (repeatable)");
-  command.add_option("--bounces,--max-depth", s.bounces, "Mirror/glass bounces after the primary hit")
+  command
+      .add_option("--bounces,--max-depth", s.bounces, "Mirror/glass bounces after the primary hit")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
   command.add_option("--spp", s.spp, "Samples per pixel (correlated multi-jittered)")
@@ -92,8 +93,7 @@ void add_render_options(CLI::App& command, RenderOptions& o, OptionSet set) {
   if (set == OptionSet::render) {
     command.add_option("--stage", o.stage, "Optimisation stage: " + tracer::stage_names())
         ->default_str("octree");
-    command.add_option("--accel", o.accel,
-                       "Acceleration structure: " + tracer::accel_names());
+    command.add_option("--accel", o.accel, "Acceleration structure: " + tracer::accel_names());
     command.add_option("--scheduler", o.scheduler, "Scheduler: " + tracer::scheduler_names());
   }
 }

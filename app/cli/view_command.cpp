@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "app/display/display_error.h"
 #include "app/cli/render_command.h"
+#include "app/display/display_error.h"
 #include "app/io/scene_files.h"
 #include "app/viewer/viewer_session.h"
 #include "app/window/viewer_window.h"

@@ -74,8 +74,7 @@ void stage_section(ViewerSession& session, const PanelChoices& choices) {
   if (preset && preset->report_ms > 0)
     ImGui::TextColored(kDimColour, "report: %.0f ms (1024x768, CornellBox-Water)",
                        preset->report_ms);
-  name_combo("structure", s.accel, choices.structures, s.accel.c_str(),
-             structure_summary);
+  name_combo("structure", s.accel, choices.structures, s.accel.c_str(), structure_summary);
   name_combo("scheduler", s.scheduler, choices.schedulers, s.scheduler.c_str(), scheduler_summary);
 
   const tracer::SchedulerKind* scheduler = tracer::find_scheduler(s.scheduler);
@@ -95,11 +94,10 @@ void stage_section(ViewerSession& session, const PanelChoices& choices) {
   char depth_format[48] = "%d";
   if (s.bvh_depth < 0) {
     const auto& last = session.last_complete();
-    const int automatic =
-        last && last->settings.bvh_depth < 0 ? last->stats.accel.depth_limit
-        : session.scene()
-            ? tracer::auto_octree_depth(session.scene()->triangle_count(), s.leaf_size)
-            : 0;
+    const int automatic = last && last->settings.bvh_depth < 0 ? last->stats.accel.depth_limit
+                          : session.scene()                    ? tracer::auto_octree_depth(
+                                                                     session.scene()->triangle_count(), s.leaf_size)
+                                            : 0;
     std::snprintf(depth_format, sizeof depth_format, "auto (%d)", automatic);
   }
   ImGui::SliderInt("BVH depth", &s.bvh_depth, -1, tracer::kMaxOctreeDepth, depth_format,

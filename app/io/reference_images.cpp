@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "tracer/render/area_lights.h"
 #include "tracer/base/error.h"
+#include "tracer/render/area_lights.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/sample_stream.h"
 

@@ -14,8 +14,8 @@
 #include <optional>
 #include <string>
 
-#include "tracer/render/background_renderer.h"
 #include "tracer/image/image_error.h"
+#include "tracer/render/background_renderer.h"
 #include "tracer/render/progressive_accumulator.h"
 #include "tracer/render/render_settings.h"
 #include "tracer/scene/scene.h"

@@ -7,10 +7,10 @@
 #include <filesystem>
 
 #include "app/io/scene_files.h"
-#include "tracer/geometry/camera.h"
 #include "tracer/base/error.h"
-#include "tracer/scene/obj_loader.h"
+#include "tracer/geometry/camera.h"
 #include "tracer/render/stage_table.h"
+#include "tracer/scene/obj_loader.h"
 
 namespace tracelab {
 namespace {

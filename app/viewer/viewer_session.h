@@ -10,15 +10,15 @@
 #include <string>
 #include <vector>
 
-#include "app/viewer/accuracy_points.h"
 #include "app/io/reference_images.h"
+#include "app/viewer/accuracy_points.h"
 #include "app/viewer/view_reference.h"
-#include "tracer/render/background_renderer.h"
 #include "tracer/image/image.h"
+#include "tracer/render/background_renderer.h"
 #include "tracer/render/progressive_accumulator.h"
 #include "tracer/render/render_settings.h"
-#include "tracer/scene/scene.h"
 #include "tracer/render/traversal_image.h"
+#include "tracer/scene/scene.h"
 
 namespace tracelab {
 

@@ -11,7 +11,7 @@ namespace tracelab {
 struct WindowOptions {
   int width = 1280;
   int height = 800;
-  int frames = 0;           // > 0: exit after this many complete frames
+  int frames = 0;  // > 0: exit after this many complete frames
   // Scripted: the frames are accumulated passes of one frame (and the run
   // also waits for the reference's first pass); otherwise pass 0, N times.
   bool accumulate = false;

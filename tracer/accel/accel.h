@@ -11,13 +11,13 @@
 namespace tracer {
 
 struct AccelStats {
-  size_t nodes = 0;                 // 0 for the brute-force structures
+  size_t nodes = 0;  // 0 for the brute-force structures
   size_t leaves = 0;
   size_t max_leaf_triangles = 0;
-  size_t triangle_references = 0;   // a triangle in several leaves counts each time
-  int depth = 0;                    // deepest leaf (root = 0)
-  int depth_limit = 0;              // the limit the build used
-  size_t bytes = 0;                 // nodes, index lists and the triangle layout
+  size_t triangle_references = 0;  // a triangle in several leaves counts each time
+  int depth = 0;                   // deepest leaf (root = 0)
+  int depth_limit = 0;             // the limit the build used
+  size_t bytes = 0;                // nodes, index lists and the triangle layout
 };
 
 class Accel {

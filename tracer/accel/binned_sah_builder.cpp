@@ -6,12 +6,11 @@
 #include <cmath>
 #include <cstring>
 #include <future>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <memory>
 #include <system_error>
 #include <utility>
-
-#include <glm/common.hpp>
-#include <glm/geometric.hpp>
 
 namespace tracer {
 namespace {
@@ -51,9 +50,9 @@ struct Box4 {
   // operations in its order, (x y + y z) + z x, three lanes at once.
   float half_area() const {
     const __m128 e = _mm_sub_ps(hi(), lo());
-    const __m128 rotated = _mm_shuffle_ps(e, e, _MM_SHUFFLE(3, 0, 2, 1));  // y z x
-    const __m128 products = _mm_mul_ps(e, rotated);                         // xy yz zx
-    const __m128 sum = _mm_add_ss(products, _mm_movehdup_ps(products));     // xy + yz
+    const __m128 rotated = _mm_shuffle_ps(e, e, _MM_SHUFFLE(3, 0, 2, 1));      // y z x
+    const __m128 products = _mm_mul_ps(e, rotated);                            // xy yz zx
+    const __m128 sum = _mm_add_ss(products, _mm_movehdup_ps(products));        // xy + yz
     return _mm_cvtss_f32(_mm_add_ss(sum, _mm_movehl_ps(products, products)));  // + zx
   }
   Aabb to_aabb() const {
@@ -101,9 +100,8 @@ struct Binning {
     alignas(16) float extent[4], s[4];
     _mm_store_ps(extent, _mm_sub_ps(centroids.hi(), centroids.lo()));
     for (int axis = 0; axis < 4; ++axis) {
-      const float k = axis < 3 && extent[axis] > 0.0f
-                          ? float(bins) * (1.0f - 1e-6f) / extent[axis]
-                          : 0.0f;
+      const float k =
+          axis < 3 && extent[axis] > 0.0f ? float(bins) * (1.0f - 1e-6f) / extent[axis] : 0.0f;
       s[axis] = std::isfinite(k) ? k : 0.0f;  // a denormal extent: one bin, no split there
     }
     scale = _mm_load_ps(s);
@@ -233,16 +231,15 @@ class Build {
         built[side] = build_node(chunk, children[side]);
         continue;
       }
-      Chunk* linked = chunk.children.emplace_back(pair, side, std::make_unique<Chunk>())
-                          .chunk.get();
+      Chunk* linked =
+          chunk.children.emplace_back(pair, side, std::make_unique<Chunk>()).chunk.get();
       const NodeInput& input = children[side];
       // The left chunk on another thread, the right one here: the parent
       // thread never idles. The tasks write disjoint ranges of refs_.
       if (side == 0 && config_.build == BuildMode::parallel) {
         try {
-          left_task = std::async(std::launch::async, [this, linked, input] {
-            build_chunk(*linked, input);
-          });
+          left_task = std::async(std::launch::async,
+                                 [this, linked, input] { build_chunk(*linked, input); });
           continue;
         } catch (const std::system_error&) {
           // the system refused a thread: build it here
@@ -365,8 +362,8 @@ class Build {
         count += bin_counts[axis][b];
         if (count == 0 || right_count[b] == 0) continue;
         const float cost =
-            config_.traversal_cost +
-            to_probability * (grow.half_area() * float(count) + right_area[b] * float(right_count[b]));
+            config_.traversal_cost + to_probability * (grow.half_area() * float(count) +
+                                                       right_area[b] * float(right_count[b]));
         if (cost < best.cost) {
           best = {true, axis, b, cost, grow, right_box[b]};
         }

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "tracer/geometry/aabb.h"
 #include "tracer/base/huge_page_vector.h"
+#include "tracer/geometry/aabb.h"
 
 namespace tracer {
 

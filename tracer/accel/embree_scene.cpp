@@ -1,9 +1,9 @@
 #include "tracer/accel/embree_scene.h"
 
+#include <embree3/rtcore.h>
+
 #include <cmath>
 #include <string>
-
-#include <embree3/rtcore.h>
 
 #include "tracer/base/error.h"
 
@@ -113,8 +113,7 @@ bool EmbreeScene::occluded(const Ray& ray, TraversalCounters&) const {
   return query.tfar == -kInfinity;  // Embree's mark for "something was hit"
 }
 
-void EmbreeScene::closest_hit_packet(const RayPacket& packet, Hit* hits,
-                                     TraversalCounters&) const {
+void EmbreeScene::closest_hit_packet(const RayPacket& packet, Hit* hits, TraversalCounters&) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // camera rays of one 4x2 block
@@ -149,7 +148,8 @@ void EmbreeScene::closest_hit_packet(const RayPacket& packet, Hit* hits,
 AccelStats EmbreeScene::stats() const {
   AccelStats s;
   s.triangle_references = triangle_ids_.size();
-  s.bytes = size_t(std::max(0LL, allocated_bytes_.load())) + triangle_ids_.size() * sizeof(uint32_t);
+  s.bytes =
+      size_t(std::max(0LL, allocated_bytes_.load())) + triangle_ids_.size() * sizeof(uint32_t);
   return s;
 }
 

@@ -1,6 +1,5 @@
 #include "tracer/accel/flat_triangles.h"
 
-
 namespace tracer {
 
 FlatTriangleArrays::FlatTriangleArrays(const Scene& scene) {
@@ -40,7 +39,7 @@ bool FlatTriangles::occluded(const Ray& ray, TraversalCounters& counters) const 
   for (uint32_t id = 0; id < n; ++id) {
     ++counters.triangles_tested;
     if (watertight_ ? watertight_->test_occluded(sheared, id, ray.t_max)
-                : triangles_.test_occluded(ray, id))
+                    : triangles_.test_occluded(ray, id))
       return true;
   }
   return false;

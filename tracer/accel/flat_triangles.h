@@ -3,17 +3,15 @@
 // structure of arrays (v0, e1 = v1 - v0, e2 = v2 - v0) so the edges are formed
 // once, not per ray. The octree copies its leaves' triangles from it.
 #include <cstdint>
-#include <vector>
-
 #include <glm/vec3.hpp>
-
 #include <memory>
+#include <vector>
 
 #include "tracer/accel/accel.h"
 #include "tracer/accel/intersector.h"
-#include "tracer/scene/scene.h"
-#include "tracer/geometry/triangle_intersect.h"
 #include "tracer/accel/watertight_triangles.h"
+#include "tracer/geometry/triangle_intersect.h"
+#include "tracer/scene/scene.h"
 
 namespace tracer {
 
@@ -51,7 +49,8 @@ struct FlatTriangleArrays {
 
 class FlatTriangles final : public Accel {
  public:
-  explicit FlatTriangles(const Scene& scene, Intersector intersector = Intersector::moller_trumbore);
+  explicit FlatTriangles(const Scene& scene,
+                         Intersector intersector = Intersector::moller_trumbore);
   Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
   bool occluded(const Ray& ray, TraversalCounters& counters) const override;
   AccelStats stats() const override;

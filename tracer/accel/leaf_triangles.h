@@ -9,9 +9,9 @@
 #include "tracer/accel/build_mode.h"
 #include "tracer/base/huge_page_vector.h"
 #include "tracer/geometry/ray.h"
-#include "tracer/scene/scene.h"
 #include "tracer/geometry/triangle_intersect.h"
 #include "tracer/geometry/triangle_intersect8.h"
+#include "tracer/scene/scene.h"
 
 namespace tracer {
 
@@ -67,8 +67,8 @@ inline void LeafTriangles::closest_in_range(const Ray& ray, uint32_t first, uint
   const uint32_t end = first + count;
   for (; first < end; first += 8) {
     TriangleHits8 hits;
-    uint32_t mask = intersect_lanes(ray, leaf_lanes::load(*this, first), hits) &
-                    leaf_lanes::mask(end - first);
+    uint32_t mask =
+        intersect_lanes(ray, leaf_lanes::load(*this, first), hits) & leaf_lanes::mask(end - first);
     for (; mask != 0; mask &= mask - 1) {
       const int lane = __builtin_ctz(mask);
       const uint32_t id = order_[first + uint32_t(lane)];
@@ -81,8 +81,8 @@ inline bool LeafTriangles::any_in_range(const Ray& ray, uint32_t first, uint32_t
   const uint32_t end = first + count;
   for (; first < end; first += 8) {
     TriangleHits8 hits;
-    uint32_t mask = intersect_lanes(ray, leaf_lanes::load(*this, first), hits) &
-                    leaf_lanes::mask(end - first);
+    uint32_t mask =
+        intersect_lanes(ray, leaf_lanes::load(*this, first), hits) & leaf_lanes::mask(end - first);
     for (; mask != 0; mask &= mask - 1)
       if (hits.t[__builtin_ctz(mask)] < ray.t_max) return true;
   }

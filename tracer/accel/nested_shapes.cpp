@@ -1,6 +1,5 @@
 #include "tracer/accel/nested_shapes.h"
 
-
 #include "tracer/geometry/triangle_intersect.h"
 #include "tracer/geometry/watertight_intersect.h"
 
@@ -26,10 +25,10 @@ Hit NestedShapes::closest_hit(const Ray& ray, TraversalCounters& counters) const
       // The edges are formed here, as the report did, with the same float
       // subtraction the flat layout does once at build time.
       TriangleHit h;
-      const bool hit = watertight_ ? intersect_triangle_watertight(sheared, tri.v0, tri.v1, tri.v2, h)
-                               : intersect_triangle(ray, tri.v0, tri.v1 - tri.v0, tri.v2 - tri.v0, h);
-      if (hit && is_closer(h.t, tri.id, best))
-        best = {h.t, tri.id, h.u, h.v};
+      const bool hit = watertight_
+                           ? intersect_triangle_watertight(sheared, tri.v0, tri.v1, tri.v2, h)
+                           : intersect_triangle(ray, tri.v0, tri.v1 - tri.v0, tri.v2 - tri.v0, h);
+      if (hit && is_closer(h.t, tri.id, best)) best = {h.t, tri.id, h.u, h.v};
     }
   }
   return best;
@@ -41,8 +40,9 @@ bool NestedShapes::occluded(const Ray& ray, TraversalCounters& counters) const {
     for (const Triangle& tri : shape.triangles) {
       ++counters.triangles_tested;
       TriangleHit h;
-      const bool hit = watertight_ ? intersect_triangle_watertight(sheared, tri.v0, tri.v1, tri.v2, h)
-                               : intersect_triangle(ray, tri.v0, tri.v1 - tri.v0, tri.v2 - tri.v0, h);
+      const bool hit = watertight_
+                           ? intersect_triangle_watertight(sheared, tri.v0, tri.v1, tri.v2, h)
+                           : intersect_triangle(ray, tri.v0, tri.v1 - tri.v0, tri.v2 - tri.v0, h);
       if (hit && h.t < ray.t_max) return true;
     }
   }

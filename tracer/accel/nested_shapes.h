@@ -2,9 +2,8 @@
 // The report's scene layout (stages 1-3): a list of shapes, each a list of
 // triangles with their own three corners. Brute force: every ray tests every
 // triangle of every shape.
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "tracer/accel/accel.h"
 #include "tracer/accel/intersector.h"

@@ -4,11 +4,10 @@
 #include <array>
 #include <cmath>
 #include <future>
-#include <memory>
-#include <system_error>
-
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <memory>
+#include <system_error>
 
 #include "tracer/geometry/triangle_box_overlap.h"
 
@@ -31,7 +30,7 @@ struct BuildNode {
   Aabb bounds;  // what of the cell the triangles below can reach: see tighten()
   std::vector<uint32_t> triangles;
   std::vector<std::unique_ptr<BuildNode>> children;  // octant order, empty ones dropped
-  int octant = 0;  // which octant of its parent's cell this is
+  int octant = 0;                                    // which octant of its parent's cell this is
   // Nodes plus leaf triangle references this subtree may hold (see subdivide()).
   size_t budget = 0;
 };

@@ -10,21 +10,21 @@
 #include <memory>
 #include <vector>
 
-#include "tracer/geometry/aabb.h"
 #include "tracer/accel/accel.h"
 #include "tracer/accel/build_mode.h"
 #include "tracer/accel/child_boxes.h"
 #include "tracer/accel/flat_triangles.h"
 #include "tracer/accel/intersector.h"
-#include "tracer/scene/scene.h"
-#include "tracer/geometry/triangle_intersect8.h"
 #include "tracer/accel/watertight_triangles.h"
+#include "tracer/geometry/aabb.h"
+#include "tracer/geometry/triangle_intersect8.h"
+#include "tracer/scene/scene.h"
 
 namespace tracer {
 
 struct OctreeSettings {
-  int bvh_depth = -1;           // depth limit; -1: auto_octree_depth(); 0: the root is the only leaf
-  int max_leaf_triangles = 8;   // a box with this many or fewer triangles is a leaf
+  int bvh_depth = -1;          // depth limit; -1: auto_octree_depth(); 0: the root is the only leaf
+  int max_leaf_triangles = 8;  // a box with this many or fewer triangles is a leaf
   float min_box_fraction = 1.0f / 4096.0f;  // stop below this share of the root's largest edge
   BuildMode build = BuildMode::sequential;
   int parallel_task_depth = 1;  // std::async tasks for the root's 8 children (more lose on 2 cores)
@@ -45,12 +45,12 @@ int auto_octree_depth(size_t triangles, int max_leaf_triangles);
 class OctreeBvh final : public Accel {
  public:
   struct Node {
-    Aabb box;  // the octree cell, padded (traversal tests the tighter child_boxes_)
-    uint32_t first = 0;  // first child (inner node) or first entry of leaf_triangles_ (leaf)
-    uint32_t block = 0;  // inner: index into child_boxes_; leaf: first of its packets_
+    Aabb box;                 // the octree cell, padded (traversal tests the tighter child_boxes_)
+    uint32_t first = 0;       // first child (inner node) or first entry of leaf_triangles_ (leaf)
+    uint32_t block = 0;       // inner: index into child_boxes_; leaf: first of its packets_
     uint32_t count : 26 = 0;  // children or triangles
     uint32_t is_leaf : 1 = 0;
-    uint32_t depth : 5 = 0;   // root = 0
+    uint32_t depth : 5 = 0;  // root = 0
     bool operator==(const Node&) const = default;
   };
 

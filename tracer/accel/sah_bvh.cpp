@@ -4,8 +4,7 @@
 
 namespace tracer {
 
-SahBvh::SahBvh(const Scene& scene, const BinnedSahBuilder::Config& config,
-               Intersector intersector)
+SahBvh::SahBvh(const Scene& scene, const BinnedSahBuilder::Config& config, Intersector intersector)
     : tree_(BinnedSahBuilder(config).build(scene)),
       triangles_(scene, tree_.triangle_order, config.build),
       depth_limit_(BinnedSahBuilder(config).depth_limit()) {
@@ -93,8 +92,8 @@ bool SahBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
     if (node->is_leaf()) {
       counters.triangles_tested += node->count;
       if (watertight_ ? watertight_->any_of(sheared, &triangles_.order()[node->first], node->count,
-                                        ray.t_max)
-                  : triangles_.any_in_range(ray, node->first, node->count))
+                                            ray.t_max)
+                      : triangles_.any_in_range(ray, node->first, node->count))
         return true;
     } else {
       // Any hit will do. The farther child first: a shadow ray starts on a

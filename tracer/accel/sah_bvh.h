@@ -15,8 +15,8 @@
 #include "tracer/accel/bvh_node.h"
 #include "tracer/accel/intersector.h"
 #include "tracer/accel/leaf_triangles.h"
-#include "tracer/scene/scene.h"
 #include "tracer/accel/watertight_triangles.h"
+#include "tracer/scene/scene.h"
 
 namespace tracer {
 

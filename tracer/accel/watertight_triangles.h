@@ -5,13 +5,12 @@
 // keeps one of these beside its own layout and tests its leaves' ids here
 // instead of with its Moller-Trumbore layout; its tree is unchanged.
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <vector>
 
-#include <glm/vec3.hpp>
-
 #include "tracer/geometry/ray.h"
-#include "tracer/scene/scene.h"
 #include "tracer/geometry/watertight_intersect.h"
+#include "tracer/scene/scene.h"
 
 namespace tracer {
 

@@ -130,7 +130,7 @@ struct StackEntry {
 
 // Every wide level may leave Width - 1 siblings behind.
 template <int Width>
-constexpr int kStackSize = kMaxBinaryBvhDepth * (Width - 1) + Width + 1;
+constexpr int kStackSize = kMaxBinaryBvhDepth*(Width - 1) + Width + 1;
 
 }  // namespace
 

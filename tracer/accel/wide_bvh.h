@@ -21,9 +21,9 @@
 #include "tracer/accel/binned_sah_builder.h"
 #include "tracer/accel/intersector.h"
 #include "tracer/accel/leaf_triangles.h"
-#include "tracer/scene/scene.h"
 #include "tracer/accel/watertight_triangles.h"
 #include "tracer/accel/wide_bvh_collapse.h"
+#include "tracer/scene/scene.h"
 
 namespace tracer {
 

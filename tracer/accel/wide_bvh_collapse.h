@@ -23,7 +23,7 @@ namespace tracer {
 template <int Width>
 struct alignas(32) WideNode {
   static constexpr int kWidth = Width;
-  float lo[3][Width];     // [axis][lane]
+  float lo[3][Width];  // [axis][lane]
   float hi[3][Width];
   uint32_t child[Width];  // inner child: its node index; leaf: its first leaf triangle
   uint32_t count[Width];  // leaf: its triangles (at least 1); inner child or unused lane: 0
@@ -36,7 +36,7 @@ static_assert(sizeof(WideNode<8>) == 256 && sizeof(WideNode<4>) == 128);
 template <int Width>
 struct WideTree {
   HugePageVector<WideNode<Width>> nodes;  // nodes[0] is the root; empty when nothing can be hit
-  int depth = 0;                       // deepest wide leaf (children of the root: 1)
+  int depth = 0;                          // deepest wide leaf (children of the root: 1)
   size_t leaves = 0;
   size_t max_leaf_triangles = 0;
   bool operator==(const WideTree&) const = default;

@@ -1,7 +1,6 @@
 #pragma once
 // Axis-aligned bounding box and the slab test against a ray.
 #include <cmath>
-
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
 
@@ -28,8 +27,8 @@ struct Aabb {
   // having zero width, which the slab test would handle badly.
   Aabb padded(float margin) const { return {lo - glm::vec3(margin), hi + glm::vec3(margin)}; }
   bool contains(const Aabb& b) const {
-    return lo.x <= b.lo.x && lo.y <= b.lo.y && lo.z <= b.lo.z && hi.x >= b.hi.x &&
-           hi.y >= b.hi.y && hi.z >= b.hi.z;
+    return lo.x <= b.lo.x && lo.y <= b.lo.y && lo.z <= b.lo.z && hi.x >= b.hi.x && hi.y >= b.hi.y &&
+           hi.z >= b.hi.z;
   }
   bool operator==(const Aabb&) const = default;
 };
@@ -41,8 +40,7 @@ struct RayBoxQuery {
   bool negative[3];         // sign of inv_direction, so -0.0 counts as negative
   int sign_octant = 0;      // bit i set when negative[i]: picks an octree's visiting order
 
-  explicit RayBoxQuery(const Ray& ray)
-      : origin(ray.origin), inv_direction(1.0f / ray.direction) {
+  explicit RayBoxQuery(const Ray& ray) : origin(ray.origin), inv_direction(1.0f / ray.direction) {
     for (int axis = 0; axis < 3; ++axis) {
       negative[axis] = std::signbit(inv_direction[axis]);
       sign_octant |= negative[axis] ? 1 << axis : 0;

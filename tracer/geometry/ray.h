@@ -2,9 +2,8 @@
 // A ray and the closest hit found along it.
 #include <bit>
 #include <cstdint>
-#include <limits>
-
 #include <glm/vec3.hpp>
+#include <limits>
 
 namespace tracer {
 
@@ -14,8 +13,8 @@ inline constexpr uint32_t kNoTriangle = std::numeric_limits<uint32_t>::max();
 struct Ray {
   glm::vec3 origin{0.0f};
   glm::vec3 direction{0.0f, 0.0f, -1.0f};  // need not be normalised
-  float t_min = 0.0f;                       // hits at t <= t_min are ignored
-  float t_max = kInfinity;                  // shadow rays: the distance to the light
+  float t_min = 0.0f;                      // hits at t <= t_min are ignored
+  float t_max = kInfinity;                 // shadow rays: the distance to the light
 };
 
 struct Hit {

@@ -4,7 +4,6 @@
 // calls this function with the same (v0, e1 = v1 - v0, e2 = v2 - v0), so every
 // stage computes the same t, u and v for the same ray, bit for bit.
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "tracer/geometry/ray.h"

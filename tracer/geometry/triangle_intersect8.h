@@ -4,7 +4,6 @@
 // cross and dot products as glm writes them, no FMA), so a lane's t, u and v
 // are bit for bit what intersect_triangle() computes for that triangle.
 #include <cstdint>
-
 #include <glm/vec3.hpp>
 
 #include "tracer/geometry/ray.h"

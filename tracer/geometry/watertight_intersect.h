@@ -21,7 +21,7 @@ namespace tracer {
 
 // What the test precomputes once per ray.
 struct ShearedRay {
-  int kx = 0, ky = 1, kz = 2;          // the axes, kz where the direction is largest
+  int kx = 0, ky = 1, kz = 2;             // the axes, kz where the direction is largest
   float sx = 0.0f, sy = 0.0f, sz = 0.0f;  // the shear
   glm::vec3 origin{0.0f};
   float t_min = 0.0f;

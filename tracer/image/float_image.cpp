@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "tracer/image/atomic_file.h"
 #include "tracer/base/error.h"
+#include "tracer/image/atomic_file.h"
 
 namespace tracer {
 

@@ -18,8 +18,8 @@
 #include "tracer/image/image.h"
 #include "tracer/render/render_settings.h"
 #include "tracer/render/renderer.h"
-#include "tracer/scene/scene.h"
 #include "tracer/render/traversal_image.h"
+#include "tracer/scene/scene.h"
 
 namespace tracer {
 

@@ -9,9 +9,9 @@
 #include <mutex>
 #include <vector>
 
-#include "tracer/geometry/camera.h"
-#include "tracer/base/error.h"
 #include "tracer/accel/octree_bvh.h"
+#include "tracer/base/error.h"
+#include "tracer/geometry/camera.h"
 #include "tracer/render/pixel_samples.h"
 #include "tracer/render/sample_stream.h"
 #include "tracer/render/stage_table.h"
@@ -36,8 +36,8 @@ bool finite(const glm::vec3& v) {
 
 // The primary hits of rows y and y + 1 (if inside rect) in 4x2 packets, row
 // by row into band (width rect.x1 - rect.x0).
-void trace_primary_band(const Accel& accel, const Camera& camera, const PixelRect& rect,
-                        int y, std::vector<Hit>& band, TraversalCounters& traversal) {
+void trace_primary_band(const Accel& accel, const Camera& camera, const PixelRect& rect, int y,
+                        std::vector<Hit>& band, TraversalCounters& traversal) {
   const int width = rect.x1 - rect.x0;
   const int rows = std::min(2, rect.y1 - y);
   band.resize(size_t(width) * 2);
@@ -83,9 +83,8 @@ void validate_settings(const RenderSettings& s) {
   require(s.pass >= 0 && (int64_t(s.pass) + 1) * int64_t(s.spp) <= int64_t(INT32_MAX),
           "pass " + std::to_string(s.pass) + " at " + std::to_string(s.spp) +
               " spp: sample index out of range");
-  require(
-      find_accel(s.accel) != nullptr,
-      "--accel: unknown structure '" + s.accel + "' (known: " + accel_names() + ")");
+  require(find_accel(s.accel) != nullptr,
+          "--accel: unknown structure '" + s.accel + "' (known: " + accel_names() + ")");
   require(find_scheduler(s.scheduler) != nullptr, "--scheduler: unknown scheduler '" + s.scheduler +
                                                       "' (known: " + scheduler_names() + ")");
   require(std::isfinite(s.vertical_fov_degrees) && s.vertical_fov_degrees > 0.0f &&
@@ -209,7 +208,8 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
         const TraversalCounters before = traversal;
         glm::vec3 colour(0.0f);
         if (packets) {
-          const Hit& hit = band[size_t(y - band_y) * size_t(rect.x1 - rect.x0) + size_t(x - rect.x0)];
+          const Hit& hit =
+              band[size_t(y - band_y) * size_t(rect.x1 - rect.x0) + size_t(x - rect.x0)];
           colour = shader.shade_primary_hit(camera.primary_ray(x, y), hit, rays, traversal);
         } else if (!sampled) {
           colour = shader.trace_primary(camera.primary_ray(x, y), rays, traversal);

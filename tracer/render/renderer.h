@@ -8,14 +8,14 @@
 #include <string>
 
 #include "tracer/accel/accel.h"
-#include "tracer/render/area_lights.h"
 #include "tracer/image/float_image.h"
 #include "tracer/image/image.h"
+#include "tracer/render/area_lights.h"
 #include "tracer/render/render_settings.h"
-#include "tracer/scene/scene.h"
-#include "tracer/schedule/scheduler.h"
 #include "tracer/render/traversal_image.h"
 #include "tracer/render/whitted_shader.h"
+#include "tracer/scene/scene.h"
+#include "tracer/schedule/scheduler.h"
 
 namespace tracer {
 

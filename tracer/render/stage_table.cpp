@@ -6,9 +6,9 @@
 #include "tracer/accel/flat_triangles.h"
 #include "tracer/accel/nested_shapes.h"
 #include "tracer/accel/octree_bvh.h"
+#include "tracer/accel/sah_bvh.h"
 #include "tracer/schedule/queue_scheduler.h"
 #include "tracer/schedule/row_thread_scheduler.h"
-#include "tracer/accel/sah_bvh.h"
 #include "tracer/schedule/sequential_scheduler.h"
 #include "tracer/schedule/tile_scheduler.h"
 #if defined(TRACELAB_HAS_TBB)
@@ -44,16 +44,15 @@ std::unique_ptr<Accel> build_wide(const Scene& scene, const RenderSettings& s) {
 }
 
 constexpr AccelKind kAccels[] = {
-    {"nested", "the report's list of shapes, each a list of triangles; every ray tests all",
-     false, [](const Scene& scene, const RenderSettings& s) -> std::unique_ptr<Accel> {
+    {"nested", "the report's list of shapes, each a list of triangles; every ray tests all", false,
+     [](const Scene& scene, const RenderSettings& s) -> std::unique_ptr<Accel> {
        return std::make_unique<NestedShapes>(scene, s.intersector);
      }},
     {"flat", "one flat triangle array (structure of arrays); every ray tests all", false,
      [](const Scene& scene, const RenderSettings& s) -> std::unique_ptr<Accel> {
        return std::make_unique<FlatTriangles>(scene, s.intersector);
      }},
-    {"octree", "the report's BVH: octree of boxes, exact triangle-box overlap", true,
-     build_octree},
+    {"octree", "the report's BVH: octree of boxes, exact triangle-box overlap", true, build_octree},
     {"sah", "binary BVH, binned SAH (Wald 2007), nearer child first", true, build_sah},
     {"wide", "8-wide BVH collapsed from the SAH tree, all child boxes in one AVX pass", true,
      build_wide},
@@ -98,7 +97,8 @@ constexpr StagePreset kStages[] = {
     {"sah-tiles", "sah", "tiles", "SAH BVH, lock-free tiles, the calling thread works too", 0},
     {"wide", "wide", "tiles", "8-wide BVH collapsed from the SAH tree, lock-free tiles", 0},
 #if defined(TRACELAB_HAS_EMBREE)
-    {"embree", "embree", "tiles", "Intel Embree 3 on the same tiles and shading (not bit-exact)", 0},
+    {"embree", "embree", "tiles", "Intel Embree 3 on the same tiles and shading (not bit-exact)",
+     0},
 #endif
 };
 
@@ -122,9 +122,7 @@ std::span<const AccelKind> accel_kinds() { return kAccels; }
 std::span<const SchedulerKind> scheduler_kinds() { return kSchedulers; }
 std::span<const StagePreset> stage_presets() { return kStages; }
 
-const AccelKind* find_accel(const std::string& name) {
-  return find_row(accel_kinds(), name);
-}
+const AccelKind* find_accel(const std::string& name) { return find_row(accel_kinds(), name); }
 const SchedulerKind* find_scheduler(const std::string& name) {
   return find_row(scheduler_kinds(), name);
 }
@@ -132,8 +130,7 @@ const StagePreset* find_stage(const std::string& name) { return find_row(stage_p
 
 const StagePreset* stage_of(const RenderSettings& settings) {
   for (const StagePreset& stage : stage_presets())
-    if (settings.accel == stage.accel && settings.scheduler == stage.scheduler)
-      return &stage;
+    if (settings.accel == stage.accel && settings.scheduler == stage.scheduler) return &stage;
   return nullptr;
 }
 

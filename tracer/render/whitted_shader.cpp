@@ -111,8 +111,10 @@ glm::vec3 WhittedShader::shade(const Ray& ray, const Hit& hit, int depth, Path& 
     }
   }
   const float size = settings_.ray_offset * 1e4f;  // ray_offset is 1e-4 of the scene's size
-  const glm::vec3 above = offset_origin(settings_.offset, point, geometric, settings_.ray_offset, size);
-  const glm::vec3 below = offset_origin(settings_.offset, point, -geometric, settings_.ray_offset, size);
+  const glm::vec3 above =
+      offset_origin(settings_.offset, point, geometric, settings_.ray_offset, size);
+  const glm::vec3 below =
+      offset_origin(settings_.offset, point, -geometric, settings_.ray_offset, size);
 
   glm::vec3 colour = material.emission;
   if (material.diffuse != glm::vec3(0.0f))

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "tracer/accel/accel.h"
-#include "tracer/render/area_lights.h"
 #include "tracer/geometry/ray_offset.h"
+#include "tracer/render/area_lights.h"
 #include "tracer/render/sample_stream.h"
 #include "tracer/scene/scene.h"
 

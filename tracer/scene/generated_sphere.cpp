@@ -45,8 +45,8 @@ Scene generated_sphere_scene(const SphereSettings& sphere) {
 Scene with_generated_sphere(const Scene& base, const SphereSettings& sphere) {
   const std::vector<glm::vec3> corners = generated_sphere_corners(sphere);
   Scene scene = base;
-  scene.source = base.source + " + generated sphere, " + std::to_string(corners.size() / 3) +
-                 " triangles";
+  scene.source =
+      base.source + " + generated sphere, " + std::to_string(corners.size() / 3) + " triangles";
   const uint32_t material = uint32_t(scene.materials.size());
   scene.materials.push_back(default_material());
   const uint32_t shape = uint32_t(scene.shapes.size());
@@ -58,7 +58,8 @@ Scene with_generated_sphere(const Scene& base, const SphereSettings& sphere) {
   for (uint32_t i = 0; i < corners.size() / 3; ++i) {
     const uint32_t v = first_position + 3 * i;
     scene.shapes.back().triangles.push_back(uint32_t(scene.triangles.size()));
-    scene.triangles.push_back({{v, v + 1, v + 2}, {kNoNormal, kNoNormal, kNoNormal}, material, shape});
+    scene.triangles.push_back(
+        {{v, v + 1, v + 2}, {kNoNormal, kNoNormal, kNoNormal}, material, shape});
   }
   return scene;
 }

@@ -3,19 +3,18 @@
 // a million triangles with no file (the SAH build benchmark, and the bench's
 // growth table, which puts one inside CornellBox-Water).
 #include <cstddef>
+#include <glm/vec3.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "tracer/scene/scene.h"
 
 namespace tracer {
 
 struct SphereSettings {
-  size_t triangles = 1000000;           // about: 4 rings^2 - 4 rings (generated_sphere.cpp)
+  size_t triangles = 1000000;          // about: 4 rings^2 - 4 rings (generated_sphere.cpp)
   glm::vec3 center{0.0f, 0.5f, 0.0f};  // scene units
-  float radius = 0.3f;                  // scene units
+  float radius = 0.3f;                 // scene units
 };
 
 // Its corners, three per triangle, ring by ring from the top pole.

@@ -1,8 +1,7 @@
 #pragma once
 // The few material kinds the OBJ/MTL files we load actually use.
-#include <string>
-
 #include <glm/vec3.hpp>
+#include <string>
 
 namespace tracer {
 
@@ -15,9 +14,9 @@ enum class MaterialKind {
 struct Material {
   std::string name = "default";
   MaterialKind kind = MaterialKind::diffuse;
-  glm::vec3 diffuse{0.5f};         // Kd
-  glm::vec3 specular{0.0f};        // Ks: the mirror's reflectance
-  glm::vec3 emission{0.0f};        // Ke: shown as emitted colour
+  glm::vec3 diffuse{0.5f};           // Kd
+  glm::vec3 specular{0.0f};          // Ks: the mirror's reflectance
+  glm::vec3 emission{0.0f};          // Ke: shown as emitted colour
   float index_of_refraction = 1.5f;  // Ni, for dielectrics
 
   bool is_emissive() const { return emission.x > 0.0f || emission.y > 0.0f || emission.z > 0.0f; }

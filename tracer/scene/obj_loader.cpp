@@ -1,5 +1,7 @@
 #include "tracer/scene/obj_loader.h"
 
+#include <tiny_obj_loader.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -9,8 +11,6 @@
 #include <set>
 #include <sstream>
 #include <string_view>
-
-#include <tiny_obj_loader.h>
 
 #include "tracer/base/error.h"
 
@@ -72,17 +72,20 @@ void check_obj_lines(const std::string& path) {
     if (key == "v" || key == "vn" || key == "vt") {
       const size_t min_numbers = key == "vt" ? 1 : 3;
       if (words.size() - 1 < min_numbers)
-        fail(path, line, "malformed '" + std::string(key) + "' line: expected " +
-                             std::to_string(min_numbers) + " numbers");
+        fail(path, line,
+             "malformed '" + std::string(key) + "' line: expected " + std::to_string(min_numbers) +
+                 " numbers");
       const size_t checked = key == "vt" ? std::min<size_t>(words.size() - 1, 3) : 3;
       for (size_t i = 1; i <= checked; ++i) {
         float value = 0.0f;
         if (!parse_float(words[i], value))
-          fail(path, line, "malformed '" + std::string(key) + "' line: '" + std::string(words[i]) +
-                               "' is not a number");
+          fail(path, line,
+               "malformed '" + std::string(key) + "' line: '" + std::string(words[i]) +
+                   "' is not a number");
         if (!std::isfinite(value))
-          fail(path, line, "NaN or infinite value '" + std::string(words[i]) + "' in '" +
-                               std::string(key) + "' line");
+          fail(path, line,
+               "NaN or infinite value '" + std::string(words[i]) + "' in '" + std::string(key) +
+                   "' line");
       }
       (key == "v" ? positions : key == "vn" ? normals : texcoords).defined++;
     } else if (key == "f") {
@@ -106,8 +109,9 @@ void check_obj_lines(const std::string& path) {
           Count& count = *kinds[part];
           if (index < 0) {
             if (-index > count.defined)
-              fail(path, line, "face index " + std::to_string(index) + " is out of range (" +
-                                   std::to_string(count.defined) + " defined so far)");
+              fail(path, line,
+                   "face index " + std::to_string(index) + " is out of range (" +
+                       std::to_string(count.defined) + " defined so far)");
           } else if (index > count.defined) {
             count.forward_uses.emplace_back(line, index);
           }
@@ -119,8 +123,9 @@ void check_obj_lines(const std::string& path) {
   for (const Count* count : {&positions, &texcoords, &normals})
     for (const auto& [use_line, index] : count->forward_uses)
       if (index > count->defined)
-        fail(path, use_line, "face index " + std::to_string(index) + " is out of range (" +
-                                 std::to_string(count->defined) + " defined)");
+        fail(path, use_line,
+             "face index " + std::to_string(index) + " is out of range (" +
+                 std::to_string(count->defined) + " defined)");
 }
 
 Material convert_material(const tinyobj::material_t& m) {
@@ -132,11 +137,17 @@ Material convert_material(const tinyobj::material_t& m) {
   material.index_of_refraction = m.ior > 0.0f ? m.ior : 1.5f;
   switch (m.illum) {
     case 3:
-    case 5: material.kind = MaterialKind::mirror; break;
+    case 5:
+      material.kind = MaterialKind::mirror;
+      break;
     case 4:
     case 6:
-    case 7: material.kind = MaterialKind::dielectric; break;
-    default: material.kind = MaterialKind::diffuse; break;
+    case 7:
+      material.kind = MaterialKind::dielectric;
+      break;
+    default:
+      material.kind = MaterialKind::diffuse;
+      break;
   }
   return material;
 }
@@ -151,7 +162,8 @@ std::string between(const std::string& text, const std::string& open, const std:
 
 // tinyobjloader's warnings, reworded as one line per problem. A missing MTL
 // makes every `usemtl` unknown too: that is one problem, so one warning.
-void report_warnings(const std::string& path, const std::string& warnings, const WarningSink& warn) {
+void report_warnings(const std::string& path, const std::string& warnings,
+                     const WarningSink& warn) {
   std::set<std::string> seen;
   std::vector<std::string> lines;
   std::istringstream stream(warnings);
@@ -205,7 +217,8 @@ Scene load_obj(const std::string& path, const WarningSink& warn) {
   scene.source = path;
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   for (size_t i = 0; i + 2 < attrib.vertices.size(); i += 3)
-    scene.positions.emplace_back(attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]);
+    scene.positions.emplace_back(attrib.vertices[i], attrib.vertices[i + 1],
+                                 attrib.vertices[i + 2]);
   for (size_t i = 0; i + 2 < attrib.normals.size(); i += 3)
     scene.normals.emplace_back(attrib.normals[i], attrib.normals[i + 1], attrib.normals[i + 2]);
 

@@ -1,9 +1,8 @@
 #include "tracer/scene/scene.h"
 
 #include <cmath>
-#include <string>
-
 #include <glm/geometric.hpp>
+#include <string>
 
 #include "tracer/base/error.h"
 
@@ -25,7 +24,8 @@ bool Scene::has_secondary_rays() const {
 size_t Scene::memory_bytes() const {
   size_t bytes = positions.size() * sizeof(glm::vec3) + normals.size() * sizeof(glm::vec3) +
                  triangles.size() * sizeof(TriangleIndices);
-  for (const Shape& shape : shapes) bytes += sizeof(Shape) + shape.triangles.size() * sizeof(uint32_t);
+  for (const Shape& shape : shapes)
+    bytes += sizeof(Shape) + shape.triangles.size() * sizeof(uint32_t);
   bytes += materials.size() * sizeof(Material);
   return bytes;
 }
@@ -53,12 +53,14 @@ void Scene::validate() const {
     const TriangleIndices& tri = triangles[id];
     for (int c = 0; c < 3; ++c) {
       if (tri.vertex[c] >= positions.size())
-        throw InputError(source + ": triangle " + std::to_string(id) + ": vertex index out of range");
+        throw InputError(source + ": triangle " + std::to_string(id) +
+                         ": vertex index out of range");
       const glm::vec3& p = positions[tri.vertex[c]];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
         throw InputError(source + ": triangle " + std::to_string(id) + ": NaN or infinite vertex");
       if (tri.normal[c] != kNoNormal && tri.normal[c] >= normals.size())
-        throw InputError(source + ": triangle " + std::to_string(id) + ": normal index out of range");
+        throw InputError(source + ": triangle " + std::to_string(id) +
+                         ": normal index out of range");
     }
     if (tri.material >= materials.size() || tri.shape >= shapes.size())
       throw InputError(source + ": triangle " + std::to_string(id) + ": bad material or shape");

@@ -4,11 +4,10 @@
 // of shapes, a flat array, trees); shading reads normals and materials here.
 #include <cstddef>
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <limits>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "tracer/geometry/aabb.h"
 #include "tracer/scene/material.h"

@@ -1,15 +1,15 @@
 #include "tracer/schedule/tbb_scheduler.h"
 
-#include <exception>
-#include <mutex>
-#include <optional>
-
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
+
+#include <exception>
+#include <mutex>
+#include <optional>
 
 #include "tracer/base/error.h"
 

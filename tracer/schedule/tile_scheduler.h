@@ -10,7 +10,7 @@
 namespace tracer {
 
 struct TileGrid {
-  int edge = 1;      // pixels; the last column and row of tiles may be narrower
+  int edge = 1;  // pixels; the last column and row of tiles may be narrower
   int columns = 0;
   int rows = 0;
   int count() const { return columns * rows; }

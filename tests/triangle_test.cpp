@@ -105,26 +105,34 @@ TEST(Triangle, ParallelRayMisses) {
 }
 
 // Rays from the centre of a closed mesh aimed exactly at its shared corners and
-// edge midpoints, where a non-watertight test could let a ray through a crack.
-// Moller-Trumbore is not watertight (576 of 7680 such rays escape sphere.obj),
-// and every stage shares it, so parity holds: kept disabled as the record of
-// it. The watertight test below passes the same rays.
-TEST(Triangle, DISABLED_ClosedMeshHasNoCracks) {
+// edge midpoints, where a test that is not watertight lets a ray through a
+// crack. Through the flat structure with each intersector: Moller-Trumbore
+// lets some through (576 of sphere.obj's 7680; every stage shares it, so
+// parity holds, and --intersector watertight is the cure), the watertight
+// test none.
+int rays_escaping_closed_mesh(Intersector intersector, int& aimed) {
   const auto scene = tests::load_scene(tests::scene_path("tests/sphere.obj"));
-  const FlatTriangles flat(*scene);
-  int escaped = 0, aimed = 0;
+  const FlatTriangles flat(*scene, intersector);
+  int escaped = 0;
+  aimed = 0;
   for (uint32_t id = 0; id < scene->triangle_count(); ++id) {
     const glm::vec3 a = scene->vertex(id, 0), b = scene->vertex(id, 1), c = scene->vertex(id, 2);
     for (const glm::vec3& target : {a, b, c, 0.5f * (a + b), 0.5f * (b + c), 0.5f * (c + a)}) {
       ++aimed;
       TraversalCounters counters;
       const Ray ray{{0.0f, 0.0f, 0.0f}, target};
-      if (!flat.closest_hit(ray, counters).found() && ++escaped <= 5)
-        ADD_FAILURE() << std::hexfloat << "ray towards (" << target.x << ", " << target.y << ", "
-                      << target.z << ") escaped through triangle " << id << "'s edges";
+      if (!flat.closest_hit(ray, counters).found()) ++escaped;
     }
   }
-  EXPECT_EQ(escaped, 0) << "of " << aimed << " rays";
+  return escaped;
+}
+
+TEST(Triangle, ClosedMeshCracksLetMollerTrumboreRaysThroughNotWatertightOnes) {
+  int aimed = 0;
+  EXPECT_GT(rays_escaping_closed_mesh(Intersector::moller_trumbore, aimed), 0)
+      << "Moller-Trumbore became watertight here: the watertight option's reason is gone";
+  EXPECT_EQ(aimed, 7680);
+  EXPECT_EQ(rays_escaping_closed_mesh(Intersector::watertight, aimed), 0) << "of " << aimed;
 }
 
 TEST(Triangle, WatertightTestHasNoCracksInAClosedMesh) {

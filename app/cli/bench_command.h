@@ -1,8 +1,8 @@
 #pragma once
-// `tracelab bench`: the report's Table 3.1 (every stage, k-best ms and
-// speed-up against `sequential`) and Table 3.2 (octree build, sequential and
-// parallel) on this machine. Each stage's image is checked against
-// `sequential` before its time is printed.
+// `tracelab bench`: its flags, and which of the bench's tables (app/bench/)
+// they run: ladder (the report's Table 3.1), schedulers, build (Table 3.2),
+// rays, growth; or --accuracy, or --stability instead. Every table checks
+// images or trees before it prints a time.
 #include <CLI/CLI.hpp>
 #include <cstddef>
 #include <string>
@@ -18,8 +18,8 @@ struct BenchCommand {
   double budget_seconds = 120.0;    // stop repeating a stage after this long (at least one run)
   std::vector<std::string> stages;  // empty: every preset
   std::vector<std::string> tables{"ladder", "schedulers", "build"};
-  std::string scheduler_structure = "wide";  // the schedulers table's structure
-  size_t growth_triangles = 1000000;         // the growth table's generated sphere (about)
+  std::string scheduler_accel = "wide";  // the schedulers table's accel
+  size_t growth_triangles = 1000000;     // the growth table's generated sphere (about)
   std::string csv_path;
   std::string reference_stage = "sequential";  // whose image the others must equal
   bool accuracy = false;                       // speed against accuracy instead (accuracy_bench.h)

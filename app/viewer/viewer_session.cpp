@@ -167,7 +167,6 @@ ViewerSession::Update ViewerSession::update(int area_width, int area_height, dou
 void ViewerSession::frame_finished(tracer::BackgroundRenderer::FinishedFrame frame, double now,
                                    Update& u) {
   u.frame_finished = true;
-  ++frames_finished_;
   if (frame.generation != request_generation_) return;  // a stale frame
   received_generation_ = frame.generation;
   if (!frame.error.empty()) {

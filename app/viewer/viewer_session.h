@@ -110,7 +110,6 @@ class ViewerSession {
   }
   const std::string& render_error() const { return render_error_; }
   const std::deque<FrameTimes>& history() const { return history_; }
-  uint64_t frames_finished() const { return frames_finished_; }
 
   // --- Accumulation and accuracy ---------------------------------------------
   // Passes in the image on screen (0 until pass 0 completes; previews: 0).
@@ -181,7 +180,6 @@ class ViewerSession {
   std::optional<tracer::BackgroundRenderer::FinishedFrame> last_complete_;
   std::string render_error_;
   std::deque<FrameTimes> history_;
-  uint64_t frames_finished_ = 0;
 
   tracer::ProgressiveAccumulator accumulator_;
   double accumulated_ms_ = 0.0;  // render time of the passes on screen

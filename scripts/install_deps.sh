@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config python3 clang-format
   libglm-dev libtinyobjloader-dev libstb-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   libglfw3-dev libgl-dev libosmesa6-dev libimgui-dev  # the viewer and its headless test

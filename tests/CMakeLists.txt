@@ -53,6 +53,14 @@ if(TARGET tracelab_bench)
 endif()
 gtest_discover_tests(tracelab_thread_tests DISCOVERY_TIMEOUT 60)
 
+# The layers: no file includes a layer above or beside its own, and the
+# tracer includes no GL, window, ImGui or MPI header.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME Layers.IncludeOnlyTheirOwnAndLowerLayers
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)
+endif()
+
 # The app's layers that need no GL: the viewer's session and chart points,
 # the bench's stability scenarios.
 if(TARGET tracelab_viewer)

@@ -37,7 +37,8 @@ tracelab_layer(tracelab_bench app/bench
   bench/scheduler_bench.cpp
   bench/same_tree.cpp
   bench/stability_bench.cpp
-  bench/stability_scenarios.cpp)
+  bench/stability_scenarios.cpp
+  bench/timed_frames.cpp)
 target_link_libraries(tracelab_bench PUBLIC tracelab_io)
 
 tracelab_layer(tracelab_viewer app/viewer

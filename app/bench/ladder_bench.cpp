@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <string>
 
-#include "app/bench/bench_clock.h"
 #include "app/bench/k_best.h"
+#include "app/bench/timed_frames.h"
 #include "tracer/image/image_error.h"
 #include "tracer/render/renderer.h"
 
@@ -47,19 +47,11 @@ bool run_ladder_table(std::shared_ptr<const tracer::Scene> scene,
     tracer::Renderer renderer(scene);
     renderer.render(s, reference);
   }
-  // Every stage keeps its renderer, and the timed runs go round-robin over
-  // the stages: on a shared machine a burst of load then hits every stage
-  // alike instead of one.
-  struct Timed {
-    tracer::RenderSettings settings;
-    std::unique_ptr<tracer::Renderer> renderer;
-    std::vector<double> samples;
-    double spent_ms = 0.0;
-  };
   std::vector<StageRow> rows;
-  std::vector<Timed> timed;
+  std::vector<TimedFrame> timed;
   for (const tracer::StagePreset* stage : stages) {
-    Timed t;
+    TimedFrame t;
+    t.label = stage->name;
     t.settings = base;
     t.settings.accel = stage->accel;
     t.settings.scheduler = stage->scheduler;
@@ -80,19 +72,8 @@ bool run_ladder_table(std::shared_ptr<const tracer::Scene> scene,
     rows.push_back(row);
     timed.push_back(std::move(t));
   }
-  for (int run = 0; run < options.k; ++run)
-    for (size_t i = 0; i < timed.size(); ++i) {
-      Timed& t = timed[i];
-      if (run > 0 && t.spent_ms > options.budget_seconds * 1e3) continue;
-      std::fprintf(stderr, "\rbench: round %d/%d, %-12s", run + 1, options.k, rows[i].stage->name);
-      std::fflush(stderr);
-      tracer::Image image;
-      const double start = now_ms();
-      t.samples.push_back(t.renderer->render(t.settings, image).render_ms);
-      t.spent_ms += now_ms() - start;
-    }
-  std::fprintf(stderr, "\n");
-  for (size_t i = 0; i < rows.size(); ++i) rows[i].timing = k_best(timed[i].samples);
+  time_round_robin(timed, options.k, options.budget_seconds);
+  for (size_t i = 0; i < rows.size(); ++i) rows[i].timing = k_best(timed[i].render_ms);
   const StageRow* sequential = nullptr;
   for (const StageRow& row : rows)
     if (std::string(row.stage->name) == "sequential") sequential = &row;

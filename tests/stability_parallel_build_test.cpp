@@ -5,7 +5,7 @@
 #include "app/bench/stability_scenarios.h"
 #include "tests/test_scenes.h"
 
-namespace tracer {
+namespace tracelab {
 namespace {
 
 // The stability table's parallel-build row, in the thread tests (TSan in CI).
@@ -18,4 +18,4 @@ TEST(ParallelBuild, StabilityScenarioRepeatedBuildsAgree) {
 }
 
 }  // namespace
-}  // namespace tracer
+}  // namespace tracelab

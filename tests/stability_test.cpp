@@ -6,7 +6,7 @@
 #include "app/bench/stability_scenarios.h"
 #include "tests/test_scenes.h"
 
-namespace tracer {
+namespace tracelab {
 namespace {
 
 StabilityOptions quick_options() {
@@ -52,4 +52,4 @@ TEST(Stability, UnknownScenarioGivesNoRows) {
 }
 
 }  // namespace
-}  // namespace tracer
+}  // namespace tracelab

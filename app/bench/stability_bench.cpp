@@ -24,18 +24,18 @@ std::string csv_field(const std::string& text) {
 }  // namespace
 
 int run_stability_bench(const std::string& csv_path, bool quick) {
-  tracer::StabilityOptions options;
+  StabilityOptions options;
   options.bundled_scenes = std::filesystem::path(default_scene_path()).parent_path().string();
   options.shared_scenes = TRACELAB_SHARED_SCENES;
   options.quick = quick;
-  const std::vector<tracer::StabilityResult> results = tracer::run_stability_scenarios(options);
+  const std::vector<StabilityResult> results = run_stability_scenarios(options);
   std::printf("## Stability where methods fail\n\n");
   std::printf(
       "| scenario | case | method | measured | rule | result |\n|---|---|---|---|---|---|\n");
   std::ostringstream csv;
   csv << "scenario,case,method,measured,value,rule,pass\n";
   int failed = 0;
-  for (const tracer::StabilityResult& r : results) {
+  for (const StabilityResult& r : results) {
     const char* verdict = r.rule == "reported" ? "-" : r.pass ? "pass" : "FAIL";
     failed += r.pass ? 0 : 1;
     std::printf("| %s | %s | %s | %s | %s | %s |\n", r.scenario.c_str(), r.subject.c_str(),

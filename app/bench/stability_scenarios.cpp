@@ -22,7 +22,11 @@
 #include "tracer/render/stage_table.h"
 #include "tracer/scene/obj_loader.h"
 
-namespace tracer {
+namespace tracelab {
+
+// The scenarios exercise the whole library; its names read better unqualified.
+using namespace tracer;  // NOLINT(google-build-using-namespace)
+
 namespace {
 
 using Results = std::vector<StabilityResult>;
@@ -587,4 +591,4 @@ std::vector<StabilityResult> run_stability_scenarios(const StabilityOptions& opt
   return all;
 }
 
-}  // namespace tracer
+}  // namespace tracelab

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace tracer {
+namespace tracelab {
 
 struct StabilityResult {
   std::string scenario;  // "watertight", "scale", ...
@@ -33,4 +33,4 @@ std::vector<StabilityResult> run_stability_scenario(const std::string& name,
                                                     const StabilityOptions& options);
 const std::vector<std::string>& stability_scenario_names();
 
-}  // namespace tracer
+}  // namespace tracelab

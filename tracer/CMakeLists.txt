@@ -16,7 +16,9 @@
 # tracer, never back. `tracer` is all of it, for app/, tests/ and bench/.
 include(${PROJECT_SOURCE_DIR}/cmake/tracelab_layer.cmake)
 
-tracelab_layer(tracer_base tracer/base)
+tracelab_layer(tracer_base tracer/base
+  base/atomic_file.cpp
+  base/read_file.cpp)
 
 tracelab_layer(tracer_geometry tracer/geometry
   geometry/camera.cpp

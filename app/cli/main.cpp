@@ -8,9 +8,11 @@
 #include "app/cli/compare_command.h"
 #include "app/cli/render_command.h"
 #include "app/cli/view_command.h"
+#include "tracer/base/atomic_file.h"
 #include "tracer/base/error.h"
 
 int main(int argc, char** argv) {
+  tracer::remove_partial_files_on_signal();  // Ctrl-C mid-write leaves no .partial behind
   CLI::App app{"tracelab: what each optimisation of a ray tracer buys, in speed and correctness"};
   app.require_subcommand(1);
   tracelab::RenderCommand render;
@@ -54,12 +56,18 @@ int main(int argc, char** argv) {
   } catch (const tracer::InputError& e) {
     std::fprintf(stderr, "tracelab: error: %s\n", e.what());
     return 2;
+  } catch (const tracer::OutputError& e) {
+    std::fprintf(stderr, "tracelab: error: %s\n", e.what());
+    return 1;
   } catch (const tracer::RenderError& e) {
     std::fprintf(stderr, "tracelab: render failed: %s\n", e.what());
     return 1;
   } catch (const std::bad_alloc&) {
     std::fprintf(
         stderr, "tracelab: error: out of memory (try a smaller --width/--height or --bvh-depth)\n");
+    return 1;
+  } catch (const std::exception& e) {  // a bug or a system failure: still one line, no abort
+    std::fprintf(stderr, "tracelab: error: %s\n", e.what());
     return 1;
   }
   return 0;

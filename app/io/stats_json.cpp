@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "tracer/base/atomic_file.h"
 #include "tracer/base/error.h"
 #include "tracer/render/stage_table.h"
 
@@ -82,15 +83,7 @@ std::string frame_stats_json(const tracer::Scene& scene, const tracer::RenderSet
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    if (!out) throw tracer::InputError(path + ": cannot write file");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw tracer::InputError(path + ": cannot write file: " + error.message());
+  tracer::write_file_atomically(path, text, "file");
 }
 
 std::string image_error_json(const tracer::ImageError& e) {

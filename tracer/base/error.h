@@ -1,5 +1,5 @@
 #pragma once
-// The two ways a request can fail without being a bug.
+// The ways a request can fail without being a bug.
 #include <stdexcept>
 #include <string>
 
@@ -8,6 +8,14 @@ namespace tracer {
 // Bad input from the user: a broken OBJ, an absurd flag. The message names the
 // file and line or the flag; the CLI prints it and exits with status 2.
 class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// An output the system would not take: a full disk, a read-only folder, a
+// directory where a file should go. The message names the path and the
+// system's reason; whatever was on disk before is intact. Exit status 1.
+class OutputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

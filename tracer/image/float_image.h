@@ -19,9 +19,12 @@ struct FloatImage {
   const glm::vec3& at(int x, int y) const { return rgb[size_t(y) * size_t(width) + size_t(x)]; }
 };
 
-// Through a temporary file and a rename, like write_png. Throw InputError
-// naming the path (and what is wrong with the file, when reading).
+// PFM (little-endian, bottom row first), written as tracer/base/atomic_file.h
+// writes. Reading checks the header's size against the file's before it
+// allocates; both throw naming the path.
+std::string encode_pfm(const FloatImage& image);
 void write_pfm(const FloatImage& image, const std::string& path);
+FloatImage decode_pfm(const std::string& bytes, const std::string& path);
 FloatImage read_pfm(const std::string& path);
 
 }  // namespace tracer

@@ -6,6 +6,9 @@
 
 namespace tracer {
 
+// The largest image edge tracelab renders or reads, in pixels.
+inline constexpr int kMaxImageEdge = 16384;
+
 struct Image {
   int width = 0;
   int height = 0;
@@ -20,13 +23,18 @@ struct Image {
   bool operator==(const Image&) const = default;
 };
 
-// Writes a PNG through a temporary file and a rename, so no reader ever sees
-// half a file. Throws InputError naming the path when it cannot.
+// The PNG file's bytes.
+std::string encode_png(const Image& image);
+// Writes a PNG as tracer/base/atomic_file.h writes (no reader ever sees half
+// of it; nothing is lost on failure). Throws OutputError naming the path.
 void write_png(const Image& image, const std::string& path);
 
-// Reads a PNG (any channel count, as RGBA8). Throws InputError naming the
-// path when it cannot.
+// Reads a PNG (any channel count, as RGBA8) from a regular file. Its size is
+// checked before a pixel is decoded: each edge at most kMaxImageEdge, and no
+// more pixels than its compressed bytes can hold. Throws InputError naming
+// the path.
 Image read_png(const std::string& path);
+Image decode_png(const std::string& bytes, const std::string& path);
 
 // Pixels whose RGBA differ; -1 when the sizes differ.
 long count_differing_pixels(const Image& a, const Image& b);

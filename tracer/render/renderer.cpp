@@ -57,7 +57,6 @@ void trace_primary_band(const Accel& accel, const Camera& camera, const PixelRec
 
 }  // namespace
 
-inline constexpr int kMaxImageEdge = 16384;
 inline constexpr int kMaxThreads = 1024;
 inline constexpr int kMaxSamples = 1 << 16;
 

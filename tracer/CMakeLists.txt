@@ -28,6 +28,7 @@ target_link_libraries(tracer_geometry PUBLIC tracer_base glm::glm)
 tracelab_layer(tracer_scene tracer/scene
   scene/generated_sphere.cpp
   scene/obj_loader.cpp
+  scene/polygon_triangulation.cpp
   scene/scene.cpp)
 target_link_libraries(tracer_scene PUBLIC tracer_geometry PRIVATE tinyobjloader::tinyobjloader)
 

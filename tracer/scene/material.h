@@ -11,6 +11,11 @@ enum class MaterialKind {
   dielectric,  // illum 4, 6 and 7: Fresnel-weighted reflection and refraction (Ni)
 };
 
+// The physical range of what an MTL file may say; the loader clamps beyond.
+inline constexpr float kMaxEmission = 1e6f;             // Ke: bright, and far from overflow
+inline constexpr float kMinIndexOfRefraction = 0.001f;  // Ni: MTL's own range
+inline constexpr float kMaxIndexOfRefraction = 10.0f;
+
 struct Material {
   std::string name = "default";
   MaterialKind kind = MaterialKind::diffuse;

@@ -206,7 +206,9 @@ struct MtlSource {
   std::map<std::string, std::map<std::string, size_t>> lines;  // material -> key -> line
 };
 
-void index_mtl_lines(const std::string& text, MtlSource& source) {
+// Also warns, with FILE:LINE, of a number tinyobjloader would read as 0
+// ("nan", "inf", "1e99" for a float) in a statement tracelab uses.
+void index_mtl_lines(const std::string& text, MtlSource& source, const WarningSink& warn) {
   std::string material;
   size_t line = 0, begin = 0;
   while (begin < text.size()) {
@@ -222,6 +224,15 @@ void index_mtl_lines(const std::string& text, MtlSource& source) {
       continue;
     }
     source.lines[material].emplace(std::string(words[0]), line);
+    const std::string_view key = words[0];
+    if (key != "Kd" && key != "Ks" && key != "Ke" && key != "Ni" && key != "illum") continue;
+    for (size_t i = 1; i < words.size(); ++i) {
+      float value = 0.0f;
+      if (!parse_float(words[i], value) || !std::isfinite(value))
+        warn(source.path + ":" + std::to_string(line) + ": material '" + material + "': " +
+             std::string(key) + " value '" + std::string(words[i]) +
+             "' is not a finite number; read as 0");
+    }
   }
 }
 
@@ -248,7 +259,7 @@ class CheckedMaterialReader : public tinyobj::MaterialReader {
     }
     MtlSource& source = sources_.emplace_back();
     source.path = path;
-    index_mtl_lines(text, source);
+    index_mtl_lines(text, source, warn_);
     const size_t first = materials->size();
     std::istringstream stream(text);
     tinyobj::LoadMtl(names, materials, &stream, warnings, nullptr);

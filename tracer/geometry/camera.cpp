@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <string>
 
 #include "tracer/base/error.h"
+#include "tracer/geometry/coordinate_range.h"
+#include "tracer/geometry/unit_vector.h"
 
 namespace tracer {
 
@@ -24,14 +28,41 @@ CameraSettings frame_bounds(const Aabb& bounds, float vertical_fov_degrees, floa
   return camera;
 }
 
+namespace {
+
+std::string text(const glm::vec3& v) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "%g,%g,%g", double(v.x), double(v.y), double(v.z));
+  return buffer;
+}
+
+bool within_range(const glm::vec3& v) {
+  return std::fabs(v.x) <= kMaxCoordinate && std::fabs(v.y) <= kMaxCoordinate &&
+         std::fabs(v.z) <= kMaxCoordinate;  // false for NaN too
+}
+
+}  // namespace
+
 Camera::Camera(const CameraSettings& s, int width, int height)
     : eye_(s.eye), inv_width_(1.0f / float(width)), inv_height_(1.0f / float(height)) {
+  if (!within_range(s.eye) || !within_range(s.target) || !within_range(s.up))
+    throw InputError("camera: eye " + text(s.eye) + " and target " + text(s.target) + " (up " +
+                     text(s.up) +
+                     ") must lie within +-1e12 (float ray arithmetic overflows beyond)");
+  if (!(s.vertical_fov_degrees >= kMinFovDegrees && s.vertical_fov_degrees <= kMaxFovDegrees))
+    throw InputError("camera: field of view " + std::to_string(s.vertical_fov_degrees) +
+                     " degrees; it must be between 0.001 and 179.9");
+  // In double, so that the test itself cannot overflow.
+  const glm::dvec3 view_d = glm::dvec3(s.target) - glm::dvec3(s.eye);
+  if (!(glm::length(view_d) > 0.0))
+    throw InputError("camera: eye and target are the same point " + text(s.eye));
+  if (!(glm::length(glm::cross(glm::normalize(view_d), glm::dvec3(s.up))) >
+        1e-6 * glm::length(glm::dvec3(s.up))))
+    throw InputError("camera: up " + text(s.up) + " is parallel to the view direction");
   const glm::vec3 view = s.target - s.eye;
   const glm::vec3 side = glm::cross(view, s.up);
-  if (!(glm::length(view) > 0.0f) || !(glm::length(side) > 0.0f))
-    throw InputError("camera: eye, target and up must not be collinear");
-  forward_ = glm::normalize(view);
-  const glm::vec3 right = glm::normalize(side);
+  forward_ = unit_vector(view, glm::vec3(0.0f, 0.0f, -1.0f));
+  const glm::vec3 right = unit_vector(side, glm::vec3(1.0f, 0.0f, 0.0f));
   const glm::vec3 up = glm::cross(right, forward_);
   const float half_height = std::tan(glm::radians(s.vertical_fov_degrees) * 0.5f);
   const float half_width = half_height * float(width) / float(height);

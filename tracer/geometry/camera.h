@@ -7,6 +7,12 @@
 
 namespace tracer {
 
+// A field of view tracelab can trace: narrower, the auto-framed eye moves
+// out past any range (tan(0.0005 degrees) is 9e-6); at 180 the image plane
+// is infinitely wide.
+inline constexpr float kMinFovDegrees = 0.001f;
+inline constexpr float kMaxFovDegrees = 179.9f;
+
 struct CameraSettings {
   glm::vec3 eye{0.0f, 0.0f, 3.0f};
   glm::vec3 target{0.0f};

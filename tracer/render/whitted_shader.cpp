@@ -4,6 +4,8 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "tracer/geometry/unit_vector.h"
+
 namespace tracer {
 
 WhittedShader::WhittedShader(const Scene& scene, const Accel& accel,
@@ -13,10 +15,21 @@ WhittedShader::WhittedShader(const Scene& scene, const Accel& accel,
       settings_(settings),
       secondary_rays_(scene.has_secondary_rays() && settings.bounces > 0) {}
 
+namespace {
+
+// No ray that is not finite enters a structure: a NaN compares false with
+// every box, and traversal code must never have to guess what that means.
+// Inputs are bounded (scene coordinates, the camera) so none should arise;
+// this is the last line, and it costs a few compares per ray.
+bool traceable(const Ray& ray) { return is_finite(ray.origin) && is_finite(ray.direction); }
+
+}  // namespace
+
 glm::vec3 WhittedShader::trace_primary(const Ray& ray, RayCounts& rays,
                                        TraversalCounters& traversal, SampleStream* samples) const {
   ++rays.primary;
   Path path{rays, traversal, samples};
+  if (!traceable(ray)) return glm::vec3(0.0f);
   const Hit hit = accel_.closest_hit(ray, traversal);
   return hit.found() ? shade(ray, hit, 0, path) : glm::vec3(0.0f);
 }
@@ -30,6 +43,7 @@ glm::vec3 WhittedShader::shade_primary_hit(const Ray& ray, const Hit& hit, RayCo
 
 glm::vec3 WhittedShader::trace(const Ray& ray, int depth, Path& path) const {
   ++path.rays.secondary;
+  if (!traceable(ray)) return glm::vec3(0.0f);
   const Hit hit = accel_.closest_hit(ray, path.traversal);
   return hit.found() ? shade(ray, hit, depth, path) : glm::vec3(0.0f);
 }
@@ -54,7 +68,7 @@ glm::vec3 WhittedShader::area_light(const glm::vec3& normal, const glm::vec3& sh
     shadow.t_min = 0.0f;
     shadow.t_max = 1.0f - 1e-4f;  // short of the emitter, which must not shadow itself
     ++path.rays.shadow;
-    if (!accel_.occluded(shadow, path.traversal))
+    if (traceable(shadow) && !accel_.occluded(shadow, path.traversal))
       sum += light.emission * (cos_surface * cos_light / (distance2 * light.pdf_area));
   }
   return sum * (1.0f / (float(M_PI) * float(n)));
@@ -80,7 +94,7 @@ glm::vec3 WhittedShader::direct_light(const glm::vec3& point, const glm::vec3& n
     shadow.t_min = 0.0f;
     shadow.t_max = 1.0f;  // the light itself, with an unnormalised direction
     ++rays.shadow;
-    if (!accel_.occluded(shadow, traversal)) sum += light.intensity * cosine;
+    if (traceable(shadow) && !accel_.occluded(shadow, traversal)) sum += light.intensity * cosine;
   }
   return sum;
 }
@@ -95,7 +109,7 @@ glm::vec3 WhittedShader::shade(const Ray& ray, const Hit& hit, int depth, Path& 
   // The hit point from barycentrics: more accurate than origin + t * direction.
   const glm::vec3 point = p0 + hit.u * e1 + hit.v * e2;
 
-  glm::vec3 geometric = glm::normalize(glm::cross(e1, e2));
+  glm::vec3 geometric = unit_vector(glm::cross(e1, e2), -ray.direction);
   const bool front = glm::dot(geometric, ray.direction) < 0.0f;  // entering, for glass
   if (!front) geometric = -geometric;                            // two-sided: face the viewer
   glm::vec3 normal = geometric;

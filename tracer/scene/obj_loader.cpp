@@ -130,11 +130,10 @@ ObjLines check_obj_lines(const std::string& text, const std::string& path) {
           fail(path, line,
                "NaN or infinite value '" + std::string(words[i]) + "' in '" + std::string(key) +
                    "' line");
-        if (key == "v" && std::fabs(value) > kMaxSceneCoordinate)
+        if (key == "v" && std::fabs(value) > kMaxCoordinate)
           fail(path, line,
-               "coordinate " + std::string(words[i]) + " is beyond +-" +
-                   std::to_string(long(kMaxSceneCoordinate)) +
-                   ", past which float ray arithmetic overflows");
+               "coordinate " + std::string(words[i]) +
+                   " is beyond +-1e12, past which float ray arithmetic overflows");
       }
       if (key == "v") {
         positions.defined++;
@@ -229,8 +228,8 @@ void index_mtl_lines(const std::string& text, MtlSource& source, const WarningSi
     for (size_t i = 1; i < words.size(); ++i) {
       float value = 0.0f;
       if (!parse_float(words[i], value) || !std::isfinite(value))
-        warn(source.path + ":" + std::to_string(line) + ": material '" + material + "': " +
-             std::string(key) + " value '" + std::string(words[i]) +
+        warn(source.path + ":" + std::to_string(line) + ": material '" + material +
+             "': " + std::string(key) + " value '" + std::string(words[i]) +
              "' is not a finite number; read as 0");
     }
   }
@@ -427,7 +426,7 @@ Scene parse_obj(const std::string& bytes, const std::string& path, const Warning
                      " faces where tracelab's check read " +
                      std::to_string(lines.face_line.size()));
   for (size_t i = 0; i < attrib.vertices.size(); ++i)
-    if (!std::isfinite(attrib.vertices[i]) || std::fabs(attrib.vertices[i]) > kMaxSceneCoordinate)
+    if (!std::isfinite(attrib.vertices[i]) || std::fabs(attrib.vertices[i]) > kMaxCoordinate)
       fail(path, lines.vertex_line[i / 3], "vertex coordinate out of range after parsing");
 
   Scene scene;
@@ -497,6 +496,11 @@ Scene parse_obj(const std::string& bytes, const std::string& path, const Warning
     }
   }
   if (scene.triangles.empty()) throw InputError("no triangles in " + path);
+  const glm::vec3 extent = scene.bounds().extent();
+  const float size = std::max({extent.x, extent.y, extent.z});
+  if (!(size >= kMinSceneExtent))
+    throw InputError(path + ": the scene is " + number_text(size) +
+                     " across; float ray arithmetic needs at least 1e-12 (scale it up)");
   if (scene.materials.empty()) scene.materials.push_back(default_material());
   std::erase_if(scene.shapes, [](const Shape& s) { return s.triangles.empty(); });
   for (uint32_t s = 0; s < scene.shapes.size(); ++s)

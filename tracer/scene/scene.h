@@ -10,16 +10,12 @@
 #include <vector>
 
 #include "tracer/geometry/aabb.h"
+#include "tracer/geometry/coordinate_range.h"
 #include "tracer/scene/material.h"
 
 namespace tracer {
 
 inline constexpr uint32_t kNoNormal = std::numeric_limits<uint32_t>::max();
-
-// The largest |coordinate| a scene may have. Ray-triangle tests multiply
-// three differences of coordinates (Moller-Trumbore's t is a dot of a cross),
-// so 2e12 cubed must stay below float's 3.4e38; beyond, rays become NaN.
-inline constexpr float kMaxSceneCoordinate = 1e12f;
 
 struct TriangleIndices {
   uint32_t vertex[3];

@@ -24,7 +24,7 @@ TEST(EmbreeScene, MarkedNotExact) {
 }
 
 TEST(EmbreeScene, EmptySceneHitsNothing) {
-  const auto scene = tests::load_scene(tests::scene_path("tests/empty.obj"));
+  const auto scene = std::make_shared<const Scene>(make_triangle_scene({}, "empty scene"));
   const EmbreeScene embree(*scene);
   TraversalCounters counters;
   EXPECT_FALSE(embree.closest_hit(Ray{}, counters).found());

@@ -103,11 +103,14 @@ TEST(ObjLoader, LoadsCrlfBoxWithMaterials) {
   EXPECT_EQ(scene->vertex(2, 2), glm::vec3(0.0f, 1.0f, 0.0f));
 }
 
-TEST(ObjLoader, LoadsEmptyFile) {
-  const auto scene = tests::load_scene(tests::scene_path("tests/empty.obj"));
-  EXPECT_EQ(scene->triangle_count(), 0u);
-  EXPECT_FALSE(scene->materials.empty()) << "a scene always has a material";
-  EXPECT_TRUE(scene->bounds().empty());
+TEST(ObjLoader, FileWithNoTriangleIsAnError) {
+  const std::string path = tests::scene_path("tests/empty.obj");
+  try {
+    tests::load_scene(path);
+    FAIL() << "an empty file loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "no triangles in " + path);
+  }
 }
 
 TEST(ObjLoader, MissingFile) {

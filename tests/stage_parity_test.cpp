@@ -34,12 +34,13 @@ constexpr BuildMode kBuildModes[] = {BuildMode::sequential, BuildMode::parallel}
 // A frame to render with every stage: the scene and what all stages share.
 struct ParityScene {
   std::string path;
-  RenderSettings settings;   // size, camera, lights; the stage fields are set per run
-  std::string replay_flags;  // the camera and lights again, as `tracelab render` flags
+  RenderSettings settings;             // size, camera, lights; the stage fields are set per run
+  std::string replay_flags;            // the camera and lights again, as `tracelab render` flags
+  std::shared_ptr<const Scene> scene;  // built in code; when unset, loaded from path
 };
 
 ParityScene bundled(const std::string& relative) {
-  ParityScene parity{tests::scene_path(relative), {}, ""};
+  ParityScene parity{tests::scene_path(relative), {}, "", nullptr};
   parity.settings.width = 48;
   parity.settings.height = 36;
   parity.settings.bounces = 5;
@@ -106,7 +107,8 @@ std::string first_difference(const Image& image, const Image& reference) {
 // Renders the reference once, then every structure setting with one Renderer
 // (so the scheduler changes reuse the structure); returns the reference.
 Image expect_every_stage_matches_reference(const ParityScene& parity) {
-  const std::shared_ptr<const Scene> scene = tests::load_scene(parity.path);
+  const std::shared_ptr<const Scene> scene =
+      parity.scene ? parity.scene : tests::load_scene(parity.path);
   RenderSettings reference_settings = parity.settings;
   reference_settings.accel = "nested";
   reference_settings.scheduler = "sequential";
@@ -214,8 +216,12 @@ TEST(StageParity, OneTriangle) {
   EXPECT_GT(tests::count_lit_pixels(reference), 0);
 }
 
+// A scene with no triangle (built in code: the loader refuses such a file).
 TEST(StageParity, EmptySceneRendersBlack) {
-  const Image reference = expect_every_stage_matches_reference(bundled("tests/empty.obj"));
+  ParityScene empty = bundled("default.obj");
+  empty.path = "(empty scene)";
+  empty.scene = std::make_shared<const Scene>(make_triangle_scene({}, "empty scene"));
+  const Image reference = expect_every_stage_matches_reference(empty);
   ASSERT_EQ(reference.width, 48);
   ASSERT_EQ(reference.height, 36);
   EXPECT_EQ(tests::count_lit_pixels(reference), 0);
@@ -226,7 +232,7 @@ TEST(StageParity, CornellBoxWater) {
   if (!tests::shared_scene_exists("CornellBox-Water.obj"))
     GTEST_SKIP() << tests::shared_scene_path("CornellBox-Water.obj")
                  << " not found: the shared scenes are optional";
-  ParityScene parity{tests::shared_scene_path("CornellBox-Water.obj"), {}, ""};
+  ParityScene parity{tests::shared_scene_path("CornellBox-Water.obj"), {}, "", nullptr};
   parity.settings.width = 40;
   parity.settings.height = 30;
   parity.settings.bounces = 5;
@@ -334,7 +340,7 @@ std::vector<NamedStructure> structures_under_test(const Scene& scene) {
 }
 
 const char* const kBundledScenes[] = {"default.obj", "tests/cube.obj", "tests/sphere.obj",
-                                      "tests/one_triangle.obj", "tests/empty.obj"};
+                                      "tests/one_triangle.obj"};
 
 // Counts the rays where a structure's closest hit differs from the flat list's
 // in any bit; prints the first few with what to replay.

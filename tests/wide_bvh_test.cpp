@@ -140,7 +140,7 @@ TEST(WideBvh, TreeInvariants) {
 }
 
 TEST(WideBvh, EmptySceneHasNoNodesAndNoHits) {
-  const auto scene = tests::load_scene(tests::scene_path("tests/empty.obj"));
+  const auto scene = std::make_shared<const Scene>(make_triangle_scene({}, "empty scene"));
   const WideBvh<8> wide(*scene, Config{});
   EXPECT_TRUE(wide.tree().nodes.empty());
   TraversalCounters counters;

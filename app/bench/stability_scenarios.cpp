@@ -510,9 +510,9 @@ Results parallel_build(const StabilityOptions& o) {
 // --- empty-and-tiny ---------------------------------------------------------------
 Results empty_and_tiny(const StabilityOptions& o) {
   Results results;
-  results.push_back(all_stages_agree("empty-and-tiny", "empty scene",
-                                     load(o.bundled_scenes + "/tests/empty.obj"),
-                                     small_frame(true)));
+  results.push_back(all_stages_agree(
+      "empty-and-tiny", "empty scene",
+      std::make_shared<const Scene>(make_triangle_scene({}, "empty scene")), small_frame(true)));
   results.push_back(all_stages_agree("empty-and-tiny", "one triangle",
                                      load(o.bundled_scenes + "/tests/one_triangle.obj"),
                                      small_frame(true)));

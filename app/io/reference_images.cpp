@@ -1,6 +1,7 @@
 #include "app/io/reference_images.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "tracer/base/error.h"
+#include "tracer/base/read_file.h"
 #include "tracer/render/area_lights.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/sample_stream.h"
@@ -66,10 +68,9 @@ std::string reference_path(const std::string& scene_file, const tracer::RenderSe
   KeyHash key;
   const std::string version = "tracelab-reference-3";
   key.add(version.data(), version.size());
-  std::ifstream in(scene_file, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  const std::string text = bytes.str();
+  // The scene was loaded from this file, so it is a regular file within the limit.
+  const std::string text =
+      tracer::read_regular_file(scene_file, "scene", tracer::kMaxSceneFileBytes);
   key.add(text.data(), text.size());
   // What changes the picture; the structure and scheduler cannot (exact stages).
   for (int v : {r.width, r.height, r.spp, r.light_samples, r.bounces, int(r.offset),
@@ -95,19 +96,31 @@ std::string reference_path(const std::string& scene_file, const tracer::RenderSe
          std::to_string(r.height) + "-" + name + ".pfm";
 }
 
+bool usable_reference(const tracer::FloatImage& image, const tracer::RenderSettings& reference) {
+  if (image.width != reference.width || image.height != reference.height) return false;
+  for (const glm::vec3& p : image.rgb)
+    if (!(p.x >= 0.0f && p.y >= 0.0f && p.z >= 0.0f) || !std::isfinite(p.x + p.y + p.z))
+      return false;
+  return true;
+}
+
 Reference load_or_render_reference(const std::string& scene_file,
                                    std::shared_ptr<const tracer::Scene> scene,
                                    const tracer::RenderSettings& view) {
   const tracer::RenderSettings settings = reference_settings(view, *scene);
   Reference reference;
   reference.path = reference_path(scene_file, settings);
-  if (std::filesystem::is_regular_file(reference.path)) {
+  if (tracer::is_regular_file(reference.path)) {
     try {
       reference.image = tracer::read_pfm(reference.path);
-      if (reference.image.width == settings.width && reference.image.height == settings.height) {
+      if (usable_reference(reference.image, settings)) {
         reference.cached = true;
         return reference;
       }
+      std::fprintf(stderr,
+                   "tracelab: warning: %s: a cached reference of another size or with pixels "
+                   "that are not finite and >= 0; rendering it again\n",
+                   reference.path.c_str());
     } catch (const tracer::InputError& e) {
       std::fprintf(stderr, "tracelab: warning: %s; rendering the reference again\n", e.what());
     }
@@ -126,8 +139,8 @@ Reference load_or_render_reference(const std::string& scene_file,
   std::error_code error;
   std::filesystem::create_directories(std::filesystem::path(reference.path).parent_path(), error);
   if (error)
-    throw tracer::InputError(cache_directory() +
-                             ": cannot create the cache directory: " + error.message());
+    throw tracer::OutputError(cache_directory() +
+                              ": cannot create the cache directory: " + error.message());
   tracer::write_pfm(reference.image, reference.path);
   return reference;
 }

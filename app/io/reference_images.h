@@ -41,6 +41,10 @@ struct Reference {
 };
 
 // Reads the cached reference or renders and caches it (progress on stderr).
+// Whether a cached reference may stand in for `reference`'s render: its size,
+// and every pixel finite and >= 0 (a corrupted cache file is rendered again).
+bool usable_reference(const tracer::FloatImage& image, const tracer::RenderSettings& reference);
+
 Reference load_or_render_reference(const std::string& scene_file,
                                    std::shared_ptr<const tracer::Scene> scene,
                                    const tracer::RenderSettings& view);

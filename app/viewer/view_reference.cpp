@@ -5,6 +5,7 @@
 
 #include "app/io/reference_images.h"
 #include "tracer/base/error.h"
+#include "tracer/base/read_file.h"
 #include "tracer/image/float_image.h"
 
 namespace tracelab {
@@ -63,10 +64,9 @@ bool ViewReference::update(std::shared_ptr<const tracer::Scene> scene,
       std::optional<tracer::FloatImage> image;
       try {
         const std::string path = reference_path(scene_file, reference);
-        if (std::filesystem::is_regular_file(path)) {
+        if (tracer::is_regular_file(path)) {
           tracer::FloatImage read = tracer::read_pfm(path);
-          if (read.width == reference.width && read.height == reference.height)
-            image = std::move(read);
+          if (usable_reference(read, reference)) image = std::move(read);
         }
       } catch (const tracer::InputError&) {
         // An unreadable cache entry: render the reference here instead.

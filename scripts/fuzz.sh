@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses in tests/fuzz/ with clang (ASan + UBSan) and
+# runs each for a bounded time on its corpus (tests/fuzz/corpus/<name>/):
+#   scripts/fuzz.sh [SECONDS_EACH]        (default 60)
+# A crash leaves crash-* in build-fuzz/ and exits non-zero; turn it into a
+# named regression test (tests/obj_loader_test.cpp, tests/image_io_test.cpp)
+# and add the input to the corpus.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+seconds="${1:-60}"
+out="$root/build-fuzz"
+mkdir -p "$out"
+cxx="${FUZZ_CXX:-clang++}"
+flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+       -I"$root")
+common=("$root"/tracer/base/read_file.cpp "$root"/tracer/base/atomic_file.cpp)
+
+build() {  # name, sources...
+  local name="$1"; shift
+  echo "fuzz: building $name"
+  "$cxx" "${flags[@]}" "$@" "${common[@]}" -ltinyobjloader -lstb -o "$out/$name"
+}
+build obj_loader_fuzzer "$root"/tests/fuzz/obj_loader_fuzzer.cpp \
+  "$root"/tracer/scene/obj_loader.cpp "$root"/tracer/scene/polygon_triangulation.cpp \
+  "$root"/tracer/scene/scene.cpp
+build image_reader_fuzzer "$root"/tests/fuzz/image_reader_fuzzer.cpp \
+  "$root"/tracer/image/image.cpp "$root"/tracer/image/float_image.cpp
+
+status=0
+for name in obj_loader_fuzzer image_reader_fuzzer; do
+  corpus="$root/tests/fuzz/corpus/${name%_fuzzer}"
+  work="$out/corpus-${name%_fuzzer}"
+  mkdir -p "$work"
+  echo "fuzz: $name for $seconds s (corpus $corpus)"
+  # -rss_limit_mb: an input that makes the reader allocate gigabytes is a bug.
+  if ! (cd "$out" && "./$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+        -max_len=65536 -print_final_stats=1 "$work" "$corpus" 2>&1 | tail -n 12); then
+    status=1
+  fi
+done
+exit $status

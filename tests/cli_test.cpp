@@ -5,9 +5,11 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -384,6 +386,296 @@ TEST(Cli, BenchGrowthTablePrintsEveryRow) {
   const std::string csv = read_file(dir.file("growth.csv"));
   EXPECT_TRUE(contains(csv, "growth-build,+ sphere,sah,parallel")) << csv;
   EXPECT_TRUE(contains(csv, "growth-primary,+ sphere,wide,tiles")) << csv;
+}
+
+// --- The hostile-input catalogue (issue 12) -------------------------------------
+// Each case: what a hostile user or disk does, the exit status tracelab must
+// give, and words its message must say. Never a signal, never a hang (each
+// run is bounded by `timeout`), nothing on disk lost. With
+// TRACELAB_CATALOGUE=FILE the table is also written there as Markdown
+// (docs/hostile-inputs.md is made so: scripts/hostile_inputs_table.sh).
+struct HostileCase {
+  std::string name;
+  std::function<void(const tests::TempDir&)> setup;
+  std::vector<std::string> args;
+  int exit_code;
+  std::vector<std::string> words;                           // in stderr
+  std::function<std::string(const tests::TempDir&)> check;  // "" or what is wrong on disk
+};
+
+std::string three_vertices(const std::string& third) {
+  return "v 0 0 0\nv 1 0 0\nv " + third + "\nf 1 2 3\n";
+}
+
+std::vector<HostileCase> hostile_cases() {
+  const auto write = [](std::string name, std::string text) {
+    return [name, text](const tests::TempDir& dir) { dir.write(name, text); };
+  };
+  const auto shell = [](std::string command) {
+    return [command](const tests::TempDir& dir) {
+      const std::string line = "cd " + shell_quoted(dir.path().string()) + " && " + command;
+      ASSERT_EQ(std::system(line.c_str()), 0) << line;
+    };
+  };
+  const auto render = [](std::vector<std::string> more) {
+    std::vector<std::string> args{"render", "--width", "16", "--height", "12"};
+    args.insert(args.end(), more.begin(), more.end());
+    if (std::find(more.begin(), more.end(), "-o") == more.end()) {
+      args.push_back("-o");
+      args.push_back("out.png");
+    }
+    return args;
+  };
+  const auto unchanged = [](std::string name, std::string text) {
+    return [name, text](const tests::TempDir& dir) {
+      return read_file(dir.file(name)) == text ? std::string() : name + " changed";
+    };
+  };
+  std::string polygon;
+  for (int i = 0; i < 100000; ++i)
+    polygon += "v " + std::to_string(std::cos(i * 6.283185307 / 100000)) + " " +
+               std::to_string(std::sin(i * 6.283185307 / 100000)) + " 0\n";
+  polygon += "f";
+  for (int i = 1; i <= 100000; ++i) polygon += " " + std::to_string(i);
+  polygon += "\n";
+  const std::string triangle = three_vertices("0 1 0");
+  return {
+      {"random bytes as a scene",
+       shell("head -c 20000 /dev/urandom > s.obj"),
+       render({"s.obj"}),
+       2,
+       {"s.obj:", "binary data"},
+       nullptr},
+      {"empty file as a scene",
+       write("s.obj", ""),
+       render({"s.obj"}),
+       2,
+       {"no triangles in s.obj"},
+       nullptr},
+      {"a directory as a scene",
+       shell("mkdir d"),
+       render({"d"}),
+       2,
+       {"d: is a directory"},
+       nullptr},
+      {"a FIFO as a scene", shell("mkfifo f"), render({"f"}), 2, {"f: is a FIFO"}, nullptr},
+      {"/dev/null as a scene", nullptr, render({"/dev/null"}), 2, {"character device"}, nullptr},
+      {"a symlink loop as a scene",
+       shell("ln -s b a && ln -s a b"),
+       render({"a"}),
+       2,
+       {"a: cannot open", "symbolic links"},
+       nullptr},
+      {"a 9000-character path",
+       nullptr,
+       render({std::string(9000, 'x') + ".obj"}),
+       2,
+       {"File name too long"},
+       nullptr},
+      {"a byte-order mark",
+       write("s.obj", "\xEF\xBB\xBF" + triangle),
+       render({"s.obj"}),
+       0,
+       {},
+       nullptr},
+      {"lone CR line endings",
+       write("s.obj", "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r"),
+       render({"s.obj"}),
+       0,
+       {},
+       nullptr},
+      {"a NaN vertex",
+       write("s.obj", three_vertices("0 1 nan")),
+       render({"s.obj"}),
+       2,
+       {"s.obj:3:", "NaN or infinite"},
+       nullptr},
+      {"face index -2^63",
+       write("s.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -9223372036854775808\n"),
+       render({"s.obj"}),
+       2,
+       {"s.obj:4:", "out of range"},
+       nullptr},
+      {"a vertex at 1e20",
+       write("s.obj", three_vertices("0 1 1e20")),
+       render({"s.obj"}),
+       2,
+       {"s.obj:3:", "beyond +-1e12"},
+       nullptr},
+      {"a scene 1e-25 across",
+       write("s.obj", "v 0 0 0\nv 1e-25 0 0\nv 0 1e-25 0\nf 1 2 3\n"),
+       render({"s.obj"}),
+       2,
+       {"s.obj:", "across"},
+       nullptr},
+      {"a convex 100,000-vertex polygon",
+       write("s.obj", polygon),
+       render({"s.obj"}),
+       0,
+       {},
+       nullptr},
+      {"mtllib naming a FIFO",
+       shell("mkfifo m.mtl && printf 'mtllib m.mtl\\n" + triangle +
+             "' | sed 's/\\\\n/\\n/g' > s.obj"),
+       render({"s.obj"}),
+       0,
+       {"m.mtl", "is a FIFO"},
+       nullptr},
+      {"mtllib naming /dev/zero",
+       shell("ln -s /dev/zero z.mtl"),
+       render({"z.obj"}),
+       0,
+       {"z.mtl", "character device"},
+       nullptr},
+      {"absurd material values",
+       write("s.obj", "mtllib bad.mtl\nusemtl a\n" + triangle),
+       render({"s.obj"}),
+       0,
+       {"bad.mtl:2:", "Kd", "bad.mtl:4:", "Ke value 'inf'", "Ni 0"},
+       nullptr},
+      {"--fov 1e-30", nullptr, render({"--fov", "1e-30"}), 2, {"--fov"}, nullptr},
+      {"--eye at 1e20 (embree)",
+       nullptr,
+       render({"--stage", "embree", "--eye", "0,1,1e20", "--target", "0,1,0"}),
+       2,
+       {"1e+20", "1e12"},
+       nullptr},
+      {"-o /dev/null",
+       nullptr,
+       render({"-o", "/dev/null"}),
+       0,
+       {},
+       [](const tests::TempDir&) {
+         return std::filesystem::is_character_file("/dev/null") ? "" : "/dev/null replaced";
+       }},
+      {"-o a directory",
+       shell("mkdir out.png"),
+       render({}),
+       1,
+       {"out.png: is a directory"},
+       nullptr},
+      {"-o a FIFO with no reader",
+       shell("rm -f out.png && mkfifo out.png"),
+       render({}),
+       1,
+       {"out.png: is a FIFO with no reader"},
+       nullptr},
+      {"-o /dev/full",
+       nullptr,
+       render({"-o", "/dev/full"}),
+       1,
+       {"/dev/full", "No space left"},
+       nullptr},
+      {"--stats to a directory",
+       shell("mkdir s.json"),
+       render({"--stats", "s.json"}),
+       1,
+       {"s.json: is a directory"},
+       nullptr},
+      {"-o a symlink",
+       shell("echo old > target.png && ln -s target.png out.png"),
+       render({}),
+       0,
+       {},
+       [](const tests::TempDir& dir) {
+         if (!std::filesystem::is_symlink(dir.file("out.png"))) return std::string("link gone");
+         return read_file(dir.file("target.png")).substr(1, 3) == "PNG"
+                    ? std::string()
+                    : std::string("target not written");
+       }},
+      {"-o a file of mode 600",
+       shell("echo x > out.png && chmod 600 out.png"),
+       render({}),
+       0,
+       {},
+       [](const tests::TempDir& dir) {
+         const auto perms = std::filesystem::status(dir.file("out.png")).permissions();
+         return perms == (std::filesystem::perms::owner_read | std::filesystem::perms::owner_write)
+                    ? std::string()
+                    : std::string("mode changed");
+       }},
+      {"compare: a PFM header claiming 32768x32768",
+       shell("printf 'PF\\n32768 32768\\n-1.0\\n0123456789abcdef' > a.pfm"),
+       {"compare", "a.pfm", "a.pfm"},
+       2,
+       {"a.pfm", "PFM header says 32768x32768"},
+       nullptr},
+      {"compare: a directory",
+       shell("mkdir d"),
+       {"compare", "d", "d"},
+       2,
+       {"is a directory"},
+       nullptr},
+  };
+}
+
+TEST(HostileInput, CatalogueExitsAndSaysWhy) {
+  const char* catalogue_path = std::getenv("TRACELAB_CATALOGUE");
+  std::ostringstream table;
+  table << "| case | command | exit | message |\n|---|---|---:|---|\n";
+  int cases = 0;
+  for (HostileCase& c : hostile_cases()) {
+    SCOPED_TRACE(c.name);
+    const tests::TempDir dir;
+    dir.write("bad.mtl", "newmtl a\nKd -1 0.5 nan\nKs 1e30 0 0\nKe inf 0 0\nNi 0\nillum 99\n");
+    dir.write("z.obj", "mtllib z.mtl\n" + three_vertices("0 1 0"));
+    if (c.setup) c.setup(dir);
+    const CliResult run = run_tracelab(dir, c.args, "timeout -s KILL 60");
+    ++cases;
+    EXPECT_EQ(run.exit_code, c.exit_code) << "stderr: " << run.err;
+    for (const std::string& word : c.words)
+      EXPECT_TRUE(contains(run.err, word)) << "stderr: " << run.err << "should say: " << word;
+    if (c.exit_code != 0)
+      EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << "one line: " << run.err;
+    if (c.check) EXPECT_EQ(c.check(dir), "");
+    std::string command = "tracelab";
+    for (const std::string& arg : c.args)
+      command += " " + (arg.size() > 40 ? arg.substr(0, 12) + "..." : arg);
+    std::string message = run.err.empty() ? "(nothing)" : run.err;
+    while (!message.empty() && message.back() == '\n') message.pop_back();
+    for (char& ch : message)
+      if (ch == '\n') ch = ' ';
+    if (message.size() > 220) message = message.substr(0, 220) + "...";
+    for (const std::string& from : {std::string("|")})
+      for (size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + 2))
+        message.replace(at, 1, "\\|");
+    table << "| " << c.name << " | `" << command << "` | " << run.exit_code << " | " << message
+          << " |\n";
+  }
+  if (catalogue_path) {
+    std::ofstream out(catalogue_path);
+    out << "# Hostile inputs: what tracelab answers\n\n"
+        << "Made by `scripts/hostile_inputs_table.sh` from the cases of "
+        << "`HostileInput.CatalogueExitsAndSaysWhy` (tests/cli_test.cpp), which assert each "
+        << "exit status and the words of each message; run in a temporary folder.\n\n"
+        << table.str() << "\n"
+        << cases << " cases.\n";
+  }
+}
+
+// A full disk: a tmpfs of 32 KB (needs root, as CI runs; skipped otherwise).
+// The good file stays as it was, the exit status is 1, no temporary is left.
+TEST(HostileInput, FullDiskKeepsTheOldFile) {
+  const tests::TempDir dir;
+  const std::string disk = dir.file("disk");
+  std::filesystem::create_directory(disk);
+  if (std::system(
+          ("mount -t tmpfs -o size=32k tmpfs " + shell_quoted(disk) + " 2>/dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
+  const CliResult first =
+      run_tracelab(dir, {"render", "--width", "32", "--height", "24", "-o", "disk/good.png"});
+  const std::string good = read_file(dir.file("disk/good.png"));
+  const CliResult full = run_tracelab(dir, {"render", "--width", "400", "--height", "300", "-o",
+                                            "disk/good.png", "--stats", "disk/s.json"});
+  const std::string after = read_file(dir.file("disk/good.png"));
+  size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(disk)) ++entries;
+  std::system(("umount " + shell_quoted(disk)).c_str());
+  EXPECT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(full.exit_code, 1) << full.err;
+  EXPECT_TRUE(contains(full.err, "No space left on device")) << full.err;
+  EXPECT_EQ(after, good) << "the good file was replaced";
+  EXPECT_EQ(entries, 1u) << "a temporary file was left on the full disk";
 }
 
 }  // namespace

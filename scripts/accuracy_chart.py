@@ -4,7 +4,7 @@
 Log-log, one point per configuration, the Pareto front (no other point is
 both faster and more accurate) drawn and labelled. Writes PNG and SVG.
 
-    python3 scripts/accuracy_chart.py accuracy.csv docs/accuracy-water
+    python3 scripts/accuracy_chart.py out/accuracy.csv docs/figures/accuracy-water
 
 Needs Debian's python3-matplotlib (scripts/accuracy_chart.sh installs it).
 """

@@ -4,6 +4,8 @@
 # and draws the chart.
 #   bash scripts/accuracy_chart.sh [SCENE.obj] [bench flags...]
 # Output: out/accuracy.csv, out/accuracy.md, out/accuracy.png and .svg.
+# The committed chart is docs/figures/accuracy-water.{png,svg}, beside the
+# dated figures file that says how it was made (docs/figures/README.md).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install_deps.sh" python3-matplotlib

@@ -4,8 +4,8 @@
 # on what machine and at which commit the table was made.
 #   bash scripts/stability_table.sh
 # TRACELAB=path/to/tracelab picks another binary (default build/app/tracelab).
-# Takes under a minute and a half on this project's 2-core machine: 42, 48
-# and 69 s on 2026-12-16, while other builds shared the cores.
+# Takes about a minute on this project's 2-core machine: 42 to 72 s in six
+# runs on 2026-12-16, while other builds shared the cores.
 #
 # The bench exits 1 when a rule fails; the table is still written (it shows
 # which), and this script then exits 1 too.
@@ -25,10 +25,12 @@ build_dir="$(dirname "$(dirname "$bin")")"  # <build>/app/tracelab
 cache_value() { sed -n "s/^$1:[A-Z]*=//p" "$build_dir/CMakeCache.txt" 2>/dev/null | head -n 1; }
 source_dir="$(cache_value CMAKE_HOME_DIRECTORY)"
 source_dir="${source_dir:-$root}"
-commit="$(git -C "$source_dir" log -1 --format='%h (%cd)' --date=short 2>/dev/null || echo unknown)"
-# Changes to the docs and scripts do not change the binary; others might.
-if [[ -n "$(git -C "$source_dir" status --porcelain --untracked-files=no -- . \
-    ':!docs' ':!*.md' ':!scripts' ':!.ci' 2>/dev/null)" ]]; then
+# The commit is the last one that changed the code: docs, scripts and CI do
+# not change the binary, so a docs commit on top does not make a new table.
+not_code=(':!docs' ':!*.md' ':!scripts' ':!.ci')
+commit="$(git -C "$source_dir" log -1 --format='%h (%cd)' --date=short -- . "${not_code[@]}" 2>/dev/null ||
+  echo unknown)"
+if [[ -n "$(git -C "$source_dir" status --porcelain --untracked-files=no -- . "${not_code[@]}" 2>/dev/null)" ]]; then
   commit="$commit, with uncommitted changes to the code"
 fi
 compiler="$("$(cache_value CMAKE_CXX_COMPILER)" --version 2>/dev/null | head -n 1 || echo unknown)"
@@ -70,7 +72,7 @@ fi
   echo "\`build/app/tracelab bench --stability\` (${seconds} s)."
   echo
   echo "- machine: $machine"
-  echo "- commit: $commit"
+  echo "- code at commit: $commit"
   echo "- load average when it started (1, 5, 15 min): $load; the ms columns move with it"
   echo "- ../shared/scenes: $scenes"
   echo

@@ -8,10 +8,6 @@
 #include "app/io/scene_files.h"
 #include "app/io/stats_json.h"
 
-#ifndef TRACELAB_SHARED_SCENES
-#define TRACELAB_SHARED_SCENES "../shared/scenes"
-#endif
-
 namespace tracelab {
 namespace {
 
@@ -26,7 +22,7 @@ std::string csv_field(const std::string& text) {
 int run_stability_bench(const std::string& csv_path, bool quick) {
   StabilityOptions options;
   options.bundled_scenes = std::filesystem::path(default_scene_path()).parent_path().string();
-  options.shared_scenes = TRACELAB_SHARED_SCENES;
+  options.shared_scenes = shared_scenes_dir();
   options.quick = quick;
   const std::vector<StabilityResult> results = run_stability_scenarios(options);
   std::printf("## Stability where methods fail\n\n");

@@ -8,6 +8,9 @@
 #ifndef TRACELAB_SOURCE_SCENES
 #define TRACELAB_SOURCE_SCENES "scenes"
 #endif
+#ifndef TRACELAB_SHARED_SCENES
+#define TRACELAB_SHARED_SCENES "../shared/scenes"
+#endif
 
 namespace tracelab {
 
@@ -22,6 +25,8 @@ std::string default_scene_path() {
   }
   return std::string(TRACELAB_SOURCE_SCENES) + "/default.obj";
 }
+
+std::string shared_scenes_dir() { return TRACELAB_SHARED_SCENES; }
 
 std::shared_ptr<const tracer::Scene> load_scene(const std::string& path) {
   const std::string file = path.empty() ? default_scene_path() : path;

@@ -1,13 +1,16 @@
-// RenderSettings validation (renderer.h) and the name tables (stage_table.h)
-// the CLI, the bench and the viewer share.
+// RenderSettings validation (renderer.h) against each field's range
+// (render_settings.h), and the name tables (stage_table.h and beside each
+// enum) the CLI, the bench and the viewer share.
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <optional>
 #include <set>
 #include <span>
 #include <string>
 
 #include "tracer/base/error.h"
+#include "tracer/base/name_table.h"
 #include "tracer/render/render_settings.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
@@ -144,6 +147,92 @@ TEST(Settings, NamesUnique) {
   expect_unique_listed_names(accel_kinds(), accel_names());
   expect_unique_listed_names(scheduler_kinds(), scheduler_names());
   expect_unique_listed_names(stage_presets(), stage_names());
+  expect_unique_listed_names(build_modes(), joined_names(build_modes()));
+  expect_unique_listed_names(packet_modes(), joined_names(packet_modes()));
+  expect_unique_listed_names(offset_methods(), joined_names(offset_methods()));
+  expect_unique_listed_names(intersectors(), joined_names(intersectors()));
+}
+
+// Each small table names every value once, and the *_name functions the
+// stats and the bench print read the same rows.
+template <typename Value>
+void expect_round_trip(std::span<const NamedValue<Value>> rows, const char* (*name)(Value)) {
+  for (const NamedValue<Value>& row : rows) {
+    SCOPED_TRACE(row.name);
+    EXPECT_STREQ(name_of(rows, row.value), row.name) << "two rows share a value";
+    EXPECT_STREQ(name(row.value), row.name);
+    ASSERT_NE(find_by_name(rows, row.name), nullptr);
+    EXPECT_EQ(find_by_name(rows, row.name)->value, row.value);
+  }
+  EXPECT_EQ(find_by_name(rows, "nope"), nullptr);
+}
+
+TEST(Settings, SmallTablesNameEachValueOnce) {
+  expect_round_trip(build_modes(), build_mode_name);
+  expect_round_trip(packet_modes(), packet_mode_name);
+  expect_round_trip(offset_methods(), offset_method_name);
+  expect_round_trip(intersectors(), intersector_name);
+  ASSERT_EQ(build_modes().size(), 2u);
+  ASSERT_EQ(packet_modes().size(), 2u);
+  ASSERT_EQ(offset_methods().size(), 2u);
+  ASSERT_EQ(intersectors().size(), 2u);
+  EXPECT_EQ(parse_intersector("watertight"), Intersector::watertight);
+  EXPECT_EQ(parse_intersector("mt"), Intersector::moller_trumbore);
+  EXPECT_EQ(parse_intersector("nope"), std::nullopt);
+}
+
+// validate_settings takes each field's range (render_settings.h), both ends,
+// and refuses one past either end naming the flag; the viewer's slider stays
+// inside it, apart from the "choose for me" value at the slider's left end.
+TEST(Settings, EachFieldHasOneRange) {
+  using R = RenderSettings;
+  struct Ranged {
+    const char* flag;
+    SettingRange range;
+    std::optional<SettingRange> slider;
+    std::optional<int> automatic;
+    int RenderSettings::*field;
+  };
+  const Ranged ranged[] = {
+      {"--width", R::kImageEdgeRange, {}, {}, &R::width},
+      {"--height", R::kImageEdgeRange, {}, {}, &R::height},
+      {"--threads", R::kThreadsRange, R::kThreadsSliderRange, R::kAllCores, &R::threads},
+      {"--bvh-depth", R::kBvhDepthRange, {}, R::kAutoBvhDepth, &R::bvh_depth},
+      {"--leaf-size", R::kLeafSizeRange, R::kLeafSizeSliderRange, {}, &R::leaf_size},
+      {"--bounces", R::kBouncesRange, R::kBouncesSliderRange, {}, &R::bounces},
+      {"--spp", R::kSppRange, R::kSppSliderRange, {}, &R::spp},
+      {"--light-samples",
+       R::kLightSamplesRange,
+       R::kLightSamplesSliderRange,
+       {},
+       &R::light_samples},
+  };
+  for (const Ranged& r : ranged) {
+    SCOPED_TRACE(r.flag);
+    const int default_value = RenderSettings{}.*r.field;
+    EXPECT_TRUE(r.range.contains(default_value) || default_value == r.automatic);
+    for (int value : {r.range.min, r.range.max}) {
+      RenderSettings s;
+      s.*r.field = value;
+      EXPECT_NO_THROW(validate_settings(s)) << value;
+    }
+    for (int value : {r.range.min - 1, r.range.max + 1}) {
+      if (value == r.automatic) continue;
+      RenderSettings s;
+      s.*r.field = value;
+      expect_rejected(s, r.flag);
+    }
+    if (r.automatic) {
+      RenderSettings s;
+      s.*r.field = *r.automatic;
+      EXPECT_NO_THROW(validate_settings(s));
+    }
+    if (r.slider) {
+      EXPECT_TRUE(r.range.contains(r.slider->min) || r.slider->min == r.automatic);
+      EXPECT_TRUE(r.range.contains(r.slider->max));
+      EXPECT_LT(r.slider->max, r.range.max) << "no narrower than the full range: use that";
+    }
+  }
 }
 
 }  // namespace

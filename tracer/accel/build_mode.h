@@ -1,12 +1,23 @@
 #pragma once
 // How a tree is built: on the calling thread, or with std::async tasks (the
 // report's parallel build). Both must give the same tree.
+#include <span>
+
+#include "tracer/base/name_table.h"
+
 namespace tracer {
 
 enum class BuildMode { sequential, parallel };
 
-inline const char* build_mode_name(BuildMode mode) {
-  return mode == BuildMode::parallel ? "parallel" : "sequential";
+// --build, the panel's build row and the stats' "build".
+inline std::span<const NamedValue<BuildMode>> build_modes() {
+  static constexpr NamedValue<BuildMode> kRows[] = {
+      {BuildMode::sequential, "sequential", "on the calling thread"},
+      {BuildMode::parallel, "parallel", "std::async tasks: the report's parallel build"},
+  };
+  return kRows;
 }
+
+inline const char* build_mode_name(BuildMode mode) { return name_of(build_modes(), mode); }
 
 }  // namespace tracer

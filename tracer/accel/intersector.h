@@ -3,7 +3,10 @@
 // runs the chosen test with the same inputs, so the stages still agree bit for
 // bit with each other for either choice.
 #include <optional>
+#include <span>
 #include <string_view>
+
+#include "tracer/base/name_table.h"
 
 namespace tracer {
 
@@ -12,14 +15,23 @@ enum class Intersector {
   watertight,       // watertight_intersect.h: Woop, Benthin & Wald 2013; no ray slips through
 };
 
+// --intersector, the panel's triangle test row and the stats' "intersector".
+inline std::span<const NamedValue<Intersector>> intersectors() {
+  static constexpr NamedValue<Intersector> kRows[] = {
+      {Intersector::moller_trumbore, "mt",
+       "Moller-Trumbore: fast, but a ray can slip through a shared edge"},
+      {Intersector::watertight, "watertight", "Woop, Benthin & Wald 2013: no ray slips through"},
+  };
+  return kRows;
+}
+
 inline const char* intersector_name(Intersector intersector) {
-  return intersector == Intersector::watertight ? "watertight" : "mt";
+  return name_of(intersectors(), intersector);
 }
 
 inline std::optional<Intersector> parse_intersector(std::string_view name) {
-  if (name == "mt") return Intersector::moller_trumbore;
-  if (name == "watertight") return Intersector::watertight;
-  return std::nullopt;
+  const NamedValue<Intersector>* row = find_by_name(intersectors(), name);
+  return row ? std::optional(row->value) : std::nullopt;
 }
 
 }  // namespace tracer

@@ -17,13 +17,27 @@
 #include <cmath>
 #include <cstdint>
 #include <glm/vec3.hpp>
+#include <span>
+
+#include "tracer/base/name_table.h"
 
 namespace tracer {
 
 enum class OffsetMethod { epsilon, robust };
 
+// --offset, the panel's offset row and the stats' "offset".
+inline std::span<const NamedValue<OffsetMethod>> offset_methods() {
+  static constexpr NamedValue<OffsetMethod> kRows[] = {
+      {OffsetMethod::epsilon, "epsilon",
+       "a fixed step along the normal, 1e-4 of the scene's size: the report's way"},
+      {OffsetMethod::robust, "robust",
+       "a few ulps of each coordinate: Wächter and Binder, Ray Tracing Gems ch. 6"},
+  };
+  return kRows;
+}
+
 inline const char* offset_method_name(OffsetMethod method) {
-  return method == OffsetMethod::robust ? "robust" : "epsilon";
+  return name_of(offset_methods(), method);
 }
 
 // n: unit geometric normal on the side the ray leaves towards; scene_size:

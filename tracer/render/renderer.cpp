@@ -7,6 +7,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "tracer/accel/octree_bvh.h"
@@ -57,28 +58,24 @@ void trace_primary_band(const Accel& accel, const Camera& camera, const PixelRec
 
 }  // namespace
 
-inline constexpr int kMaxImageEdge = 16384;
-inline constexpr int kMaxThreads = 1024;
-inline constexpr int kMaxSamples = 1 << 16;
-
 void validate_settings(const RenderSettings& s) {
-  const auto range = [](int lo, int hi, int got) {
-    return " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " +
-           std::to_string(got) + ")";
+  using R = RenderSettings;
+  // Each field against its own range (render_settings.h); automatic: the one
+  // value outside it that means "choose for me" (threads 0, bvh_depth -1).
+  const auto require_in = [](const SettingRange& range, int got, const char* flag,
+                             std::optional<int> automatic = std::nullopt) {
+    require(range.contains(got) || got == automatic,
+            std::string(flag) + " must be between " + std::to_string(range.min) + " and " +
+                std::to_string(range.max) + " (got " + std::to_string(got) + ")");
   };
-  require(s.width >= 1 && s.width <= kMaxImageEdge, "--width" + range(1, kMaxImageEdge, s.width));
-  require(s.height >= 1 && s.height <= kMaxImageEdge,
-          "--height" + range(1, kMaxImageEdge, s.height));
-  require(s.threads >= 0 && s.threads <= kMaxThreads,
-          "--threads" + range(1, kMaxThreads, s.threads));
-  require(s.bvh_depth >= -1 && s.bvh_depth <= kMaxOctreeDepth,
-          "--bvh-depth" + range(0, kMaxOctreeDepth, s.bvh_depth));
-  require(s.leaf_size >= 1 && s.leaf_size <= 1 << 20,
-          "--leaf-size" + range(1, 1 << 20, s.leaf_size));
-  require(s.bounces >= 0 && s.bounces <= 64, "--bounces" + range(0, 64, s.bounces));
-  require(s.spp >= 1 && s.spp <= kMaxSamples, "--spp" + range(1, kMaxSamples, s.spp));
-  require(s.light_samples >= 0 && s.light_samples <= kMaxSamples,
-          "--light-samples" + range(0, kMaxSamples, s.light_samples));
+  require_in(R::kImageEdgeRange, s.width, "--width");
+  require_in(R::kImageEdgeRange, s.height, "--height");
+  require_in(R::kThreadsRange, s.threads, "--threads", R::kAllCores);
+  require_in(R::kBvhDepthRange, s.bvh_depth, "--bvh-depth", R::kAutoBvhDepth);
+  require_in(R::kLeafSizeRange, s.leaf_size, "--leaf-size");
+  require_in(R::kBouncesRange, s.bounces, "--bounces");
+  require_in(R::kSppRange, s.spp, "--spp");
+  require_in(R::kLightSamplesRange, s.light_samples, "--light-samples");
   // Sample indices pass * spp + i must fit the 32 bits SampleStream takes.
   require(s.pass >= 0 && (int64_t(s.pass) + 1) * int64_t(s.spp) <= int64_t(INT32_MAX),
           "pass " + std::to_string(s.pass) + " at " + std::to_string(s.spp) +
@@ -87,14 +84,16 @@ void validate_settings(const RenderSettings& s) {
           "--accel: unknown structure '" + s.accel + "' (known: " + accel_names() + ")");
   require(find_scheduler(s.scheduler) != nullptr, "--scheduler: unknown scheduler '" + s.scheduler +
                                                       "' (known: " + scheduler_names() + ")");
-  require(std::isfinite(s.vertical_fov_degrees) && s.vertical_fov_degrees > 0.0f &&
-              s.vertical_fov_degrees < 180.0f,
-          "--fov must be between 0 and 180 degrees");
+  const auto fov_in_range = [](float degrees) {
+    return std::isfinite(degrees) && degrees > 0.0f && degrees < R::kMaxFovDegrees;
+  };
+  const std::string fov_range =
+      "--fov must be between 0 and " + std::to_string(int(R::kMaxFovDegrees)) + " degrees";
+  require(fov_in_range(s.vertical_fov_degrees), fov_range);
   if (s.camera) {
     require(finite(s.camera->eye) && finite(s.camera->target) && finite(s.camera->up),
             "--eye/--target/--up must be finite numbers");
-    require(s.camera->vertical_fov_degrees > 0.0f && s.camera->vertical_fov_degrees < 180.0f,
-            "--fov must be between 0 and 180 degrees");
+    require(fov_in_range(s.camera->vertical_fov_degrees), fov_range);
   }
   for (const PointLight& light : s.lights)
     require(finite(light.position) && std::isfinite(light.intensity) && light.intensity >= 0.0f,

@@ -102,31 +102,19 @@ constexpr StagePreset kStages[] = {
 #endif
 };
 
-template <typename Row>
-const Row* find_row(std::span<const Row> rows, const std::string& name) {
-  for (const Row& row : rows)
-    if (name == row.name) return &row;
-  return nullptr;
-}
-
-template <typename Row>
-std::string join_names(std::span<const Row> rows) {
-  std::string names;
-  for (const Row& row : rows) names += (names.empty() ? "" : ", ") + std::string(row.name);
-  return names;
-}
-
 }  // namespace
 
 std::span<const AccelKind> accel_kinds() { return kAccels; }
 std::span<const SchedulerKind> scheduler_kinds() { return kSchedulers; }
 std::span<const StagePreset> stage_presets() { return kStages; }
 
-const AccelKind* find_accel(const std::string& name) { return find_row(accel_kinds(), name); }
+const AccelKind* find_accel(const std::string& name) { return find_by_name(accel_kinds(), name); }
 const SchedulerKind* find_scheduler(const std::string& name) {
-  return find_row(scheduler_kinds(), name);
+  return find_by_name(scheduler_kinds(), name);
 }
-const StagePreset* find_stage(const std::string& name) { return find_row(stage_presets(), name); }
+const StagePreset* find_stage(const std::string& name) {
+  return find_by_name(stage_presets(), name);
+}
 
 const StagePreset* stage_of(const RenderSettings& settings) {
   for (const StagePreset& stage : stage_presets())
@@ -134,8 +122,8 @@ const StagePreset* stage_of(const RenderSettings& settings) {
   return nullptr;
 }
 
-std::string accel_names() { return join_names(accel_kinds()); }
-std::string scheduler_names() { return join_names(scheduler_kinds()); }
-std::string stage_names() { return join_names(stage_presets()); }
+std::string accel_names() { return joined_names(accel_kinds()); }
+std::string scheduler_names() { return joined_names(scheduler_kinds()); }
+std::string stage_names() { return joined_names(stage_presets()); }
 
 }  // namespace tracer

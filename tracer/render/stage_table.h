@@ -1,12 +1,15 @@
 #pragma once
 // The name tables the CLI, the bench and the viewer all read. A stage is a
 // pair (accel structure, scheduler); the report's stages are presets.
-// A new structure or scheduler is one new file and one new row here.
+// A new structure or scheduler is one new file and one new row here. Rows
+// have a name and a summary like base/name_table.h's NamedValue, so its
+// helpers (find_by_name, names_of, joined_names) serve these tables too.
 #include <memory>
 #include <span>
 #include <string>
 
 #include "tracer/accel/accel.h"
+#include "tracer/base/name_table.h"
 #include "tracer/render/render_settings.h"
 #include "tracer/scene/scene.h"
 #include "tracer/schedule/scheduler.h"

@@ -1,9 +1,11 @@
 #include "app/cli/render_options.h"
 
 #include <cmath>
+#include <span>
 #include <sstream>
 
 #include "tracer/base/error.h"
+#include "tracer/base/name_table.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
 
@@ -39,60 +41,86 @@ tracer::PointLight parse_light(const std::string& text) {
   return light;
 }
 
+// A field's range (render_settings.h) as the CLI's check.
+CLI::Range in_range(const tracer::SettingRange& range) { return CLI::Range(range.min, range.max); }
+
+// "lead: a (what a does); b (what b does)", from the choice's table.
+template <class Value>
+std::string choice_help(const char* lead, std::span<const tracer::NamedValue<Value>> rows) {
+  std::string help = std::string(lead) + ": ";
+  for (const tracer::NamedValue<Value>& row : rows)
+    help += std::string(&row == rows.data() ? "" : "; ") + row.name + " (" + row.summary + ")";
+  return help;
+}
+
+// A flag taking one name of rows, shown with value's name as its default.
+template <class Value>
+void add_choice(CLI::App& command, const char* flag, std::string& name, const char* lead,
+                std::span<const tracer::NamedValue<Value>> rows, Value value) {
+  command.add_option(flag, name, choice_help(lead, rows))
+      ->check(CLI::IsMember(tracer::names_of(rows)))
+      ->default_str(tracer::name_of(rows, value));
+}
+
+// The value called name in rows; an empty name keeps value.
+template <class Value>
+void resolve_choice(const std::string& name, std::span<const tracer::NamedValue<Value>> rows,
+                    const char* flag, const char* what, Value& value) {
+  if (name.empty()) return;
+  const tracer::NamedValue<Value>* row = tracer::find_by_name(rows, name);
+  if (!row)
+    throw tracer::InputError(std::string(flag) + ": unknown " + what + " '" + name +
+                             "' (known: " + tracer::joined_names(rows) + ")");
+  value = row->value;
+}
+
 }  // namespace
 
 void add_render_options(CLI::App& command, RenderOptions& o, OptionSet set) {
-  tracer::RenderSettings& s = o.settings;
+  using R = tracer::RenderSettings;
+  R& s = o.settings;
   command.add_option("scene", o.scene, "Wavefront OBJ file (default: the bundled scene)");
   command.add_option("--width", s.width, "Image width in pixels")->capture_default_str();
   command.add_option("--height", s.height, "Image height in pixels")->capture_default_str();
   command.add_option("--threads", s.threads, "Worker threads for pooled schedulers")
-      ->check(CLI::Range(1, 1024))
+      ->check(in_range(R::kThreadsRange))
       ->default_str("cores");
   command.add_option("--bvh-depth", s.bvh_depth, "Octree depth limit (0: one leaf)")
-      ->check(CLI::Range(0, 16))
+      ->check(in_range(R::kBvhDepthRange))
       ->default_str("auto, from the triangle count");
   command.add_option("--leaf-size", s.leaf_size, "Triangles per leaf at most")
-      ->check(CLI::Range(1, 1 << 20))
+      ->check(in_range(R::kLeafSizeRange))
       ->capture_default_str();
-  command.add_option("--build", o.build, "Tree build: sequential or parallel (std::async)")
-      ->check(CLI::IsMember({"sequential", "parallel"}))
-      ->capture_default_str();
-  command
-      .add_option("--packets", o.packets,
-                  "Primary rays in 4x2 packets where the structure has a packet kernel (wide)")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
+  add_choice(command, "--build", o.build, "Tree build", tracer::build_modes(), s.build);
+  add_choice(command, "--packets", o.packets, "Primary ray packets", tracer::packet_modes(),
+             s.packets);
   command.add_option("--eye", o.eye, "Camera position x,y,z")->delimiter(',')->expected(3);
   command.add_option("--target", o.target, "Camera target x,y,z")->delimiter(',')->expected(3);
   command.add_option("--up", o.up, "Camera up vector x,y,z")->delimiter(',')->expected(3);
-  command.add_option("--fov", o.fov, "Vertical field of view, degrees")->default_str("45");
+  std::ostringstream fov;
+  fov << s.vertical_fov_degrees;
+  command.add_option("--fov", o.fov, "Vertical field of view, degrees")->default_str(fov.str());
   command.add_option("--light", o.lights, "Point light x,y,z[,intensity] (repeatable)");
   command
       .add_option("--bounces,--max-depth", s.bounces, "Mirror/glass bounces after the primary hit")
-      ->check(CLI::Range(0, 64))
+      ->check(in_range(R::kBouncesRange))
       ->capture_default_str();
   command.add_option("--spp", s.spp, "Samples per pixel (correlated multi-jittered)")
-      ->check(CLI::Range(1, 1 << 16))
+      ->check(in_range(R::kSppRange))
       ->capture_default_str();
   command
       .add_option("--light-samples", s.light_samples,
                   "Shadow rays per shading point to the emissive triangles (0: point lights)")
-      ->check(CLI::Range(0, 1 << 16))
+      ->check(in_range(R::kLightSamplesRange))
       ->capture_default_str();
-  command
-      .add_option("--offset", o.offset, "Secondary ray origins: epsilon or robust (Wächter-Binder)")
-      ->check(CLI::IsMember({"epsilon", "robust"}))
-      ->capture_default_str();
-  command
-      .add_option("--intersector", o.intersector,
-                  "Triangle test: mt (Moller-Trumbore) or watertight (Woop-Benthin-Wald)")
-      ->check(CLI::IsMember({"mt", "watertight"}))
-      ->capture_default_str();
+  add_choice(command, "--offset", o.offset, "Secondary ray origins", tracer::offset_methods(),
+             s.offset);
+  add_choice(command, "--intersector", o.intersector, "Triangle test", tracer::intersectors(),
+             s.intersector);
   command.add_option("--seed", s.seed, "Seed of the sample pattern")->capture_default_str();
   if (set == OptionSet::render) {
     command.add_option("--stage", o.stage, "Optimisation stage: " + tracer::stage_names())
-        ->default_str("octree");
+        ->default_str(tracer::stage_of(s) ? tracer::stage_of(s)->name : "custom");
     command.add_option("--accel", o.accel, "Acceleration structure: " + tracer::accel_names());
     command.add_option("--scheduler", o.scheduler, "Scheduler: " + tracer::scheduler_names());
   }
@@ -110,10 +138,11 @@ tracer::RenderSettings resolve_settings(const RenderOptions& o) {
   }
   if (!o.accel.empty()) s.accel = o.accel;
   if (!o.scheduler.empty()) s.scheduler = o.scheduler;
-  s.build = o.build == "parallel" ? tracer::BuildMode::parallel : tracer::BuildMode::sequential;
-  s.packets = o.packets == "on";
-  s.offset = o.offset == "robust" ? tracer::OffsetMethod::robust : tracer::OffsetMethod::epsilon;
-  s.intersector = *tracer::parse_intersector(o.intersector);  // CLI checked the name
+  resolve_choice(o.build, tracer::build_modes(), "--build", "build mode", s.build);
+  resolve_choice(o.packets, tracer::packet_modes(), "--packets", "packets value", s.packets);
+  resolve_choice(o.offset, tracer::offset_methods(), "--offset", "offset method", s.offset);
+  resolve_choice(o.intersector, tracer::intersectors(), "--intersector", "triangle test",
+                 s.intersector);
   if (o.fov) s.vertical_fov_degrees = *o.fov;
   if (!o.eye.empty() || !o.target.empty() || !o.up.empty()) {
     if (o.eye.empty() || o.target.empty())

@@ -1,6 +1,8 @@
 #pragma once
-// The flags `render`, `bench` and (later) `view` share, bound to one
-// RenderSettings. Stage and structure names come from tracer/stage_table.h.
+// The flags `render`, `bench` and `view` share, bound to one RenderSettings.
+// Every name comes from its table (tracer/render/stage_table.h for stages,
+// structures and schedulers; beside each enum for the rest) and every range
+// from render_settings.h.
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
@@ -15,10 +17,12 @@ struct RenderOptions {
   std::string stage;  // a preset; --accel/--scheduler override its halves
   std::string accel;  // --accel: overrides the stage's acceleration structure
   std::string scheduler;
-  std::string build = "sequential";
-  std::string packets = "on";
-  std::string offset = "epsilon";
-  std::string intersector = "mt";
+  // By name, a row of build_modes(), packet_modes(), offset_methods() and
+  // intersectors(); empty: keep the value in settings.
+  std::string build;
+  std::string packets;
+  std::string offset;
+  std::string intersector;
   std::vector<float> eye, target, up;
   std::optional<float> fov;
   std::vector<std::string> lights;  // "x,y,z[,intensity]"

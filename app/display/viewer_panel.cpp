@@ -6,18 +6,20 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <span>
 #include <string>
 
-#include "tracer/accel/build_mode.h"
 #include "tracer/accel/octree_bvh.h"
+#include "tracer/base/name_table.h"
+#include "tracer/render/render_settings.h"
 #include "tracer/render/stage_table.h"
 
 namespace tracelab::display {
 namespace {
 
-constexpr int kMaxPanelThreads = 64;
-constexpr int kMaxPanelLeafSize = 64;
-constexpr int kDefaultLeafSize = tracer::RenderSettings{}.leaf_size;
+// The sliders' ranges and defaults are the settings' own (render_settings.h).
+using Settings = tracer::RenderSettings;
+constexpr int kDefaultLeafSize = Settings{}.leaf_size;
 const ImVec4 kErrorColour{1.0f, 0.45f, 0.4f, 1.0f};
 const ImVec4 kWarningColour{1.0f, 0.8f, 0.35f, 1.0f};
 const ImVec4 kDimColour{0.65f, 0.65f, 0.7f, 1.0f};
@@ -29,18 +31,20 @@ const ImU32 kGridColour = IM_COL32(255, 255, 255, 40);
 constexpr float kChartHeight = 170.0f;  // pixels
 constexpr int kMaxPanelAccumulatedSpp = 4096;
 
-// A combo over names; returns true when the user picked another one.
-bool name_combo(const char* label, std::string& value, const std::vector<std::string>& names,
-                const char* shown, const char* (*summary)(const std::string&)) {
+// A combo over a table's names, each row's summary as its tooltip; returns
+// true when the user picked another one.
+template <class Row>
+bool name_combo(const char* label, std::string& value, std::span<const Row> rows,
+                const char* shown) {
   bool changed = false;
   if (ImGui::BeginCombo(label, shown)) {
-    for (const std::string& name : names) {
-      const bool selected = name == value;
-      if (ImGui::Selectable(name.c_str(), selected)) {
-        changed = name != value;
-        value = name;
+    for (const Row& row : rows) {
+      const bool selected = value == row.name;
+      if (ImGui::Selectable(row.name, selected)) {
+        changed = value != row.name;
+        value = row.name;
       }
-      if (summary && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", summary(name));
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", row.summary);
       if (selected) ImGui::SetItemDefaultFocus();
     }
     ImGui::EndCombo();
@@ -48,25 +52,26 @@ bool name_combo(const char* label, std::string& value, const std::vector<std::st
   return changed;
 }
 
-const char* stage_summary(const std::string& name) {
-  const tracer::StagePreset* stage = tracer::find_stage(name);
-  return stage ? stage->summary : "";
-}
-const char* structure_summary(const std::string& name) {
-  const tracer::AccelKind* kind = tracer::find_accel(name);
-  return kind ? kind->summary : "";
-}
-const char* scheduler_summary(const std::string& name) {
-  const tracer::SchedulerKind* kind = tracer::find_scheduler(name);
-  return kind ? kind->summary : "";
+// "label  (o) a  (o) b": one radio button per row of a choice's table.
+template <class Value>
+void choice_radios(const char* label, Value& value,
+                   std::span<const tracer::NamedValue<Value>> rows) {
+  ImGui::PushID(label);
+  ImGui::TextUnformatted(label);
+  for (const tracer::NamedValue<Value>& row : rows) {
+    ImGui::SameLine();
+    if (ImGui::RadioButton(row.name, value == row.value)) value = row.value;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", row.summary);
+  }
+  ImGui::PopID();
 }
 
-void stage_section(ViewerSession& session, const PanelChoices& choices) {
+void stage_section(ViewerSession& session) {
   tracer::RenderSettings& s = session.settings;
   const tracer::StagePreset* preset = tracer::stage_of(s);
   std::string stage = preset ? preset->name : "";
   const std::string shown = preset ? stage : "custom pair";
-  if (name_combo("stage", stage, choices.stages, shown.c_str(), stage_summary)) {
+  if (name_combo("stage", stage, tracer::stage_presets(), shown.c_str())) {
     const tracer::StagePreset* picked = tracer::find_stage(stage);
     s.accel = picked->accel;
     s.scheduler = picked->scheduler;
@@ -74,25 +79,25 @@ void stage_section(ViewerSession& session, const PanelChoices& choices) {
   if (preset && preset->report_ms > 0)
     ImGui::TextColored(kDimColour, "report: %.0f ms (1024x768, CornellBox-Water)",
                        preset->report_ms);
-  name_combo("structure", s.accel, choices.structures, s.accel.c_str(), structure_summary);
-  name_combo("scheduler", s.scheduler, choices.schedulers, s.scheduler.c_str(), scheduler_summary);
+  name_combo("accel", s.accel, tracer::accel_kinds(), s.accel.c_str());
+  name_combo("scheduler", s.scheduler, tracer::scheduler_kinds(), s.scheduler.c_str());
 
   const tracer::SchedulerKind* scheduler = tracer::find_scheduler(s.scheduler);
   const bool pooled = scheduler && scheduler->uses_threads;
   ImGui::BeginDisabled(!pooled);
   char thread_format[48] = "%d";
-  if (s.threads == 0)
+  if (s.threads == Settings::kAllCores)
     std::snprintf(thread_format, sizeof thread_format, "all cores (%d)",
                   tracer::hardware_threads());
-  ImGui::SliderInt("threads", &s.threads, 0, kMaxPanelThreads, thread_format,
-                   ImGuiSliderFlags_AlwaysClamp);
+  ImGui::SliderInt("threads", &s.threads, Settings::kThreadsSliderRange.min,
+                   Settings::kThreadsSliderRange.max, thread_format, ImGuiSliderFlags_AlwaysClamp);
   ImGui::EndDisabled();
   if (!pooled) ImGui::TextColored(kDimColour, "%s", scheduler ? scheduler->summary : "");
 
   const tracer::AccelKind* structure = tracer::find_accel(s.accel);
   ImGui::BeginDisabled(!(structure && structure->uses_tree_settings));
   char depth_format[48] = "%d";
-  if (s.bvh_depth < 0) {
+  if (s.bvh_depth == Settings::kAutoBvhDepth) {
     const auto& last = session.last_complete();
     const int automatic = last && last->settings.bvh_depth < 0 ? last->stats.accel.depth_limit
                           : session.scene()                    ? tracer::auto_octree_depth(
@@ -100,53 +105,36 @@ void stage_section(ViewerSession& session, const PanelChoices& choices) {
                                             : 0;
     std::snprintf(depth_format, sizeof depth_format, "auto (%d)", automatic);
   }
-  ImGui::SliderInt("BVH depth", &s.bvh_depth, -1, tracer::kMaxOctreeDepth, depth_format,
-                   ImGuiSliderFlags_AlwaysClamp);
+  ImGui::SliderInt("BVH depth", &s.bvh_depth, Settings::kAutoBvhDepth, Settings::kBvhDepthRange.max,
+                   depth_format, ImGuiSliderFlags_AlwaysClamp);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("leftmost: chosen from the scene's size");
   char leaf_format[48] = "%d";
   if (s.leaf_size == kDefaultLeafSize)
     std::snprintf(leaf_format, sizeof leaf_format, "%d (default)", kDefaultLeafSize);
-  ImGui::SliderInt("leaf size", &s.leaf_size, 1, kMaxPanelLeafSize, leaf_format,
-                   ImGuiSliderFlags_AlwaysClamp);
-  int build = s.build == tracer::BuildMode::parallel ? 1 : 0;
-  ImGui::TextUnformatted("build");
-  ImGui::SameLine();
-  ImGui::RadioButton("sequential", &build, 0);
-  ImGui::SameLine();
-  ImGui::RadioButton("parallel", &build, 1);
-  s.build = build == 1 ? tracer::BuildMode::parallel : tracer::BuildMode::sequential;
+  ImGui::SliderInt("leaf size", &s.leaf_size, Settings::kLeafSizeSliderRange.min,
+                   Settings::kLeafSizeSliderRange.max, leaf_format, ImGuiSliderFlags_AlwaysClamp);
+  choice_radios("build", s.build, tracer::build_modes());
   ImGui::EndDisabled();
-  ImGui::SliderInt("bounces", &s.bounces, 0, 16, "%d", ImGuiSliderFlags_AlwaysClamp);
+  choice_radios("packets", s.packets, tracer::packet_modes());
+  ImGui::SliderInt("bounces", &s.bounces, Settings::kBouncesSliderRange.min,
+                   Settings::kBouncesSliderRange.max, "%d", ImGuiSliderFlags_AlwaysClamp);
 }
 
 // The knobs that trade accuracy for speed (see README, "Speed against accuracy").
 void accuracy_section(ViewerSession& session) {
   tracer::RenderSettings& s = session.settings;
-  ImGui::SliderInt("samples/pixel", &s.spp, 1, 64, "%d",
+  ImGui::SliderInt("samples/pixel", &s.spp, Settings::kSppSliderRange.min,
+                   Settings::kSppSliderRange.max, "%d",
                    ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
   char light_format[48] = "%d";
   if (s.light_samples == 0) std::snprintf(light_format, sizeof light_format, "point lights");
-  ImGui::SliderInt("light samples", &s.light_samples, 0, 16, light_format,
+  ImGui::SliderInt("light samples", &s.light_samples, Settings::kLightSamplesSliderRange.min,
+                   Settings::kLightSamplesSliderRange.max, light_format,
                    ImGuiSliderFlags_AlwaysClamp);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("> 0: the emissive triangles are area lights (soft shadows)");
-  int offset = s.offset == tracer::OffsetMethod::robust ? 1 : 0;
-  ImGui::TextUnformatted("offset");
-  ImGui::SameLine();
-  ImGui::RadioButton("epsilon", &offset, 0);
-  ImGui::SameLine();
-  ImGui::RadioButton("robust", &offset, 1);
-  s.offset = offset == 1 ? tracer::OffsetMethod::robust : tracer::OffsetMethod::epsilon;
-  int watertight = s.intersector == tracer::Intersector::watertight ? 1 : 0;
-  ImGui::TextUnformatted("triangle test");
-  ImGui::SameLine();
-  ImGui::RadioButton("mt", &watertight, 0);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Moller-Trumbore: fast; leaks along shared edges");
-  ImGui::SameLine();
-  ImGui::RadioButton("watertight", &watertight, 1);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Woop, Benthin & Wald 2013: no ray slips through");
-  s.intersector =
-      watertight == 1 ? tracer::Intersector::watertight : tracer::Intersector::moller_trumbore;
+  choice_radios("offset", s.offset, tracer::offset_methods());
+  choice_radios("triangle test", s.intersector, tracer::intersectors());
 }
 
 void resolution_section(ViewerSession& session) {
@@ -154,8 +142,9 @@ void resolution_section(ViewerSession& session) {
   if (!session.follow_window) {
     int size[2] = {session.settings.width, session.settings.height};
     if (ImGui::InputInt2("size", size, ImGuiInputTextFlags_EnterReturnsTrue)) {
-      session.settings.width = std::clamp(size[0], 1, 16384);
-      session.settings.height = std::clamp(size[1], 1, 16384);
+      constexpr tracer::SettingRange edge = Settings::kImageEdgeRange;
+      session.settings.width = std::clamp(size[0], edge.min, edge.max);
+      session.settings.height = std::clamp(size[1], edge.min, edge.max);
     }
   }
   ImGui::SliderFloat("resolution", &session.resolution_scale, 0.1f, 1.0f, "%.2fx",
@@ -481,23 +470,9 @@ void style_viewer_panel() {
   style.WindowPadding = ImVec2(6.0f, 6.0f);
 }
 
-PanelChoices panel_choices() {
-  PanelChoices choices;
-  for (const tracer::StagePreset& stage : tracer::stage_presets())
-    choices.stages.push_back(stage.name);
-  for (const tracer::AccelKind& kind : tracer::accel_kinds())
-    choices.structures.push_back(kind.name);
-  for (const tracer::SchedulerKind& kind : tracer::scheduler_kinds())
-    choices.schedulers.push_back(kind.name);
-  for (tracer::BuildMode mode : {tracer::BuildMode::sequential, tracer::BuildMode::parallel})
-    choices.build_modes.push_back(tracer::build_mode_name(mode));
-  return choices;
-}
-
 PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
                                const ScreenRect& rect, const PanelStatus& status,
                                std::string& scene_field) {
-  static const PanelChoices choices = panel_choices();
   PanelActions actions;
   ImGui::SetNextWindowPos(ImVec2(float(rect.x), float(rect.y)));
   ImGui::SetNextWindowSize(ImVec2(float(rect.width), float(rect.height)));
@@ -519,8 +494,7 @@ PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
       ImGui::PopTextWrapPos();
     }
     ImGui::PushItemWidth(-110.0f);
-    if (ImGui::CollapsingHeader("Stage", ImGuiTreeNodeFlags_DefaultOpen))
-      stage_section(session, choices);
+    if (ImGui::CollapsingHeader("Stage", ImGuiTreeNodeFlags_DefaultOpen)) stage_section(session);
     if (ImGui::CollapsingHeader("Accuracy")) accuracy_section(session);
     if (ImGui::CollapsingHeader("Resolution")) resolution_section(session);
     if (ImGui::CollapsingHeader("Frame", ImGuiTreeNodeFlags_DefaultOpen)) frame_section(session);

@@ -1,26 +1,16 @@
 #pragma once
-// The ImGui panel: the stage (structure x scheduler, from the tracer's name
-// tables), threads, tree settings, resolution, timings, scene facts, camera,
-// display and screenshots. It edits the session's settings in place; the
+// The ImGui panel: the stage (accel x scheduler), threads, tree settings,
+// resolution, timings, scene facts, camera, display and screenshots. Its
+// combos and radio rows read the tracer's name tables and its sliders the
+// settings' ranges, the same the CLI reads. It edits the session's settings in place; the
 // session sees the change on its next update and restarts the frame.
 #include <string>
-#include <vector>
 
 #include "app/display/display_settings.h"
 #include "app/display/screen_rect.h"
 #include "app/viewer/viewer_session.h"
 
 namespace tracelab::display {
-
-// The choices the panel offers, read from the tracer's tables (the same the
-// CLI's --stage, --accel, --scheduler and --build read).
-struct PanelChoices {
-  std::vector<std::string> stages;
-  std::vector<std::string> structures;
-  std::vector<std::string> schedulers;
-  std::vector<std::string> build_modes;
-};
-PanelChoices panel_choices();
 
 // What the panel asked for this frame, beyond editing settings.
 struct PanelActions {

@@ -74,6 +74,7 @@ std::string frame_stats_json(const tracer::Scene& scene, const tracer::RenderSet
   j << "  \"bounces\": " << s.bounces << ",\n";
   j << "  \"offset\": " << quoted(tracer::offset_method_name(s.offset)) << ",\n";
   j << "  \"intersector\": " << quoted(tracer::intersector_name(s.intersector)) << ",\n";
+  j << "  \"packets\": " << quoted(tracer::packet_mode_name(s.packets)) << ",\n";
   j << "  \"seed\": " << s.seed << ",\n";
   if (error) j << "  \"error_vs_reference\": " << image_error_json(*error) << ",\n";
   j << "  \"mrays_per_s\": " << f.mrays_per_second() << "\n";

@@ -10,6 +10,7 @@
 #include "app/bench/bench_clock.h"
 #include "app/bench/k_best.h"
 #include "app/bench/same_tree.h"
+#include "tracer/accel/build_mode.h"
 #include "tracer/render/stage_table.h"
 
 namespace tracelab {
@@ -27,7 +28,8 @@ bool run_build_table(const tracer::Scene& scene, const tracer::RenderSettings& b
     tracer::RenderSettings settings = base;
     settings.build = tracer::BuildMode::sequential;
     const std::unique_ptr<tracer::Accel> sequential_tree = kind.build(scene, settings);
-    for (tracer::BuildMode mode : {tracer::BuildMode::sequential, tracer::BuildMode::parallel}) {
+    for (const tracer::NamedValue<tracer::BuildMode>& build : tracer::build_modes()) {
+      const tracer::BuildMode mode = build.value;
       if (!kind.uses_tree_settings && mode == tracer::BuildMode::parallel) continue;
       settings.build = mode;
       std::vector<double> samples;

@@ -15,10 +15,9 @@
 namespace tracelab {
 namespace {
 
-constexpr int kMaxRenderEdge = 16384;  // validate_settings' limit
-
 int scaled_edge(int edge, float scale) {
-  return std::clamp(int(std::lround(double(edge) * double(scale))), 1, kMaxRenderEdge);
+  return std::clamp(int(std::lround(double(edge) * double(scale))), 1,
+                    tracer::RenderSettings::kImageEdgeRange.max);
 }
 
 }  // namespace

@@ -426,11 +426,6 @@ std::vector<HostileCase> hostile_cases() {
     }
     return args;
   };
-  const auto unchanged = [](std::string name, std::string text) {
-    return [name, text](const tests::TempDir& dir) {
-      return read_file(dir.file(name)) == text ? std::string() : name + " changed";
-    };
-  };
   std::string polygon;
   for (int i = 0; i < 100000; ++i)
     polygon += "v " + std::to_string(std::cos(i * 6.283185307 / 100000)) + " " +
@@ -515,9 +510,8 @@ std::vector<HostileCase> hostile_cases() {
        {},
        nullptr},
       {"mtllib naming a FIFO",
-       shell("mkfifo m.mtl && printf 'mtllib m.mtl\\n" + triangle +
-             "' | sed 's/\\\\n/\\n/g' > s.obj"),
-       render({"s.obj"}),
+       shell("mkfifo m.mtl"),
+       render({"fifo.obj"}),
        0,
        {"m.mtl", "is a FIFO"},
        nullptr},
@@ -625,15 +619,19 @@ TEST(HostileInput, CatalogueExitsAndSaysWhy) {
     const tests::TempDir dir;
     dir.write("bad.mtl", "newmtl a\nKd -1 0.5 nan\nKs 1e30 0 0\nKe inf 0 0\nNi 0\nillum 99\n");
     dir.write("z.obj", "mtllib z.mtl\n" + three_vertices("0 1 0"));
+    dir.write("fifo.obj", "mtllib m.mtl\n" + three_vertices("0 1 0"));
     if (c.setup) c.setup(dir);
     const CliResult run = run_tracelab(dir, c.args, "timeout -s KILL 60");
     ++cases;
     EXPECT_EQ(run.exit_code, c.exit_code) << "stderr: " << run.err;
     for (const std::string& word : c.words)
       EXPECT_TRUE(contains(run.err, word)) << "stderr: " << run.err << "should say: " << word;
-    if (c.exit_code != 0)
+    if (c.exit_code != 0) {
       EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << "one line: " << run.err;
-    if (c.check) EXPECT_EQ(c.check(dir), "");
+    }
+    if (c.check) {
+      EXPECT_EQ(c.check(dir), "");
+    }
     std::string command = "tracelab";
     for (const std::string& arg : c.args)
       command += " " + (arg.size() > 40 ? arg.substr(0, 12) + "..." : arg);

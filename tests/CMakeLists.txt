@@ -21,6 +21,7 @@ target_compile_definitions(tracelab_test_scenes PUBLIC
 
 add_executable(tracelab_tests
   aabb_test.cpp
+  hostile_rays_test.cpp
   image_error_test.cpp
   obj_loader_test.cpp
   octree_test.cpp

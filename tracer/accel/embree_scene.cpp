@@ -68,7 +68,24 @@ EmbreeScene::~EmbreeScene() {
   delete handles_;
 }
 
+namespace {
+
+// What Embree's own ray.valid() asserts: origin and direction within
+// +-1.844e18 (its FLT_LARGE), 0 <= t_min <= t_max. Anything else is no hit,
+// not an abort.
+bool embree_accepts(const Ray& ray, float t_max) {
+  constexpr float kLarge = 1.8e18f;
+  for (int axis = 0; axis < 3; ++axis)
+    if (!(std::fabs(ray.origin[axis]) < kLarge && std::fabs(ray.direction[axis]) < kLarge))
+      return false;
+  return ray.t_min >= 0.0f && ray.t_min <= t_max;
+}
+
+}  // namespace
+
 Hit EmbreeScene::closest_hit(const Ray& ray, TraversalCounters&) const {
+  if (!embree_accepts(ray, kInfinity)) return {};
+
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit query;
@@ -94,6 +111,7 @@ Hit EmbreeScene::closest_hit(const Ray& ray, TraversalCounters&) const {
 }
 
 bool EmbreeScene::occluded(const Ray& ray, TraversalCounters&) const {
+  if (!embree_accepts(ray, ray.t_max)) return false;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay query;
@@ -113,7 +131,11 @@ bool EmbreeScene::occluded(const Ray& ray, TraversalCounters&) const {
   return query.tfar == -kInfinity;  // Embree's mark for "something was hit"
 }
 
-void EmbreeScene::closest_hit_packet(const RayPacket& packet, Hit* hits, TraversalCounters&) const {
+void EmbreeScene::closest_hit_packet(const RayPacket& packet, Hit* hits,
+                                     TraversalCounters& counters) const {
+  for (int i = 0; i < packet.count; ++i)
+    if (!embree_accepts(packet.rays[i], kInfinity))
+      return Accel::closest_hit_packet(packet, hits, counters);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // camera rays of one 4x2 block

@@ -21,6 +21,8 @@ FlatTriangles::FlatTriangles(const Scene& scene, Intersector intersector) : tria
 }
 
 Hit FlatTriangles::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+  if (!is_traceable(ray)) return {};
+
   Hit best;
   const uint32_t n = uint32_t(triangles_.size());
   counters.triangles_tested += n;
@@ -34,6 +36,8 @@ Hit FlatTriangles::closest_hit(const Ray& ray, TraversalCounters& counters) cons
 }
 
 bool FlatTriangles::occluded(const Ray& ray, TraversalCounters& counters) const {
+  if (!is_traceable(ray)) return false;
+
   const uint32_t n = uint32_t(triangles_.size());
   const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
   for (uint32_t id = 0; id < n; ++id) {

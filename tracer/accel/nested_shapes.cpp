@@ -17,6 +17,8 @@ NestedShapes::NestedShapes(const Scene& scene, Intersector intersector)
 }
 
 Hit NestedShapes::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+  if (!is_traceable(ray)) return {};
+
   Hit best;
   const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
   for (const ShapeTriangles& shape : shapes_) {
@@ -35,6 +37,8 @@ Hit NestedShapes::closest_hit(const Ray& ray, TraversalCounters& counters) const
 }
 
 bool NestedShapes::occluded(const Ray& ray, TraversalCounters& counters) const {
+  if (!is_traceable(ray)) return false;
+
   const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
   for (const ShapeTriangles& shape : shapes_) {
     for (const Triangle& tri : shape.triangles) {

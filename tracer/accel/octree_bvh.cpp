@@ -302,6 +302,8 @@ inline uint32_t child_rank(uint32_t occupied, int lane) {
 }  // namespace
 
 Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+  if (!is_traceable(ray)) return {};
+
   Hit best;
   if (nodes_.empty()) return best;
   const RayBoxQuery query(ray);
@@ -344,7 +346,10 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
     // for octree traversal", WSCG 2000). Push the farthest first.
     const ChildBoxes& boxes = child_boxes_[node.block];
     float t_entry[ChildBoxes::kWidth];
-    const uint32_t mask = intersect_child_boxes(boxes, query, ray.t_min, best.t, t_entry);
+    // Only occupied lanes: an empty lane's box never meets a finite ray, but a
+    // NaN ray fails every compare that would reject it (fail closed).
+    const uint32_t mask =
+        intersect_child_boxes(boxes, query, ray.t_min, best.t, t_entry) & boxes.occupied;
     counters.boxes_tested += node.count;
     for (uint32_t order = kFrontToBack[sign_octant][mask]; order != 0;) {
       const int k = 31 - __builtin_clz(order);  // the farthest left
@@ -357,6 +362,8 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
 }
 
 bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
+  if (!is_traceable(ray)) return false;
+
   if (nodes_.empty()) return false;
   const RayBoxQuery query(ray);
   float t_root;
@@ -386,10 +393,11 @@ bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
     }
     // Any order will do for a yes/no answer: push every child the ray enters.
     float t_entry[ChildBoxes::kWidth];
-    uint32_t mask =
-        intersect_child_boxes(child_boxes_[node.block], query, ray.t_min, ray.t_max, t_entry);
-    counters.boxes_tested += node.count;
     const uint32_t occupied = child_boxes_[node.block].occupied;
+    uint32_t mask =  // only occupied lanes, as in closest_hit
+        intersect_child_boxes(child_boxes_[node.block], query, ray.t_min, ray.t_max, t_entry) &
+        occupied;
+    counters.boxes_tested += node.count;
     for (; mask != 0; mask &= mask - 1)
       stack[top++] = node.first + child_rank(occupied, __builtin_ctz(mask));
   }

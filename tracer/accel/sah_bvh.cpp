@@ -33,6 +33,8 @@ struct StackEntry {
 }  // namespace
 
 Hit SahBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+  if (!is_traceable(ray)) return {};
+
   Hit best;
   if (tree_.pairs.empty()) return best;
   const RayBoxQuery query(ray);
@@ -79,6 +81,8 @@ Hit SahBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
 }
 
 bool SahBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
+  if (!is_traceable(ray)) return false;
+
   if (tree_.pairs.empty()) return false;
   const RayBoxQuery query(ray);
   const BvhNode* node = &tree_.root();

@@ -136,6 +136,8 @@ constexpr int kStackSize = kMaxBinaryBvhDepth*(Width - 1) + Width + 1;
 
 template <int Width>
 Hit WideBvh<Width>::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+  if (!is_traceable(ray)) return {};
+
   Hit best;
   if (tree_.nodes.empty()) return best;
   const WideBoxQuery<Width> query(ray);
@@ -185,6 +187,8 @@ Hit WideBvh<Width>::closest_hit(const Ray& ray, TraversalCounters& counters) con
 
 template <int Width>
 bool WideBvh<Width>::occluded(const Ray& ray, TraversalCounters& counters) const {
+  if (!is_traceable(ray)) return false;
+
   if (tree_.nodes.empty()) return false;
   const WideBoxQuery<Width> query(ray);
   const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
@@ -292,7 +296,11 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
   if constexpr (Width != 8) {
     Accel::closest_hit_packet(packet, hits, counters);
   } else {
-    if (watertight_) {  // the packet kernel is Moller-Trumbore's lanes
+    bool traceable = true;
+    for (int i = 0; i < packet.count; ++i) traceable = traceable && is_traceable(packet.rays[i]);
+    // The packet kernel is Moller-Trumbore's lanes; a ray that is not finite
+    // goes one by one, where it is refused.
+    if (watertight_ || !traceable) {
       Accel::closest_hit_packet(packet, hits, counters);
       return;
     }

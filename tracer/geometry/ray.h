@@ -17,6 +17,15 @@ struct Ray {
   float t_max = kInfinity;                 // shadow rays: the distance to the light
 };
 
+// Whether a ray may enter a structure: a finite origin and direction. A NaN
+// compares false with every box plane, so each structure returns "no hit"
+// for any other ray before it traverses (fail closed), whatever sent it.
+inline bool is_traceable(const Ray& ray) {
+  const float sum = ray.origin.x + ray.origin.y + ray.origin.z + ray.direction.x + ray.direction.y +
+                    ray.direction.z;
+  return sum - sum == 0.0f;  // NaN or +-inf in any term makes this false
+}
+
 struct Hit {
   float t = kInfinity;
   uint32_t triangle = kNoTriangle;  // the triangle's id: its order in the OBJ file

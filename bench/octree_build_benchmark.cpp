@@ -81,9 +81,9 @@ bool register_octree_build_benchmarks() {
       benchmark::RegisterBenchmark(name.c_str(),
                                    [c](benchmark::State& state) { octree_build(state, *c); })
           ->Unit(benchmark::kMillisecond)
-          // The parallel build works on std::async threads: iterations are
-          // counted in wall time (the main thread's CPU time would be nearly
-          // zero), and CPU is the whole process's.
+          // The parallel build works on the shared executor's threads:
+          // iterations are counted in wall time (the main thread's CPU time
+          // misses the workers'), and CPU is the whole process's.
           ->UseRealTime()
           ->MeasureProcessCPUTime();
     }

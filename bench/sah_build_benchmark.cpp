@@ -79,8 +79,8 @@ bool register_sah_build_benchmarks() {
           ("BM_SahBuild/" + std::string(tracer::build_mode_name(mode)) + "/" + name).c_str(),
           [c](benchmark::State& state) { sah_build(state, *c); })
           ->Unit(benchmark::kMillisecond)
-          // The parallel build runs on std::async threads: wall time, and the
-          // whole process's CPU time.
+          // The parallel build runs on the shared executor's threads: wall
+          // time, and the whole process's CPU time.
           ->UseRealTime()
           ->MeasureProcessCPUTime();
     }

@@ -42,6 +42,7 @@ gtest_discover_tests(tracelab_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(tracelab_thread_tests
   background_renderer_test.cpp
+  executor_test.cpp
   parallel_build_test.cpp
   scheduler_test.cpp
   thread_pool_test.cpp

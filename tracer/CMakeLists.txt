@@ -30,6 +30,7 @@ tracelab_layer(tracer_scene tracer/scene
 target_link_libraries(tracer_scene PUBLIC tracer_geometry PRIVATE tinyobjloader::tinyobjloader)
 
 tracelab_layer(tracer_schedule tracer/schedule
+  schedule/executor.cpp
   schedule/queue_scheduler.cpp
   schedule/row_thread_scheduler.cpp
   schedule/sequential_scheduler.cpp

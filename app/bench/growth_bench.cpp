@@ -13,6 +13,7 @@
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
 #include "tracer/scene/generated_sphere.h"
+#include "tracer/schedule/executor.h"
 
 namespace tracelab {
 namespace {
@@ -59,10 +60,27 @@ PrimaryPackets make_primary_packets(const tracer::CameraSettings& settings, int 
   return out;
 }
 
-// Every packet through the structure on the scheduler's threads: packets
-// where the structure has a packet kernel and `packets` allows, else ray by
-// ray. hits, when given, receives packet i's hits at [8 i, 8 i + 8), and
-// totals, when given, the boxes and triangles tested.
+// Packets [first, last) through the structure: packets where the structure
+// has a packet kernel and `packets` allows, else ray by ray. hits, when given,
+// receives packet i's hits at [8 i, 8 i + 8).
+void trace_packets(const tracer::Accel& accel, const std::vector<tracer::RayPacket>& packets,
+                   size_t first, size_t last, bool in_packets, std::vector<tracer::Hit>* hits,
+                   tracer::TraversalCounters& counters) {
+  tracer::Hit local[tracer::RayPacket::kSize];
+  for (size_t index = first; index < last; ++index) {
+    const tracer::RayPacket& packet = packets[index];
+    tracer::Hit* out = hits ? hits->data() + index * tracer::RayPacket::kSize : local;
+    if (in_packets) {
+      accel.closest_hit_packet(packet, out, counters);
+    } else {
+      for (int i = 0; i < packet.count; ++i) out[i] = accel.closest_hit(packet.rays[i], counters);
+    }
+  }
+}
+
+// The frame's packets on the scheduler's threads, in its tiles of packets as
+// the renderer's frames; totals, when given, receives the boxes and
+// triangles tested. Returns the wall-clock ms.
 double trace_primary(const tracer::Accel& accel, const PrimaryPackets& rays,
                      tracer::Scheduler& scheduler, bool packets, std::vector<tracer::Hit>* hits,
                      tracer::TraversalCounters* totals = nullptr) {
@@ -72,24 +90,29 @@ double trace_primary(const tracer::Accel& accel, const PrimaryPackets& rays,
   const double start = now_ms();
   scheduler.run(rays.columns, rays.rows, [&](const tracer::PixelRect& rect) {
     tracer::TraversalCounters counters;
-    tracer::Hit local[tracer::RayPacket::kSize];
-    for (int row = rect.y0; row < rect.y1; ++row)
-      for (int column = rect.x0; column < rect.x1; ++column) {
-        const size_t index = size_t(row) * size_t(rays.columns) + size_t(column);
-        const tracer::RayPacket& packet = rays.packets[index];
-        tracer::Hit* out = hits ? hits->data() + index * tracer::RayPacket::kSize : local;
-        if (in_packets) {
-          accel.closest_hit_packet(packet, out, counters);
-        } else {
-          for (int i = 0; i < packet.count; ++i)
-            out[i] = accel.closest_hit(packet.rays[i], counters);
-        }
-      }
+    for (int row = rect.y0; row < rect.y1; ++row) {
+      const size_t row_start = size_t(row) * size_t(rays.columns);
+      trace_packets(accel, rays.packets, row_start + size_t(rect.x0), row_start + size_t(rect.x1),
+                    in_packets, hits, counters);
+    }
     if (totals) {
       const std::lock_guard<std::mutex> hold(totals_lock);
       totals->boxes_tested += counters.boxes_tested;
       totals->triangles_tested += counters.triangles_tested;
     }
+  });
+  return now_ms() - start;
+}
+
+// A list of packets on the executor, 32 to a chunk (what the tile scheduler's
+// widest tiles gave them as one row of packets). Returns the wall-clock ms.
+double trace_packet_list(const tracer::Accel& accel, const std::vector<tracer::RayPacket>& list,
+                         const tracer::Executor& executor, bool packets) {
+  const bool in_packets = packets && accel.traces_packets();
+  const double start = now_ms();
+  executor.for_each_range(0, list.size(), 32, [&](size_t first, size_t last) {
+    tracer::TraversalCounters counters;
+    trace_packets(accel, list, first, last, in_packets, nullptr, counters);
   });
   return now_ms() - start;
 }
@@ -234,30 +257,25 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
 
   // Where the growth goes: the packets split by whether any of their rays
   // ends on the sphere in the + sphere frame, each group timed on both
-  // scenes (one row of packets each, same scheduler, k-best round-robin).
-  PrimaryPackets groups[2];  // 0: no ray reaches the sphere, 1: some ray does
+  // scenes (a list of packets each, on the executor, k-best round-robin).
+  std::vector<tracer::RayPacket> groups[2];  // 0: no ray reaches the sphere, 1: some ray does
   for (size_t i = 0; i < rays.packets.size(); ++i) {
     bool reaches = false;
     for (int lane = 0; lane < rays.packets[i].count; ++lane) {
       const tracer::Hit& hit = sphere_frame_hits[i * tracer::RayPacket::kSize + size_t(lane)];
       reaches = reaches || (hit.found() && hit.triangle >= scenes[0]->triangle_count());
     }
-    PrimaryPackets& group = groups[reaches ? 1 : 0];
-    group.packets.push_back(rays.packets[i]);
-    group.rays += size_t(rays.packets[i].count);
+    groups[reaches ? 1 : 0].push_back(rays.packets[i]);
   }
-  for (PrimaryPackets& group : groups) {
-    group.columns = int(group.packets.size());
-    group.rows = group.packets.empty() ? 0 : 1;
-  }
+  const tracer::ParallelExecutor executor(threads);
   for (int run = 0; run < options.k; ++run)
     for (Row& row : rows)
       for (int g = 0; g < 2; ++g) {
-        if (groups[g].packets.empty()) continue;
+        if (groups[g].empty()) continue;
         std::fprintf(stderr, "\rbench: growth packet groups round %d/%d", run + 1, options.k);
         std::fflush(stderr);
         row.group_ms[g].push_back(
-            trace_primary(*row.accel, groups[g], *scheduler, settings.packets, nullptr));
+            trace_packet_list(*row.accel, groups[g], executor, settings.packets));
       }
   std::fprintf(stderr, "\n");
 
@@ -358,11 +376,11 @@ bool run_growth_table(std::shared_ptr<const tracer::Scene> scene,
     if (alone.scene != 0) continue;
     const Row* with_sphere = find_row(alone.kind->name, 1);
     for (int g = 0; g < 2; ++g) {
-      if (groups[g].packets.empty()) continue;
+      if (groups[g].empty()) continue;
       const double alone_ms = best(alone.group_ms[g]);
       const double sphere_ms = best(with_sphere->group_ms[g]);
       std::printf("| %s | %s | %zu | %.2f | %.2f | %.2fx |\n", alone.kind->name, group_labels[g],
-                  groups[g].packets.size(), alone_ms, sphere_ms, sphere_ms / alone_ms);
+                  groups[g].size(), alone_ms, sphere_ms, sphere_ms / alone_ms);
     }
   }
   std::printf("\n");

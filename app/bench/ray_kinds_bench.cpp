@@ -10,6 +10,7 @@
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
 #include "tracer/render/whitted_shader.h"
+#include "tracer/schedule/executor.h"
 
 namespace tracelab {
 namespace {
@@ -69,30 +70,24 @@ struct Answers {
   std::vector<uint8_t> occluded;
 };
 
-// Traces rays on the scheduler in chunks of 1024; answers, when given, are
+// Traces rays on the executor in chunks of 1024; answers, when given, are
 // filled. Returns the wall-clock ms.
 double trace(const tracer::Accel& accel, const std::vector<tracer::Ray>& rays, Kind kind,
-             tracer::Scheduler& scheduler, Answers* answers) {
-  constexpr size_t kChunk = 1024;
-  const int chunks = int((rays.size() + kChunk - 1) / kChunk);
+             const tracer::Executor& executor, Answers* answers) {
   if (answers) {
     answers->hits.assign(kind == Kind::shadow ? 0 : rays.size(), tracer::Hit{});
     answers->occluded.assign(kind == Kind::shadow ? rays.size() : 0, 0);
   }
   const double start = now_ms();
-  if (chunks == 0) return 0.0;
-  scheduler.run(chunks, 1, [&](const tracer::PixelRect& rect) {
+  executor.for_each_range(0, rays.size(), 1024, [&](size_t first, size_t last) {
     tracer::TraversalCounters counters;
-    for (int chunk = rect.x0; chunk < rect.x1; ++chunk) {
-      const size_t end = std::min(rays.size(), size_t(chunk + 1) * kChunk);
-      for (size_t i = size_t(chunk) * kChunk; i < end; ++i) {
-        if (kind == Kind::shadow) {
-          const bool blocked = accel.occluded(rays[i], counters);
-          if (answers) answers->occluded[i] = blocked ? 1 : 0;
-        } else {
-          const tracer::Hit hit = accel.closest_hit(rays[i], counters);
-          if (answers) answers->hits[i] = hit;
-        }
+    for (size_t i = first; i < last; ++i) {
+      if (kind == Kind::shadow) {
+        const bool blocked = accel.occluded(rays[i], counters);
+        if (answers) answers->occluded[i] = blocked ? 1 : 0;
+      } else {
+        const tracer::Hit hit = accel.closest_hit(rays[i], counters);
+        if (answers) answers->hits[i] = hit;
       }
     }
   });
@@ -121,7 +116,7 @@ bool run_ray_kinds_table(std::shared_ptr<const tracer::Scene> scene,
   const RecordedRays rays = record_frame(scene, settings);
   const std::vector<tracer::Ray>* by_kind[] = {&rays.primary, &rays.shadow, &rays.secondary};
   const int threads = settings.resolved_threads();
-  const auto scheduler = tracer::find_scheduler("tiles")->make(threads);
+  const tracer::ParallelExecutor executor(threads);
 
   std::vector<const tracer::AccelKind*> kinds;
   for (const char* name : {"octree", "sah", "wide", "embree"})
@@ -131,12 +126,12 @@ bool run_ray_kinds_table(std::shared_ptr<const tracer::Scene> scene,
   Answers reference[3];
   {
     const auto sah = tracer::find_accel("sah")->build(*scene, settings);
-    for (int k = 0; k < 3; ++k) trace(*sah, *by_kind[k], Kind(k), *scheduler, &reference[k]);
+    for (int k = 0; k < 3; ++k) trace(*sah, *by_kind[k], Kind(k), executor, &reference[k]);
   }
 
   std::printf(
       "\n### Rays by kind (%dx%d Whitted frame: %zu primary, %zu shadow, %zu secondary rays; "
-      "k-best of %d, %d threads, tiles of 1024 rays)\n\n",
+      "k-best of %d, %d threads, chunks of 1024 rays)\n\n",
       settings.width, settings.height, rays.primary.size(), rays.shadow.size(),
       rays.secondary.size(), options.k, threads);
   std::printf(
@@ -156,7 +151,7 @@ bool run_ray_kinds_table(std::shared_ptr<const tracer::Scene> scene,
     Timed row{kind, {0, 0, 0}, 0};
     for (int k = 0; k < 3; ++k) {
       Answers answers;
-      trace(*accel, *by_kind[k], Kind(k), *scheduler, &answers);  // warm-up and check
+      trace(*accel, *by_kind[k], Kind(k), executor, &answers);  // warm-up and check
       row.differing += differing(answers, reference[k], kind->exact);
     }
     if (kind->exact && row.differing != 0) all_match = false;
@@ -165,7 +160,7 @@ bool run_ray_kinds_table(std::shared_ptr<const tracer::Scene> scene,
     const double start = now_ms();
     for (int run = 0; run < options.k; ++run) {
       for (int k = 0; k < 3; ++k)
-        samples[k].push_back(trace(*accel, *by_kind[k], Kind(k), *scheduler, nullptr));
+        samples[k].push_back(trace(*accel, *by_kind[k], Kind(k), executor, nullptr));
       if (now_ms() - start > options.budget_seconds * 1e3) break;
     }
     for (int k = 0; k < 3; ++k) row.ms[k] = *std::min_element(samples[k].begin(), samples[k].end());

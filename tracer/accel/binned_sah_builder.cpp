@@ -5,19 +5,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <future>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <memory>
-#include <system_error>
 #include <utility>
 
 namespace tracer {
 namespace {
 
 inline constexpr int kMaxBins = 32;
-// Nodes this big are binned by two threads in a parallel build (the root
-// alone would otherwise keep one core idle for a tenth of the build).
+// Nodes this big are binned in two halves, by two threads on a parallel
+// executor (the root alone would otherwise keep one core idle for a tenth of
+// the build).
 inline constexpr size_t kParallelBinningTriangles = 1u << 17;
 // Nodes this big are binned into two sets of bins (Build::bin_range).
 inline constexpr size_t kTwoBinSetsTriangles = 64;
@@ -169,12 +168,13 @@ struct Chunk {
 class Build {
  public:
   Build(const BinnedSahBuilder::Config& config, int depth_limit, HugePageVector<TriangleRef>& refs,
-        float margin)
+        float margin, const Executor& executor)
       : config_(config),
         depth_limit_(depth_limit),
         bins_(std::clamp(config.bin_count, 2, kMaxBins)),
         refs_(refs),
-        margin_(margin) {}
+        margin_(margin),
+        executor_(executor) {}
 
   void build_chunk(Chunk& chunk, const NodeInput& input) {
     chunk.pairs.reserve(chunk.pairs.size() + input.size() / 4 + 1);  // leaves hold about 4-8
@@ -225,31 +225,32 @@ class Build {
     const uint32_t pair = uint32_t(chunk.pairs.size());
     chunk.pairs.emplace_back();
     BvhNode built[2];
-    std::future<void> left_task;
-    for (int side = 0; side < 2; ++side) {
-      if (!starts_chunk(children[side])) {
-        built[side] = build_node(chunk, children[side]);
-        continue;
-      }
-      Chunk* linked =
-          chunk.children.emplace_back(pair, side, std::make_unique<Chunk>()).chunk.get();
-      const NodeInput& input = children[side];
-      // The left chunk on another thread, the right one here: the parent
-      // thread never idles. The tasks write disjoint ranges of refs_.
-      if (side == 0 && config_.build == BuildMode::parallel) {
-        try {
-          left_task = std::async(std::launch::async,
-                                 [this, linked, input] { build_chunk(*linked, input); });
-          continue;
-        } catch (const std::system_error&) {
-          // the system refused a thread: build it here
-        }
-      }
-      build_chunk(*linked, input);
+    if (starts_chunk(children[0])) {
+      // The left chunk and the right side at once: they write disjoint
+      // ranges of refs_ and different chunks. The left link is made first,
+      // so the links keep their depth-first order.
+      Chunk* left = link(chunk, pair, 0);
+      executor_.invoke_both([&] { build_chunk(*left, children[0]); },
+                            [&] { built[1] = build_child(chunk, pair, 1, children[1]); });
+    } else {
+      built[0] = build_child(chunk, pair, 0, children[0]);
+      built[1] = build_child(chunk, pair, 1, children[1]);
     }
-    if (left_task.valid()) left_task.get();
     chunk.pairs[pair] = {{built[0], built[1]}};  // linked children are filled in when joined
     return {node.bounds.to_aabb().padded(margin_), pair, 0};
+  }
+
+  // A child big enough starts a chunk of its own, linked from pairs[pair]
+  // and filled in when the chunks are joined (an empty node until then); a
+  // smaller one goes on in this chunk.
+  BvhNode build_child(Chunk& chunk, uint32_t pair, int side, const NodeInput& child) {
+    if (!starts_chunk(child)) return build_node(chunk, child);
+    build_chunk(*link(chunk, pair, side), child);
+    return {};
+  }
+
+  static Chunk* link(Chunk& chunk, uint32_t pair, int side) {
+    return chunk.children.emplace_back(pair, side, std::make_unique<Chunk>()).chunk.get();
   }
 
   bool starts_chunk(const NodeInput& node) const {
@@ -312,30 +313,33 @@ class Build {
     merge(out, odd, bins);
   }
 
+  // The top nodes of a big scene: two halves, at once on a parallel
+  // executor, then merged (min and counts do not depend on the order). Out
+  // of line, so find_split() stays small enough to inline into build_node().
+  [[gnu::noinline]] void bin_in_halves(const Binning& binning, int bins, const NodeInput& node,
+                                       Bins& out) const {
+    clear(out, bins);
+    out = executor_.reduce(
+        node.begin, node.end, (node.size() + 1) / 2, out,
+        [&](size_t begin, size_t end) {
+          Bins half;
+          bin_range(binning, bins, begin, end, half);
+          return half;
+        },
+        [&](Bins into, const Bins& from) {
+          merge(into, from, bins);
+          return into;
+        });
+  }
+
   Split find_split(const NodeInput& node) const {
     const int bins = bins_for(node.size());
     const Binning binning(node.centroids, bins);
     Bins all;
-    // The top nodes of a big scene are binned by two threads, each half of
-    // the range, then merged: min, max and counts do not depend on the order.
-    std::future<void> first_half;
-    const size_t middle = node.begin + node.size() / 2;
-    Bins second;
-    if (config_.build == BuildMode::parallel && node.size() >= kParallelBinningTriangles) {
-      try {
-        first_half = std::async(std::launch::async,
-                                [&] { bin_range(binning, bins, node.begin, middle, all); });
-      } catch (const std::system_error&) {
-        // the system refused a thread: bin it all here
-      }
-    }
-    if (first_half.valid()) {
-      bin_range(binning, bins, middle, node.end, second);
-      first_half.get();
-      merge(all, second, bins);
-    } else {
+    if (node.size() < kParallelBinningTriangles)
       bin_range(binning, bins, node.begin, node.end, all);
-    }
+    else
+      bin_in_halves(binning, bins, node, all);
     const auto& bin_bounds = all.bounds;
     const auto& bin_counts = all.counts;
     // Sweep each axis from the right, then from the left, and cost every
@@ -500,6 +504,7 @@ class Build {
   const int bins_;
   HugePageVector<TriangleRef>& refs_;
   const float margin_;
+  const Executor& executor_;
 };
 
 // Depth-first over the chunk tree: each chunk's first pair in the joined tree.
@@ -523,6 +528,10 @@ int BinnedSahBuilder::depth_limit() const {
 }
 
 BinaryBvh BinnedSahBuilder::build(const Scene& scene) const {
+  return build(scene, build_executor(config_.build));
+}
+
+BinaryBvh BinnedSahBuilder::build(const Scene& scene, const Executor& executor) const {
   BinaryBvh tree;
   HugePageVector<TriangleRef> refs;
   refs.reserve(scene.triangle_count());
@@ -554,7 +563,7 @@ BinaryBvh BinnedSahBuilder::build(const Scene& scene) const {
 
   Chunk top;
   top.pairs.emplace_back();  // pair 0: the root alone
-  Build(config_, depth_limit(), refs, margin).build_chunk(top, root);
+  Build(config_, depth_limit(), refs, margin, executor).build_chunk(top, root);
   top.pairs[0].child[0] = top.root;
   top.pairs[0].child[1] = BvhNode{};
 

@@ -9,8 +9,8 @@
 // cut into chunks (subtrees of at least min_chunk_triangles starting at most
 // max_chunk_depth deep) by a rule that reads no thread count, each chunk is
 // laid out depth-first in its own vector, and the chunks are joined in
-// depth-first order on one thread. Parallel only decides which chunks run on
-// std::async threads; every decision inside a chunk is a pure function of its
+// depth-first order on one thread. The executor only decides which chunks
+// run at once; every decision inside a chunk is a pure function of its
 // triangles.
 #include <cstddef>
 
@@ -36,9 +36,10 @@ class BinnedSahBuilder {
     float traversal_cost = 1.0f;
     float triangle_cost = 0.15f;
     BuildMode build = BuildMode::sequential;
-    // Smaller subtrees stay in their parent's chunk: a std::async thread costs
-    // tens of microseconds to start, about what binning 16K triangles takes
-    // (CornellBox-Water, 7,088 triangles, built 5x slower with 1K chunks).
+    // Smaller subtrees stay in their parent's chunk: a thread per chunk (as
+    // std::async started) costs tens of microseconds, about what binning 16K
+    // triangles takes (CornellBox-Water, 7,088 triangles, built 5x slower
+    // with 1K chunks then).
     size_t min_chunk_triangles = 16384;
     int max_chunk_depth = 4;  // no new chunk starts deeper: 2 + 4 + 8 + 16 chunks at most
   };
@@ -46,7 +47,10 @@ class BinnedSahBuilder {
   explicit BinnedSahBuilder(const Config& config) : config_(config) {}
   // Triangles with a non-finite corner are left out: the triangle test never
   // hits them (every comparison with NaN fails, and an infinite edge gives NaN).
+  // On build_executor(config.build).
   BinaryBvh build(const Scene& scene) const;
+  // On `executor`, whatever config.build says: the same tree on any executor.
+  BinaryBvh build(const Scene& scene, const Executor& executor) const;
   // The depth limit build() applies.
   int depth_limit() const;
 

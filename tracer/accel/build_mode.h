@@ -1,9 +1,10 @@
 #pragma once
-// How a tree is built: on the calling thread, or with std::async tasks (the
-// report's parallel build). Both must give the same tree.
+// How a tree is built: on the calling thread, or on the process's shared
+// parallel executor (the report's parallel build). Both must give the same tree.
 #include <span>
 
 #include "tracer/base/name_table.h"
+#include "tracer/schedule/executor.h"
 
 namespace tracer {
 
@@ -19,5 +20,12 @@ inline std::span<const NamedValue<BuildMode>> build_modes() {
 }
 
 inline const char* build_mode_name(BuildMode mode) { return name_of(build_modes(), mode); }
+
+// The executor a build in `mode` runs on: the one place a build mode becomes threads.
+inline const Executor& build_executor(BuildMode mode) {
+  static const SequentialExecutor sequential;
+  if (mode == BuildMode::parallel) return shared_parallel_executor();
+  return sequential;
+}
 
 }  // namespace tracer

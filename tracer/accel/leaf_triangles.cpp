@@ -1,8 +1,5 @@
 #include "tracer/accel/leaf_triangles.h"
 
-#include <future>
-#include <system_error>
-
 #include "tracer/accel/flat_triangles.h"
 
 namespace tracer {
@@ -22,18 +19,8 @@ LeafTriangles::LeafTriangles(const Scene& scene, std::vector<uint32_t> order, Bu
       }
     }
   };
-  // Half each on two threads for a big parallel build.
-  if (build == BuildMode::parallel && n >= (1u << 16)) {
-    try {
-      std::future<void> first_half = std::async(std::launch::async, fill, size_t(0), n / 2);
-      fill(n / 2, n);
-      first_half.get();
-      return;
-    } catch (const std::system_error&) {
-      // the system refused a thread: fill it all here
-    }
-  }
-  fill(0, n);
+  // A big layout in two halves, at once on a parallel executor.
+  build_executor(build).for_each_range(0, n, n >= (1u << 16) ? (n + 1) / 2 : n, fill);
 }
 
 }  // namespace tracer

@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <future>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <memory>
-#include <system_error>
 
 #include "tracer/geometry/triangle_box_overlap.h"
 
@@ -41,6 +39,10 @@ struct BuildContext {
   int depth_limit;
   float min_box_edge;
   float margin;  // padding for the overlap test and the stored boxes
+  // Runs the top parallel_task_depth levels' octants; the levels below run
+  // sequentially, inside those tasks. The tasks write only their own
+  // octant's slot, so the tree cannot depend on how they are scheduled.
+  const Executor& executor;
 };
 
 Aabb octant(const Aabb& box, int index) {
@@ -77,26 +79,6 @@ void tighten(const BuildContext& ctx, BuildNode& node) {
   const glm::vec3 lo = glm::min(node.bounds.lo, node.bounds.hi);
   node.bounds.hi = glm::max(node.bounds.lo, node.bounds.hi);
   node.bounds.lo = lo;
-}
-
-// Runs task(0..7), as std::async tasks when `parallel`. The tasks write only
-// their own slot, so the result cannot depend on how they are scheduled.
-template <typename Task>
-void for_each_octant(bool parallel, const Task& task) {
-  if (!parallel) {
-    for (int i = 0; i < 8; ++i) task(i);
-    return;
-  }
-  std::future<void> done[8];
-  for (int i = 0; i < 8; ++i) {
-    try {
-      done[i] = std::async(std::launch::async, task, i);
-    } catch (const std::system_error&) {
-      task(i);  // the system refused a thread: do this one here
-    }
-  }
-  for (std::future<void>& f : done)
-    if (f.valid()) f.get();
 }
 
 // The triangles of `parent` that really overlap octant `index`; nullptr if none.
@@ -144,8 +126,10 @@ size_t subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
   if (is_leaf(ctx, node, depth)) return as_leaf();
   const bool parallel =
       ctx.settings.build == BuildMode::parallel && depth < ctx.settings.parallel_task_depth;
+  const SequentialExecutor sequential;
+  const Executor& executor = parallel ? ctx.executor : sequential;
   std::unique_ptr<BuildNode> children[8];
-  for_each_octant(parallel, [&](int i) { children[i] = classify(ctx, node, i); });
+  executor.for_each(0, 8, [&](size_t i) { children[i] = classify(ctx, node, int(i)); });
 
   // Splitting that separates nothing (copies of one triangle, a point) would
   // copy the whole list into every child, level after level. Look one level
@@ -176,7 +160,7 @@ size_t subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
     // built again, in order: the same tree as the sequential build's.
     for (int i = 0; i < 8; ++i)
       if (children[i]) children[i]->budget = as_leaves[i] + spare;
-    for_each_octant(true, [&](int i) {
+    executor.for_each(0, 8, [&](size_t i) {
       if (children[i]) costs[i] = subdivide(ctx, *children[i], depth + 1);
     });
   }
@@ -220,8 +204,9 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings, Interse
     // padding survives float rounding for scenes far from the origin.
     const float margin =
         1e-5f * (glm::length(e) + std::max({magnitude.x, magnitude.y, magnitude.z})) + 1e-30f;
-    const BuildContext ctx{scene, settings, depth_limit_,
-                           std::max({e.x, e.y, e.z}) * settings.min_box_fraction, margin};
+    const float min_box_edge = std::max({e.x, e.y, e.z}) * settings.min_box_fraction;
+    const Executor& executor = build_executor(settings.build);
+    const BuildContext ctx{scene, settings, depth_limit_, min_box_edge, margin, executor};
     root.budget = kOctreeBudgetPerTriangle * (scene.triangle_count() + 1);
     root.triangles.resize(scene.triangle_count());
     for (uint32_t id = 0; id < root.triangles.size(); ++id) root.triangles[id] = id;

@@ -27,7 +27,7 @@ struct OctreeSettings {
   int max_leaf_triangles = 8;  // a box with this many or fewer triangles is a leaf
   float min_box_fraction = 1.0f / 4096.0f;  // stop below this share of the root's largest edge
   BuildMode build = BuildMode::sequential;
-  int parallel_task_depth = 1;  // std::async tasks for the root's 8 children (more lose on 2 cores)
+  int parallel_task_depth = 1;  // levels whose octants are executor tasks: 1, the root's 8 children
 };
 
 inline constexpr int kMaxOctreeDepth = 16;

@@ -3,7 +3,7 @@
 # runs each for a bounded time on its corpus (tests/fuzz/corpus/<name>/):
 #   scripts/fuzz.sh [SECONDS_EACH]        (default 60)
 # A crash leaves crash-* in build-fuzz/ and exits non-zero; turn it into a
-# named regression test (tests/obj_loader_test.cpp, tests/image_io_test.cpp)
+# named regression test (tests/obj_loader_test.cpp, tests/image_error_test.cpp)
 # and add the input to the corpus.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"

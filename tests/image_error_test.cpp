@@ -11,6 +11,7 @@
 #include "tests/test_scenes.h"
 #include "tracer/base/error.h"
 #include "tracer/image/float_image.h"
+#include "tracer/image/image.h"
 
 namespace tracer {
 namespace {
@@ -75,6 +76,24 @@ TEST(FloatImage, BrokenPfmNamesTheFile) {
   }
   const std::string short_file = dir.write("short.pfm", "PF\n4 4\n-1.0\n0123");
   EXPECT_THROW(read_pfm(short_file), InputError);
+}
+
+// stb reads many formats; a .png must be a PNG. This PPM header (found by
+// the fuzzer) crashed Debian's stb PNM reader before the signature check.
+TEST(Image, OnlyPngBytesReachTheDecoder) {
+  const std::string ppm("P6322\n32\n6738 7\0" "22225221", 24);
+  try {
+    decode_png(ppm, "fuzz.png");
+    FAIL() << "decoded a PPM as PNG";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fuzz.png: not a PNG"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(decode_png("", "empty.png"), InputError);
+  EXPECT_THROW(decode_png("\x89PNG", "short.png"), InputError);
+  Image image(3, 2);
+  image.rgba[5] = 200;
+  const Image back = decode_png(encode_png(image), "round.png");
+  EXPECT_EQ(back.rgba, image.rgba);
 }
 
 }  // namespace

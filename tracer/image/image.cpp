@@ -25,6 +25,14 @@ void append_bytes(void* context, void* data, int size) {
 // is lying and would make us allocate for nothing.
 constexpr double kMaxDeflateRatio = 1032.0;
 
+// Debian's libstb is built with every decoder, so stb would also parse PNM,
+// GIF, PSD and more behind a .png name; its PNM reader crashed under the
+// fuzzer. Only bytes that open with PNG's signature reach stb.
+bool has_png_signature(const std::string& bytes) {
+  static constexpr char kSignature[] = "\x89PNG\r\n\x1a\n";
+  return bytes.compare(0, sizeof(kSignature) - 1, kSignature, sizeof(kSignature) - 1) == 0;
+}
+
 }  // namespace
 
 std::string encode_png(const Image& image) {
@@ -42,6 +50,8 @@ void write_png(const Image& image, const std::string& path) {
 
 Image decode_png(const std::string& bytes, const std::string& path) {
   if (bytes.size() > size_t(INT32_MAX)) throw InputError(path + ": PNG too large");
+  if (!has_png_signature(bytes))
+    throw InputError(path + ": not a PNG image (it does not start with PNG's signature)");
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int length = int(bytes.size());
   int width = 0, height = 0, channels = 0;

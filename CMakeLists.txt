@@ -2,9 +2,11 @@ cmake_minimum_required(VERSION 3.22)
 project(tracelab VERSION 0.1.0 LANGUAGES CXX)
 
 # All build-time settings in one place.
-# x86-64-v3 = AVX2 + FMA: what the SIMD paths are written for, and (unlike
-# -march=native on an AVX-512 machine) what valgrind can still run.
-set(TRACELAB_ARCH "x86-64-v3" CACHE STRING "Target for -march ('' for the compiler's default)")
+# x86-64-v3 = AVX2 + FMA: what the SIMD paths are written for (they have no
+# scalar fallback, so the build requires it: see the check below), and
+# (unlike -march=native on an AVX-512 machine) what valgrind can still run.
+set(TRACELAB_ARCH "x86-64-v3" CACHE STRING
+  "Target for -march, with AVX2 and FMA: x86-64-v3 or newer ('' for the compiler's default)")
 option(TRACELAB_TESTS "Build the GoogleTest suite" ON)
 option(TRACELAB_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(TRACELAB_APP "Build the tracelab command-line program" ON)
@@ -27,15 +29,43 @@ add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
 endif()
-if(TRACELAB_ARCH STREQUAL "x86-64-v3" AND EXISTS /proc/cpuinfo)
-  file(READ /proc/cpuinfo _cpuinfo)
-  if(NOT _cpuinfo MATCHES "avx2")
-    message(STATUS "tracelab: this CPU has no AVX2; building for the default target")
-    set(TRACELAB_ARCH "")
-  endif()
-endif()
 if(TRACELAB_ARCH)
   add_compile_options(-march=${TRACELAB_ARCH})
+endif()
+# AVX2 and FMA are required (tracer/geometry/avx2.h): say so here, once, rather
+# than with a compile error in every SIMD file or an illegal instruction at run
+# time. First the target: does the compiler define both for TRACELAB_ARCH?
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_FLAGS "")
+if(TRACELAB_ARCH)
+  set(CMAKE_REQUIRED_FLAGS "-march=${TRACELAB_ARCH}")
+endif()
+string(MAKE_C_IDENTIFIER "TRACELAB_AVX2_FMA_${TRACELAB_ARCH}" _tracelab_arch_check)
+check_cxx_source_compiles("
+#if !defined(__AVX2__) || !defined(__FMA__)
+#error no AVX2 or no FMA
+#endif
+int main() { return 0; }" ${_tracelab_arch_check})
+unset(CMAKE_REQUIRED_FLAGS)
+if(NOT ${_tracelab_arch_check})
+  if(TRACELAB_ARCH)
+    set(_tracelab_target "-march=${TRACELAB_ARCH}")
+  else()
+    set(_tracelab_target "the compiler's default target")
+  endif()
+  message(FATAL_ERROR "tracelab needs AVX2 and FMA, which ${_tracelab_target} does not give: "
+    "set TRACELAB_ARCH to x86-64-v3 (the default) or a newer target.")
+endif()
+# Then the machine that builds (and runs the tests, whose discovery runs them):
+# its CPU must run what the target allows.
+if(NOT CMAKE_CROSSCOMPILING AND EXISTS /proc/cpuinfo)
+  file(STRINGS /proc/cpuinfo _tracelab_cpu_flags REGEX "^flags" LIMIT_COUNT 1)
+  if(NOT _tracelab_cpu_flags MATCHES "[ \t]avx2([ \t]|$)" OR
+     NOT _tracelab_cpu_flags MATCHES "[ \t]fma([ \t]|$)")
+    message(FATAL_ERROR "tracelab needs a CPU with AVX2 and FMA (x86-64-v3: Intel Haswell, "
+      "AMD Excavator or newer), and /proc/cpuinfo shows no avx2 or no fma on this one. The SIMD "
+      "paths have no scalar fallback: build and run tracelab on an x86-64-v3 machine.")
+  endif()
 endif()
 if(TRACELAB_SANITIZE)
   add_compile_options(-fsanitize=${TRACELAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)

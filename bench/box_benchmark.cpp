@@ -1,6 +1,6 @@
 // BM_BoxIntersect: tracer::intersect_box, the scalar slab test (the octree
-// tests its root with it; intersect_child_boxes in child_boxes.h is the same
-// test, 8 lanes wide). The per-ray RayBoxQuery is made once per ray before
+// tests its root with it; intersect_box_lanes in box_lanes.h is the same
+// test, 4 or 8 lanes wide). The per-ray RayBoxQuery is made once per ray before
 // timing, as the traversal does. Items are ray-box tests.
 #include <benchmark/benchmark.h>
 

@@ -48,8 +48,8 @@ std::vector<TreeCase> tree_cases() {
 
 template <int Width>
 Aabb lane_box(const WideNode<Width>& node, int lane) {
-  return {{node.lo[0][lane], node.lo[1][lane], node.lo[2][lane]},
-          {node.hi[0][lane], node.hi[1][lane], node.hi[2][lane]}};
+  return {{node.boxes.lo[0][lane], node.boxes.lo[1][lane], node.boxes.lo[2][lane]},
+          {node.boxes.hi[0][lane], node.boxes.hi[1][lane], node.boxes.hi[2][lane]}};
 }
 
 template <int Width>

@@ -15,40 +15,29 @@ FlatTriangleArrays::FlatTriangleArrays(const Scene& scene) {
   }
 }
 
-FlatTriangles::FlatTriangles(const Scene& scene, Intersector intersector) : triangles_(scene) {
-  if (intersector == Intersector::watertight)
-    watertight_ = std::make_unique<WatertightTriangles>(scene);
-}
+FlatTriangles::FlatTriangles(const Scene& scene, Intersector intersector)
+    : leaf_test_(scene, FlatTriangleArrays(scene), intersector) {}
 
 Hit FlatTriangles::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   Hit best;
-  const uint32_t n = uint32_t(triangles_.size());
+  const uint32_t n = uint32_t(leaf_test_.triangles().size());
   counters.triangles_tested += n;
-  if (watertight_) {
-    const ShearedRay sheared(ray);
-    for (uint32_t id = 0; id < n; ++id) watertight_->test_closest(sheared, id, best);
-  } else {
-    for (uint32_t id = 0; id < n; ++id) triangles_.test_closest(ray, id, best);
-  }
+  leaf_test_.closest(leaf_test_.prepare(ray), 0, n, best);
   return best;
 }
 
 bool FlatTriangles::occluded(const Ray& ray, TraversalCounters& counters) const {
-  const uint32_t n = uint32_t(triangles_.size());
-  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
-  for (uint32_t id = 0; id < n; ++id) {
-    ++counters.triangles_tested;
-    if (watertight_ ? watertight_->test_occluded(sheared, id, ray.t_max)
-                    : triangles_.test_occluded(ray, id))
-      return true;
-  }
-  return false;
+  const uint32_t n = uint32_t(leaf_test_.triangles().size());
+  // One at a time up to the first that blocks the ray: that many were tested.
+  const uint32_t blocker = leaf_test_.first_occluder(leaf_test_.prepare(ray), 0, n);
+  counters.triangles_tested += blocker < n ? blocker + 1 : n;
+  return blocker < n;
 }
 
 AccelStats FlatTriangles::stats() const {
   AccelStats s;
-  s.bytes = triangles_.bytes() + (watertight_ ? watertight_->bytes() : 0);
-  s.triangle_references = triangles_.size();
+  s.bytes = leaf_test_.bytes();
+  s.triangle_references = leaf_test_.triangles().size();
   return s;
 }
 

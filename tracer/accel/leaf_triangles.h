@@ -1,15 +1,18 @@
 #pragma once
-// Triangles in a BVH's leaf order, as v0, e1, e2 in structure of arrays, so a
+// Triangles in a tree's leaf order, as v0, e1, e2 in structure of arrays, so a
 // leaf of up to 8 consecutive triangles is one 8-wide test
-// (triangle_intersect8.h) on consecutive lanes. Shared by the binary SAH BVH
-// and the wide BVH collapsed from it: both keep the builder's triangle order.
+// (triangle_intersect8.h) on consecutive lanes. The trees' layout for the leaf
+// test (leaf_test.h): the binary SAH BVH and the wide BVH collapsed from it
+// keep the builder's triangle order, the octree its leaves' lists one after
+// the other.
 #include <cstdint>
 #include <vector>
 
 #include "tracer/accel/build_mode.h"
 #include "tracer/base/huge_page_vector.h"
 #include "tracer/geometry/ray.h"
-#include "tracer/geometry/triangle_intersect.h"
+#include "tracer/geometry/ray_packet.h"
+#include "tracer/geometry/ray_packet_lanes.h"
 #include "tracer/geometry/triangle_intersect8.h"
 #include "tracer/scene/scene.h"
 
@@ -27,10 +30,16 @@ class LeafTriangles {
   uint32_t id(uint32_t i) const { return order_[i]; }
   size_t bytes() const { return rows_.size() * sizeof(float) + order_.size() * sizeof(uint32_t); }
 
-  // The closest hit among leaf triangles [first, first + count), by is_closer.
+  // The closest hit among leaf triangles [first, first + count), by is_closer,
+  // 8 at a time (Moller-Trumbore, triangle_intersect8.h).
   inline void closest_in_range(const Ray& ray, uint32_t first, uint32_t count, Hit& best) const;
-  // True when one of them is hit before ray.t_max.
-  inline bool any_in_range(const Ray& ray, uint32_t first, uint32_t count) const;
+  // The first of them (in leaf order) hit before ray.t_max; first + count if none is.
+  inline uint32_t first_occluder_in_range(const Ray& ray, uint32_t first, uint32_t count) const;
+  // The rays of `active` (bit per lane of `rays`, from `packet`) against the
+  // same triangles, each ray's closest hit kept in its lane of `best`, bit
+  // for bit as if each ray were alone: the wide BVH's packet kernel.
+  inline void closest_in_range(const RayPacket& packet, const RayLanes8& rays, uint32_t active,
+                               uint32_t first, uint32_t count, PacketHits& best) const;
 
   // The 9 coordinates of leaf-ordered triangle i: rows_[row * stride_ + i],
   // rows v0.x, v0.y, v0.z, e1.x, ..., e2.z.
@@ -46,7 +55,6 @@ class LeafTriangles {
   size_t stride_ = 0;
 };
 
-#if defined(__AVX2__)
 namespace leaf_lanes {
 // Lanes first .. first + 7 of the rows, whichever leaf they belong to: the
 // caller masks off the lanes past its leaf.
@@ -77,45 +85,48 @@ inline void LeafTriangles::closest_in_range(const Ray& ray, uint32_t first, uint
   }
 }
 
-inline bool LeafTriangles::any_in_range(const Ray& ray, uint32_t first, uint32_t count) const {
+inline uint32_t LeafTriangles::first_occluder_in_range(const Ray& ray, uint32_t first,
+                                                       uint32_t count) const {
   const uint32_t end = first + count;
   for (; first < end; first += 8) {
     TriangleHits8 hits;
     uint32_t mask =
         intersect_lanes(ray, leaf_lanes::load(*this, first), hits) & leaf_lanes::mask(end - first);
-    for (; mask != 0; mask &= mask - 1)
-      if (hits.t[__builtin_ctz(mask)] < ray.t_max) return true;
+    for (; mask != 0; mask &= mask - 1) {
+      const int lane = __builtin_ctz(mask);
+      if (hits.t[lane] < ray.t_max) return first + uint32_t(lane);
+    }
   }
-  return false;
-}
-#else
-namespace leaf_lanes {
-inline bool test_one(const LeafTriangles& triangles, const Ray& ray, uint32_t i, TriangleHit& hit) {
-  const auto vec = [&](int row0) {
-    return glm::vec3(triangles.row(row0)[i], triangles.row(row0 + 1)[i],
-                     triangles.row(row0 + 2)[i]);
-  };
-  return intersect_triangle(ray, vec(0), vec(3), vec(6), hit);
-}
-}  // namespace leaf_lanes
-
-inline void LeafTriangles::closest_in_range(const Ray& ray, uint32_t first, uint32_t count,
-                                            Hit& best) const {
-  for (uint32_t i = first; i < first + count; ++i) {
-    TriangleHit h;
-    const uint32_t id = order_[i];
-    if (leaf_lanes::test_one(*this, ray, i, h) && is_closer(h.t, id, best))
-      best = {h.t, id, h.u, h.v};
-  }
+  return end;
 }
 
-inline bool LeafTriangles::any_in_range(const Ray& ray, uint32_t first, uint32_t count) const {
-  for (uint32_t i = first; i < first + count; ++i) {
-    TriangleHit h;
-    if (leaf_lanes::test_one(*this, ray, i, h) && h.t < ray.t_max) return true;
+inline void LeafTriangles::closest_in_range(const RayPacket& packet, const RayLanes8& rays,
+                                            uint32_t active, uint32_t first, uint32_t count,
+                                            PacketHits& best) const {
+  // Fewer rays than triangles: each ray against the leaf 8 triangles at a
+  // time, as a single ray is (the same arithmetic either way).
+  if (uint32_t(__builtin_popcount(active)) < count) {
+    best.store();
+    for (uint32_t mask = active; mask != 0; mask &= mask - 1) {
+      const int lane = __builtin_ctz(mask);
+      closest_in_range(packet.rays[lane], first, count, best.hits[lane]);
+    }
+    best.load();
+    return;
   }
-  return false;
+  // Otherwise each triangle once, broadcast against all the rays.
+  const __m256 active_lanes = lane_mask(active);
+  for (uint32_t i = first; i < first + count; ++i) {
+    TriangleLanes8 triangle;
+    for (int axis = 0; axis < 3; ++axis) {
+      triangle.v0[axis] = _mm256_broadcast_ss(row(0 + axis) + i);
+      triangle.e1[axis] = _mm256_broadcast_ss(row(3 + axis) + i);
+      triangle.e2[axis] = _mm256_broadcast_ss(row(6 + axis) + i);
+    }
+    const LaneHits8 h = intersect_lanes</*kEarlyOut=*/true>(rays, triangle);
+    const __m256 hit = _mm256_and_ps(h.hit, active_lanes);
+    if (!_mm256_testz_ps(hit, hit)) best.keep_closer(h, order_[i], hit);
+  }
 }
-#endif
 
 }  // namespace tracer

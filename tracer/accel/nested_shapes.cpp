@@ -1,61 +1,55 @@
 #include "tracer/accel/nested_shapes.h"
 
-#include "tracer/geometry/triangle_intersect.h"
-#include "tracer/geometry/watertight_intersect.h"
-
 namespace tracer {
+namespace {
 
-NestedShapes::NestedShapes(const Scene& scene, Intersector intersector)
-    : watertight_(intersector == Intersector::watertight) {
-  shapes_.reserve(scene.shapes.size());
-  for (const Shape& shape : scene.shapes) {
-    ShapeTriangles& out = shapes_.emplace_back();
-    out.triangles.reserve(shape.triangles.size());
+CornerTriangles shape_by_shape(const Scene& scene) {
+  CornerTriangles out;
+  out.triangles.reserve(scene.triangle_count());
+  for (const Shape& shape : scene.shapes)
     for (uint32_t id : shape.triangles)
       out.triangles.push_back({scene.vertex(id, 0), scene.vertex(id, 1), scene.vertex(id, 2), id});
+  return out;
+}
+
+}  // namespace
+
+NestedShapes::NestedShapes(const Scene& scene, Intersector intersector)
+    : leaf_test_(scene, shape_by_shape(scene), intersector) {
+  shapes_.reserve(scene.shapes.size());
+  uint32_t first = 0;
+  for (const Shape& shape : scene.shapes) {
+    shapes_.push_back({first, uint32_t(shape.triangles.size())});
+    first += uint32_t(shape.triangles.size());
   }
 }
 
 Hit NestedShapes::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   Hit best;
-  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
-  for (const ShapeTriangles& shape : shapes_) {
-    counters.triangles_tested += shape.triangles.size();
-    for (const Triangle& tri : shape.triangles) {
-      // The edges are formed here, as the report did, with the same float
-      // subtraction the flat layout does once at build time.
-      TriangleHit h;
-      const bool hit = watertight_
-                           ? intersect_triangle_watertight(sheared, tri.v0, tri.v1, tri.v2, h)
-                           : intersect_triangle(ray, tri.v0, tri.v1 - tri.v0, tri.v2 - tri.v0, h);
-      if (hit && is_closer(h.t, tri.id, best)) best = {h.t, tri.id, h.u, h.v};
-    }
+  const LeafRay leaf_ray = leaf_test_.prepare(ray);
+  for (const ShapeRange& shape : shapes_) {
+    counters.triangles_tested += shape.count;
+    leaf_test_.closest(leaf_ray, shape.first, shape.count, best);
   }
   return best;
 }
 
 bool NestedShapes::occluded(const Ray& ray, TraversalCounters& counters) const {
-  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
-  for (const ShapeTriangles& shape : shapes_) {
-    for (const Triangle& tri : shape.triangles) {
-      ++counters.triangles_tested;
-      TriangleHit h;
-      const bool hit = watertight_
-                           ? intersect_triangle_watertight(sheared, tri.v0, tri.v1, tri.v2, h)
-                           : intersect_triangle(ray, tri.v0, tri.v1 - tri.v0, tri.v2 - tri.v0, h);
-      if (hit && h.t < ray.t_max) return true;
-    }
+  const LeafRay leaf_ray = leaf_test_.prepare(ray);
+  for (const ShapeRange& shape : shapes_) {
+    // One at a time up to the first that blocks the ray: that many were tested.
+    const uint32_t end = shape.first + shape.count;
+    const uint32_t blocker = leaf_test_.first_occluder(leaf_ray, shape.first, shape.count);
+    counters.triangles_tested += (blocker < end ? blocker + 1 : end) - shape.first;
+    if (blocker < end) return true;
   }
   return false;
 }
 
 AccelStats NestedShapes::stats() const {
   AccelStats s;
-  s.bytes = shapes_.size() * sizeof(ShapeTriangles);
-  for (const ShapeTriangles& shape : shapes_) {
-    s.bytes += shape.triangles.size() * sizeof(Triangle);
-    s.triangle_references += shape.triangles.size();
-  }
+  s.bytes = shapes_.size() * sizeof(ShapeRange) + leaf_test_.bytes();
+  s.triangle_references = leaf_test_.triangles().triangles.size();
   return s;
 }
 

@@ -203,10 +203,7 @@ size_t subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
 }  // namespace
 
 OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings, Intersector intersector) {
-  if (intersector == Intersector::watertight)
-    watertight_ = std::make_unique<WatertightTriangles>(scene);
-  // The same v0, e1, e2 as every other structure, copied into the packets.
-  const FlatTriangleArrays triangles(scene);
+  std::vector<uint32_t> leaf_triangles;  // triangle ids, leaf by leaf
   depth_limit_ = settings.bvh_depth < 0
                      ? auto_octree_depth(scene.triangle_count(), settings.max_leaf_triangles)
                      : std::min(settings.bvh_depth, kMaxOctreeDepth);
@@ -241,10 +238,10 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings, Interse
       node.depth = depth;
       if (build->children.empty()) {
         node.is_leaf = 1;
-        node.first = uint32_t(leaf_triangles_.size());
+        node.first = uint32_t(leaf_triangles.size());
         node.count = uint32_t(build->triangles.size());
-        leaf_triangles_.insert(leaf_triangles_.end(), build->triangles.begin(),
-                               build->triangles.end());
+        leaf_triangles.insert(leaf_triangles.end(), build->triangles.begin(),
+                              build->triangles.end());
         depth_ = std::max(depth_, int(depth));
       } else {
         node.first = uint32_t(order.size());
@@ -258,22 +255,10 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings, Interse
       }
       nodes_.push_back(node);
     }
-    // Then the leaves' packets, in one allocation.
-    size_t packet_count = 0;
-    for (const Node& node : nodes_)
-      if (node.is_leaf) packet_count += (node.count + 7) / 8;
-    packets_.resize(packet_count);
-    uint32_t next = 0;
-    for (Node& node : nodes_) {
-      if (!node.is_leaf) continue;
-      node.block = next;
-      for (uint32_t i = 0; i < node.count; ++i) {
-        const uint32_t id = leaf_triangles_[node.first + i];
-        packets_[next + i / 8].add(id, triangles.v0[id], triangles.e1[id], triangles.e2[id]);
-      }
-      next += (node.count + 7) / 8;
-    }
   }
+  // The same v0, e1, e2 as every other structure, in the leaves' order.
+  leaf_test_ = LeafTest<LeafTriangles>(
+      scene, LeafTriangles(scene, std::move(leaf_triangles), settings.build), intersector);
 }
 
 namespace {
@@ -304,12 +289,12 @@ inline uint32_t child_rank(uint32_t occupied, int lane) {
 Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   Hit best;
   if (nodes_.empty()) return best;
-  const RayBoxQuery query(ray);
+  const RayBoxLanes<ChildBoxes::kWidth> query(ray);
   float t_root;
   ++counters.boxes_tested;
-  if (!intersect_box(root_bounds_, query, ray.t_min, kInfinity, t_root)) return best;
-  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
-  const int sign_octant = query.sign_octant;
+  if (!intersect_box(root_bounds_, query.scalar, ray.t_min, kInfinity, t_root)) return best;
+  const LeafRay leaf_ray = leaf_test_.prepare(ray);
+  const int sign_octant = query.scalar.sign_octant;
   StackEntry stack[kStackSize];
   int top = 0;
   stack[top++] = {0, t_root};
@@ -321,21 +306,7 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
     const Node& node = nodes_[entry.node];
     if (node.is_leaf) {
       counters.triangles_tested += node.count;
-      const uint32_t packet_count = (node.count + 7) / 8;
-      for (uint32_t p = node.block; p < node.block + packet_count; ++p) {
-        const TrianglePacket& packet = packets_[p];
-        if (watertight_) {
-          watertight_->closest_of(sheared, packet.id, packet.count, best);
-          continue;
-        }
-        TriangleHits8 hits;
-        intersect_packet(ray, packet, hits);
-        for (uint32_t mask = hits.mask; mask != 0; mask &= mask - 1) {
-          const int lane = __builtin_ctz(mask);
-          if (is_closer(hits.t[lane], packet.id[lane], best))
-            best = {hits.t[lane], packet.id[lane], hits.u[lane], hits.v[lane]};
-        }
-      }
+      leaf_test_.closest(leaf_ray, node.first, node.count, best);
       continue;
     }
     // Children near to far. For a ray whose direction has sign bits s (bit i:
@@ -344,7 +315,7 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
     // for octree traversal", WSCG 2000). Push the farthest first.
     const ChildBoxes& boxes = child_boxes_[node.block];
     float t_entry[ChildBoxes::kWidth];
-    const uint32_t mask = intersect_child_boxes(boxes, query, ray.t_min, best.t, t_entry);
+    const uint32_t mask = intersect_box_lanes(boxes.lanes, query, ray.t_min, best.t, t_entry);
     counters.boxes_tested += node.count;
     for (uint32_t order = kFrontToBack[sign_octant][mask]; order != 0;) {
       const int k = 31 - __builtin_clz(order);  // the farthest left
@@ -358,11 +329,11 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
 
 bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
   if (nodes_.empty()) return false;
-  const RayBoxQuery query(ray);
+  const RayBoxLanes<ChildBoxes::kWidth> query(ray);
   float t_root;
   ++counters.boxes_tested;
-  if (!intersect_box(root_bounds_, query, ray.t_min, ray.t_max, t_root)) return false;
-  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
+  if (!intersect_box(root_bounds_, query.scalar, ray.t_min, ray.t_max, t_root)) return false;
+  const LeafRay leaf_ray = leaf_test_.prepare(ray);
   uint32_t stack[kStackSize];
   int top = 0;
   stack[top++] = 0;
@@ -370,24 +341,13 @@ bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
     const Node& node = nodes_[stack[--top]];
     if (node.is_leaf) {
       counters.triangles_tested += node.count;
-      const uint32_t packet_count = (node.count + 7) / 8;
-      for (uint32_t p = node.block; p < node.block + packet_count; ++p) {
-        if (watertight_) {
-          if (watertight_->any_of(sheared, packets_[p].id, packets_[p].count, ray.t_max))
-            return true;
-          continue;
-        }
-        TriangleHits8 hits;
-        intersect_packet(ray, packets_[p], hits);
-        for (uint32_t mask = hits.mask; mask != 0; mask &= mask - 1)
-          if (hits.t[__builtin_ctz(mask)] < ray.t_max) return true;
-      }
+      if (leaf_test_.any(leaf_ray, node.first, node.count)) return true;
       continue;
     }
     // Any order will do for a yes/no answer: push every child the ray enters.
     float t_entry[ChildBoxes::kWidth];
     uint32_t mask =
-        intersect_child_boxes(child_boxes_[node.block], query, ray.t_min, ray.t_max, t_entry);
+        intersect_box_lanes(child_boxes_[node.block].lanes, query, ray.t_min, ray.t_max, t_entry);
     counters.boxes_tested += node.count;
     const uint32_t occupied = child_boxes_[node.block].occupied;
     for (; mask != 0; mask &= mask - 1)
@@ -404,12 +364,11 @@ AccelStats OctreeBvh::stats() const {
     ++s.leaves;
     s.max_leaf_triangles = std::max<size_t>(s.max_leaf_triangles, node.count);
   }
-  s.triangle_references = leaf_triangles_.size();
+  s.triangle_references = leaf_triangles().size();
   s.depth = depth_;
   s.depth_limit = depth_limit_;
-  s.bytes = nodes_.size() * sizeof(Node) + child_boxes_.size() * sizeof(ChildBoxes) +
-            leaf_triangles_.size() * sizeof(uint32_t) + packets_.size() * sizeof(TrianglePacket) +
-            (watertight_ ? watertight_->bytes() : 0);
+  s.bytes =
+      nodes_.size() * sizeof(Node) + child_boxes_.size() * sizeof(ChildBoxes) + leaf_test_.bytes();
   return s;
 }
 

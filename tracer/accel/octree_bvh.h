@@ -7,17 +7,15 @@
 // triangle would otherwise fill 8^depth cells), or when the split would pass
 // the tree's size budget (kOctreeBudgetPerTriangle).
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "tracer/accel/accel.h"
 #include "tracer/accel/build_mode.h"
 #include "tracer/accel/child_boxes.h"
-#include "tracer/accel/flat_triangles.h"
 #include "tracer/accel/intersector.h"
-#include "tracer/accel/watertight_triangles.h"
+#include "tracer/accel/leaf_test.h"
+#include "tracer/accel/leaf_triangles.h"
 #include "tracer/geometry/aabb.h"
-#include "tracer/geometry/triangle_intersect8.h"
 #include "tracer/scene/scene.h"
 
 namespace tracer {
@@ -46,8 +44,8 @@ class OctreeBvh final : public Accel {
  public:
   struct Node {
     Aabb box;                 // the octree cell, padded (traversal tests the tighter child_boxes_)
-    uint32_t first = 0;       // first child (inner node) or first entry of leaf_triangles_ (leaf)
-    uint32_t block = 0;       // inner: index into child_boxes_; leaf: first of its packets_
+    uint32_t first = 0;       // first child (inner node) or first entry of leaf_triangles() (leaf)
+    uint32_t block = 0;       // inner: index into child_boxes_; leaf: 0
     uint32_t count : 26 = 0;  // children or triangles
     uint32_t is_leaf : 1 = 0;
     uint32_t depth : 5 = 0;  // root = 0
@@ -62,22 +60,21 @@ class OctreeBvh final : public Accel {
 
   // Breadth-first: a node's children are contiguous; the root is node 0.
   const std::vector<Node>& nodes() const { return nodes_; }
-  const std::vector<uint32_t>& leaf_triangles() const { return leaf_triangles_; }
+  const std::vector<uint32_t>& leaf_triangles() const { return leaf_test_.triangles().order(); }
   bool same_tree(const OctreeBvh& other) const {
-    return nodes_ == other.nodes_ && leaf_triangles_ == other.leaf_triangles_;
+    return nodes_ == other.nodes_ && leaf_triangles() == other.leaf_triangles();
   }
 
  private:
   std::vector<Node> nodes_;
-  std::vector<uint32_t> leaf_triangles_;
   // What traversal tests: each inner node's children as cells clipped to the
   // bounds of their triangles, padded; and the same for the root.
   std::vector<ChildBoxes> child_boxes_;
   Aabb root_bounds_;
-  // Each leaf's triangles again, 8 to a packet, so one load-only 8-wide test
-  // covers them (a gather from the flat arrays costs more than the test).
-  std::vector<TrianglePacket> packets_;
-  std::unique_ptr<const WatertightTriangles> watertight_;  // null: Moller-Trumbore (packets_)
+  // Every leaf's triangles, leaf after leaf (a triangle once per leaf it
+  // overlaps), copied into rows so a leaf of 8 is one load-only 8-wide test:
+  // a gather from the flat arrays costs more than the test.
+  LeafTest<LeafTriangles> leaf_test_;
   int depth_limit_ = 0;
   int depth_ = 0;
 };

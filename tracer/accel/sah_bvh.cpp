@@ -6,11 +6,8 @@ namespace tracer {
 
 SahBvh::SahBvh(const Scene& scene, const BinnedSahBuilder::Config& config, Intersector intersector)
     : tree_(BinnedSahBuilder(config).build(scene)),
-      triangles_(scene, tree_.triangle_order, config.build),
-      depth_limit_(BinnedSahBuilder(config).depth_limit()) {
-  if (intersector == Intersector::watertight)
-    watertight_ = std::make_unique<WatertightTriangles>(scene);
-}
+      leaf_test_(scene, LeafTriangles(scene, tree_.triangle_order, config.build), intersector),
+      depth_limit_(BinnedSahBuilder(config).depth_limit()) {}
 
 namespace {
 // Bit i set when child i's box is entered at some t in [t_min, t_max]; t_entry[i]
@@ -40,16 +37,13 @@ Hit SahBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   float t_root;
   ++counters.boxes_tested;
   if (!intersect_box(node->box, query, ray.t_min, kInfinity, t_root)) return best;
-  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
+  const LeafRay leaf_ray = leaf_test_.prepare(ray);
   StackEntry stack[kMaxBinaryBvhDepth + 1];
   int top = 0;
   for (;;) {
     if (node->is_leaf()) {
       counters.triangles_tested += node->count;
-      if (watertight_)
-        watertight_->closest_of(sheared, &triangles_.order()[node->first], node->count, best);
-      else
-        triangles_.closest_in_range(ray, node->first, node->count, best);
+      leaf_test_.closest(leaf_ray, node->first, node->count, best);
     } else {
       // Both children's boxes, up to the best hit: a box entered exactly at
       // best.t may still hold a lower-id triangle at the same distance.
@@ -85,16 +79,13 @@ bool SahBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
   float t_root;
   ++counters.boxes_tested;
   if (!intersect_box(node->box, query, ray.t_min, ray.t_max, t_root)) return false;
-  const ShearedRay sheared = watertight_ ? ShearedRay(ray) : ShearedRay();
+  const LeafRay leaf_ray = leaf_test_.prepare(ray);
   const BvhNode* stack[kMaxBinaryBvhDepth + 1];
   int top = 0;
   for (;;) {
     if (node->is_leaf()) {
       counters.triangles_tested += node->count;
-      if (watertight_ ? watertight_->any_of(sheared, &triangles_.order()[node->first], node->count,
-                                            ray.t_max)
-                      : triangles_.any_in_range(ray, node->first, node->count))
-        return true;
+      if (leaf_test_.any(leaf_ray, node->first, node->count)) return true;
     } else {
       // Any hit will do. The farther child first: a shadow ray starts on a
       // surface, and the nearer child mostly holds that surface's neighbours,
@@ -134,9 +125,8 @@ AccelStats SahBvh::stats() const {
   s.depth = tree_.depth;
   s.depth_limit = depth_limit_;
   // The tree's own copy of the triangle order counts too: same_tree() reads it.
-  s.bytes = tree_.pairs.size() * sizeof(BvhNodePair) + triangles_.bytes() +
-            tree_.triangle_order.size() * sizeof(uint32_t) +
-            (watertight_ ? watertight_->bytes() : 0);
+  s.bytes = tree_.pairs.size() * sizeof(BvhNodePair) + leaf_test_.bytes() +
+            tree_.triangle_order.size() * sizeof(uint32_t);
   return s;
 }
 

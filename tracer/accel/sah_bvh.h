@@ -7,15 +7,14 @@
 // triangle is stored once, in leaf order (leaf_triangles.h), so a leaf of up
 // to 8 triangles is one 8-wide test on consecutive lanes.
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "tracer/accel/accel.h"
 #include "tracer/accel/binned_sah_builder.h"
 #include "tracer/accel/bvh_node.h"
 #include "tracer/accel/intersector.h"
+#include "tracer/accel/leaf_test.h"
 #include "tracer/accel/leaf_triangles.h"
-#include "tracer/accel/watertight_triangles.h"
 #include "tracer/scene/scene.h"
 
 namespace tracer {
@@ -33,8 +32,7 @@ class SahBvh final : public Accel {
 
  private:
   BinaryBvh tree_;
-  LeafTriangles triangles_;
-  std::unique_ptr<const WatertightTriangles> watertight_;  // null: Moller-Trumbore (triangles_)
+  LeafTest<LeafTriangles> leaf_test_;  // leaf ranges index the tree's triangle order
   int depth_limit_ = 0;
 };
 

@@ -1,9 +1,10 @@
 #pragma once
 // Every triangle's three corners as stored in the scene, by triangle id: what
 // the watertight test needs (v0 + e1 rounds, and two triangles sharing an edge
-// must see the same corners). A structure built with --intersector watertight
-// keeps one of these beside its own layout and tests its leaves' ids here
-// instead of with its Moller-Trumbore layout; its tree is unchanged.
+// must see the same corners). The leaf test (leaf_test.h) keeps one of these
+// beside a structure's own layout when it runs the watertight test and the
+// layout has no corners of its own, and tests its leaves' ids here; the
+// structure's tree and layout are unchanged.
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <vector>
@@ -25,26 +26,10 @@ class WatertightTriangles {
 
   size_t bytes() const { return corners_.size() * sizeof(glm::vec3); }
 
-  // The closest-hit step: test triangle id, keep it if nearer.
-  void test_closest(const ShearedRay& ray, uint32_t id, Hit& best) const {
-    TriangleHit h;
+  // The watertight test on triangle id.
+  bool intersect(const ShearedRay& ray, uint32_t id, TriangleHit& hit) const {
     const glm::vec3* c = &corners_[size_t(id) * 3];
-    if (intersect_triangle_watertight(ray, c[0], c[1], c[2], h) && is_closer(h.t, id, best))
-      best = {h.t, id, h.u, h.v};
-  }
-  bool test_occluded(const ShearedRay& ray, uint32_t id, float t_max) const {
-    TriangleHit h;
-    const glm::vec3* c = &corners_[size_t(id) * 3];
-    return intersect_triangle_watertight(ray, c[0], c[1], c[2], h) && h.t < t_max;
-  }
-  // A leaf's triangles, by their ids.
-  void closest_of(const ShearedRay& ray, const uint32_t* ids, uint32_t count, Hit& best) const {
-    for (uint32_t i = 0; i < count; ++i) test_closest(ray, ids[i], best);
-  }
-  bool any_of(const ShearedRay& ray, const uint32_t* ids, uint32_t count, float t_max) const {
-    for (uint32_t i = 0; i < count; ++i)
-      if (test_occluded(ray, ids[i], t_max)) return true;
-    return false;
+    return intersect_triangle_watertight(ray, c[0], c[1], c[2], hit);
   }
 
  private:

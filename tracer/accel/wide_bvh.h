@@ -7,21 +7,20 @@
 // children are visited nearest first (a sort of at most Width entry
 // distances), and a popped entry that starts beyond the best hit is skipped.
 // Leaves are the binary leaves: up to 8 consecutive triangles, one 8-wide
-// Moller-Trumbore pass (leaf_triangles.h), so the hits are the scalar test's
-// bit for bit. occluded() has its own any-hit loop, with no sort.
+// Moller-Trumbore pass (leaf_test.h, leaf_triangles.h), so the hits are the
+// scalar test's bit for bit. occluded() has its own any-hit loop, with no sort.
 //
 // Width 8 is the one the stage table uses: on this machine (AVX2 Zen, 2
 // cores) it traced CornellBox-Water's Whitted frame faster than width 4
 // (README, "wide: 4 or 8").
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "tracer/accel/accel.h"
 #include "tracer/accel/binned_sah_builder.h"
 #include "tracer/accel/intersector.h"
+#include "tracer/accel/leaf_test.h"
 #include "tracer/accel/leaf_triangles.h"
-#include "tracer/accel/watertight_triangles.h"
 #include "tracer/accel/wide_bvh_collapse.h"
 #include "tracer/scene/scene.h"
 
@@ -37,22 +36,21 @@ class WideBvh final : public Accel {
   Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
   bool occluded(const Ray& ray, TraversalCounters& counters) const override;
   AccelStats stats() const override;
-  // Width 8 with AVX2 and Moller-Trumbore: a packet kernel (rays in lanes,
+  // Width 8 with Moller-Trumbore: a packet kernel (rays in lanes,
   // see closest_hit_packet in wide_bvh.cpp); otherwise the rays one by one.
   void closest_hit_packet(const RayPacket& packet, Hit* hits,
                           TraversalCounters& counters) const override;
   bool traces_packets() const override;
 
   const WideTree<Width>& tree() const { return tree_; }
-  const LeafTriangles& triangles() const { return triangles_; }
+  const LeafTriangles& triangles() const { return leaf_test_.triangles(); }
   bool same_tree(const WideBvh& other) const {
-    return tree_ == other.tree_ && triangles_.order() == other.triangles_.order();
+    return tree_ == other.tree_ && triangles().order() == other.triangles().order();
   }
 
  private:
   WideTree<Width> tree_;
-  LeafTriangles triangles_;
-  std::unique_ptr<const WatertightTriangles> watertight_;  // null: Moller-Trumbore (triangles_)
+  LeafTest<LeafTriangles> leaf_test_;  // leaf ranges index the binary tree's triangle order
   int depth_limit_ = 0;
 };
 

@@ -6,11 +6,6 @@ namespace tracer {
 
 template <int Width>
 WideNode<Width>::WideNode() {
-  for (int axis = 0; axis < 3; ++axis)
-    for (int lane = 0; lane < Width; ++lane) {
-      lo[axis][lane] = kInfinity;
-      hi[axis][lane] = -kInfinity;
-    }
   for (int lane = 0; lane < Width; ++lane) {
     child[lane] = 0;
     count[lane] = 0;
@@ -58,10 +53,7 @@ class Collapse {
     out_.nodes.emplace_back();
     for (int lane = 0; lane < used; ++lane) {
       const BvhNode& child = lanes[lane];
-      for (int axis = 0; axis < 3; ++axis) {
-        out_.nodes[index].lo[axis][lane] = child.box.lo[axis];
-        out_.nodes[index].hi[axis][lane] = child.box.hi[axis];
-      }
+      out_.nodes[index].boxes.set(lane, child.box);
       if (child.is_leaf()) {
         out_.nodes[index].child[lane] = child.first;
         out_.nodes[index].count[lane] = child.count;

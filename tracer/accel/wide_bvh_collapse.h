@@ -14,17 +14,17 @@
 
 #include "tracer/accel/bvh_node.h"
 #include "tracer/base/huge_page_vector.h"
+#include "tracer/geometry/box_lanes.h"
 
 namespace tracer {
 
 // The child boxes of one node in structure of arrays, one lane per child, so
-// one pass of W-wide arithmetic tests all of them. Unused lanes hold an
-// inverted box (lo = +inf, hi = -inf), which every ray misses.
+// one pass of W-wide arithmetic tests all of them (box_lanes.h). Unused lanes
+// hold an inverted box (lo = +inf, hi = -inf), which every ray misses.
 template <int Width>
 struct alignas(32) WideNode {
   static constexpr int kWidth = Width;
-  float lo[3][Width];  // [axis][lane]
-  float hi[3][Width];
+  BoxLanes<Width> boxes;
   uint32_t child[Width];  // inner child: its node index; leaf: its first leaf triangle
   uint32_t count[Width];  // leaf: its triangles (at least 1); inner child or unused lane: 0
 

@@ -1,16 +1,16 @@
 #pragma once
 // A RayPacket's rays in AVX2 registers, one ray per lane, for the packet
-// kernels. A Ray is 8 floats, so the packet is an 8x8 matrix: 8 row loads
-// and a transpose, where filling the lanes one float at a time costs a
-// store-forwarding stall per vector (a fifth of a packet's time, measured).
+// kernels, and their best hits (PacketHits). A Ray is 8 floats, so the packet
+// is an 8x8 matrix: 8 row loads and a transpose, where filling the lanes one
+// float at a time costs a store-forwarding stall per vector (a fifth of a
+// packet's time, measured).
 #include <cstddef>
 #include <cstdint>
 
+#include "tracer/geometry/avx2.h"
+#include "tracer/geometry/ray.h"
 #include "tracer/geometry/ray_packet.h"
 #include "tracer/geometry/triangle_intersect8.h"
-
-#if defined(__AVX2__)
-#include <immintrin.h>
 
 namespace tracer {
 
@@ -66,5 +66,63 @@ inline __m256 lane_mask(uint32_t bits) {
   return _mm256_castsi256_ps(_mm256_cmpeq_epi32(selected, lane_bit));
 }
 
+// The 8 rays' best hits, one lane per ray (Hit's fields in columns), updated
+// by blends. store() writes them to the caller's Hit array, once when the
+// packet's traversal ends, or before work done there one ray at a time, which
+// load() then takes back.
+struct PacketHits {
+  Hit* hits;  // the caller's: one per ray in use
+  int count;  // rays in use
+  __m256 t = _mm256_set1_ps(kInfinity);
+  __m256i triangle = _mm256_set1_epi32(-1);  // kNoTriangle
+  __m256 u = _mm256_setzero_ps();
+  __m256 v = _mm256_setzero_ps();
+
+  PacketHits(Hit* out, int rays) : hits(out), count(rays) {}
+
+  // is_closer(), lane by lane, for one triangle's hits in the lanes of `hit`.
+  void keep_closer(const LaneHits8& h, uint32_t id, __m256 hit) {
+    const __m256i ids = _mm256_set1_epi32(int(id));
+    // Unsigned id < triangle, as signed after flipping the sign bits.
+    const __m256i flip = _mm256_set1_epi32(int(0x80000000u));
+    const __m256 lower_id = _mm256_castsi256_ps(
+        _mm256_cmpgt_epi32(_mm256_xor_si256(triangle, flip), _mm256_xor_si256(ids, flip)));
+    const __m256 closer = _mm256_or_ps(_mm256_cmp_ps(h.t, t, _CMP_LT_OQ),
+                                       _mm256_and_ps(_mm256_cmp_ps(h.t, t, _CMP_EQ_OQ), lower_id));
+    const __m256 take = _mm256_and_ps(hit, closer);
+    t = _mm256_blendv_ps(t, h.t, take);
+    u = _mm256_blendv_ps(u, h.u, take);
+    v = _mm256_blendv_ps(v, h.v, take);
+    triangle = _mm256_castps_si256(
+        _mm256_blendv_ps(_mm256_castsi256_ps(triangle), _mm256_castsi256_ps(ids), take));
+  }
+  void store() const {
+    alignas(32) float ts[8], us[8], vs[8];
+    alignas(32) uint32_t ids[8];
+    _mm256_store_ps(ts, t);
+    _mm256_store_ps(us, u);
+    _mm256_store_ps(vs, v);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(ids), triangle);
+    for (int i = 0; i < count; ++i) hits[i] = {ts[i], ids[i], us[i], vs[i]};
+  }
+  void load() {
+    alignas(32) float ts[8], us[8], vs[8];
+    alignas(32) uint32_t ids[8];
+    _mm256_store_ps(ts, t);  // the spare lanes keep their values
+    _mm256_store_ps(us, u);
+    _mm256_store_ps(vs, v);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(ids), triangle);
+    for (int i = 0; i < count; ++i) {
+      ts[i] = hits[i].t;
+      ids[i] = hits[i].triangle;
+      us[i] = hits[i].u;
+      vs[i] = hits[i].v;
+    }
+    t = _mm256_load_ps(ts);
+    u = _mm256_load_ps(us);
+    v = _mm256_load_ps(vs);
+    triangle = _mm256_load_si256(reinterpret_cast<const __m256i*>(ids));
+  }
+};
+
 }  // namespace tracer
-#endif

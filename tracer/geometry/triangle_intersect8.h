@@ -4,49 +4,24 @@
 // cross and dot products as glm writes them, no FMA), so a lane's t, u and v
 // are bit for bit what intersect_triangle() computes for that triangle.
 #include <cstdint>
-#include <glm/vec3.hpp>
 
+#include "tracer/geometry/avx2.h"
 #include "tracer/geometry/ray.h"
 #include "tracer/geometry/triangle_intersect.h"
 
-#if defined(__AVX2__)
-#include <immintrin.h>
-#endif
-
 namespace tracer {
 
-// Up to 8 triangles laid out for one 8-wide test: a leaf's triangles copied
-// out of the flat arrays, so the test loads them instead of gathering.
-struct alignas(32) TrianglePacket {
-  float v0[3][8];  // [axis][lane]
-  float e1[3][8];
-  float e2[3][8];
-  uint32_t id[8];
-  uint32_t count = 0;  // lanes in use; the others hold a zero (never hit) triangle
-
-  TrianglePacket() : v0{}, e1{}, e2{}, id{} {}
-  void add(uint32_t triangle, const glm::vec3& p0, const glm::vec3& edge1, const glm::vec3& edge2) {
-    const uint32_t lane = count++;
-    for (int axis = 0; axis < 3; ++axis) {
-      v0[axis][lane] = p0[axis];
-      e1[axis][lane] = edge1[axis];
-      e2[axis][lane] = edge2[axis];
-    }
-    id[lane] = triangle;
-  }
-};
-
+// The stored results of one 8-lane test (intersect_lanes below, which
+// returns the mask of the lanes that hit).
 struct TriangleHits8 {
   alignas(32) float t[8];
   alignas(32) float u[8];
   alignas(32) float v[8];
-  uint32_t mask;  // lanes that hit with t > ray.t_min
 };
 
-#if defined(__AVX2__)
-// Eight triangles' v0, e1 and e2 in registers, one lane per triangle, however
-// they were loaded: from a TrianglePacket, or straight from structure-of-arrays
-// storage (the SAH BVH's leaf-ordered triangles).
+// Eight triangles' v0, e1 and e2 in registers, one lane per triangle: loaded
+// straight from structure-of-arrays storage (leaf_triangles.h), or one
+// triangle broadcast into every lane for a packet of rays.
 struct TriangleLanes8 {
   __m256 v0[3];  // [axis]
   __m256 e1[3];
@@ -144,31 +119,5 @@ inline uint32_t intersect_lanes(const RayLanes8& ray, const TriangleLanes8& tri,
 inline uint32_t intersect_lanes(const Ray& ray, const TriangleLanes8& tri, TriangleHits8& out) {
   return intersect_lanes(broadcast_ray(ray), tri, out);
 }
-
-inline void intersect_packet(const Ray& ray, const TrianglePacket& packet, TriangleHits8& out) {
-  TriangleLanes8 lanes;
-  for (int axis = 0; axis < 3; ++axis) {
-    lanes.v0[axis] = _mm256_load_ps(packet.v0[axis]);
-    lanes.e1[axis] = _mm256_load_ps(packet.e1[axis]);
-    lanes.e2[axis] = _mm256_load_ps(packet.e2[axis]);
-  }
-  out.mask = intersect_lanes(ray, lanes, out) & ((1u << packet.count) - 1u);
-}
-#else
-inline void intersect_packet(const Ray& ray, const TrianglePacket& packet, TriangleHits8& out) {
-  out.mask = 0;
-  for (uint32_t i = 0; i < packet.count; ++i) {
-    const glm::vec3 v0(packet.v0[0][i], packet.v0[1][i], packet.v0[2][i]);
-    const glm::vec3 e1(packet.e1[0][i], packet.e1[1][i], packet.e1[2][i]);
-    const glm::vec3 e2(packet.e2[0][i], packet.e2[1][i], packet.e2[2][i]);
-    TriangleHit h;
-    if (!intersect_triangle(ray, v0, e1, e2, h)) continue;
-    out.t[i] = h.t;
-    out.u[i] = h.u;
-    out.v[i] = h.v;
-    out.mask |= 1u << i;
-  }
-}
-#endif
 
 }  // namespace tracer

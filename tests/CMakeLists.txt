@@ -21,8 +21,10 @@ target_compile_definitions(tracelab_test_scenes PUBLIC
 
 add_executable(tracelab_tests
   aabb_test.cpp
+  box_lanes_test.cpp
   hostile_rays_test.cpp
   image_error_test.cpp
+  leaf_test_test.cpp
   obj_loader_test.cpp
   octree_test.cpp
   progressive_accumulator_test.cpp

@@ -81,7 +81,10 @@ TEST(FloatImage, BrokenPfmNamesTheFile) {
 // stb reads many formats; a .png must be a PNG. This PPM header (found by
 // the fuzzer) crashed Debian's stb PNM reader before the signature check.
 TEST(Image, OnlyPngBytesReachTheDecoder) {
-  const std::string ppm("P6322\n32\n6738 7\0" "22225221", 24);
+  const std::string ppm(
+      "P6322\n32\n6738 7\0"
+      "22225221",
+      24);
   try {
     decode_png(ppm, "fuzz.png");
     FAIL() << "decoded a PPM as PNG";

@@ -260,7 +260,7 @@ TEST(Octree, AutoDepthGrowsWithTriangles) {
 
 TEST(Octree, ParallelBuildEqualsSequential) {
   const auto scene = tests::load_scene(tests::scene_path("default.obj"));
-  // Each setting changes where the std::async tasks stop and how deep they go.
+  // Each setting changes where the parallel tasks stop and how deep they go.
   struct Setting {
     int bvh_depth;
     int parallel_task_depth;

@@ -1,4 +1,4 @@
-// The parallel octree and SAH builds (std::async tasks) must give the
+// The parallel octree and SAH builds (on the shared parallel executor) must give the
 // sequential tree, every time. Built through the stage table, as the Renderer does, so the
 // build mode is seen to reach the octree. In tracelab_thread_tests, which CI
 // runs under ThreadSanitizer.

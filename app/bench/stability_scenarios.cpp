@@ -496,10 +496,11 @@ Results parallel_build(const StabilityOptions& o) {
   const int repeats = o.quick ? 20 : 1000;
   Results results;
   for (const auto& [method, different] :
-       {std::pair<const char*, int>{"octree, std::async", differing_parallel_builds<OctreeBvh>(
-                                                              *scene, OctreeSettings{}, repeats)},
+       {std::pair<const char*, int>{
+            "octree, parallel build",
+            differing_parallel_builds<OctreeBvh>(*scene, OctreeSettings{}, repeats)},
         std::pair<const char*, int>{
-            "sah, std::async",
+            "sah, parallel build",
             differing_parallel_builds<SahBvh>(*scene, BinnedSahBuilder::Config{}, repeats)}})
     results.push_back({"parallel-build", "default.obj", method,
                        count_text(different, repeats, "parallel builds differ from sequential"),

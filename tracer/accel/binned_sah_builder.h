@@ -36,9 +36,9 @@ class BinnedSahBuilder {
     float traversal_cost = 1.0f;
     float triangle_cost = 0.15f;
     BuildMode build = BuildMode::sequential;
-    // Smaller subtrees stay in their parent's chunk: a thread per chunk (as
-    // std::async started) costs tens of microseconds, about what binning 16K
-    // triangles takes (CornellBox-Water, 7,088 triangles, built 5x slower
+    // Smaller subtrees stay in their parent's chunk: handing a chunk to another
+    // thread (std::async, which the build first used, started one) costs tens of microseconds,
+    // about what binning 16K triangles takes (CornellBox-Water, 7,088 triangles, built 5x slower
     // with 1K chunks then).
     size_t min_chunk_triangles = 16384;
     int max_chunk_depth = 4;  // no new chunk starts deeper: 2 + 4 + 8 + 16 chunks at most

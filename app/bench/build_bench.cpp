@@ -66,7 +66,8 @@ bool run_build_table(const tracer::Scene& scene, const tracer::RenderSettings& b
   }
   std::printf("\nThe report: 22 ms sequential for its octree; its parallel build lost a box.\n");
   std::printf(
-      "Parallel builds run on the shared parallel executor, one thread per core (sah and wide: a subtree of at least 16K "
+      "Parallel builds run on the shared parallel executor, one thread per core (sah and wide: a "
+      "subtree of at least 16K "
       "triangles each, and the binning of nodes of 128K or more in halves), whatever "
       "--threads says; this machine has %u cores.\n",
       std::thread::hardware_concurrency());

@@ -14,7 +14,8 @@ enum class BuildMode { sequential, parallel };
 inline std::span<const NamedValue<BuildMode>> build_modes() {
   static constexpr NamedValue<BuildMode> kRows[] = {
       {BuildMode::sequential, "sequential", "on the calling thread"},
-      {BuildMode::parallel, "parallel", "on every core, the same tree: the report's parallel build"},
+      {BuildMode::parallel, "parallel",
+       "on every core, the same tree: the report's parallel build"},
   };
   return kRows;
 }

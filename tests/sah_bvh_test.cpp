@@ -17,6 +17,7 @@
 
 #include "tests/test_scenes.h"
 #include "tracer/accel/flat_triangles.h"
+#include "tracer/scene/distinct_triangles.h"
 #include "tracer/scene/generated_sphere.h"
 
 namespace tracer {
@@ -120,7 +121,9 @@ TEST(SahBvh, EveryTriangleInExactlyOneLeaf) {
     SCOPED_TRACE(test_case.name);
     const SahBvh bvh(*test_case.scene, test_case.config);
     const BinaryBvh& tree = bvh.tree();
-    const size_t n = test_case.scene->triangle_count();
+    // Exact copies (crowded has 20 of one triangle) are left out: distinct_triangles.h.
+    const std::vector<uint32_t> distinct = distinct_triangles(*test_case.scene);
+    const size_t n = distinct.size();
     ASSERT_EQ(tree.triangle_order.size(), n);
     std::vector<int> in_leaves(n, 0);
     for (const VisitedNode& visit : walk(tree)) {
@@ -132,7 +135,7 @@ TEST(SahBvh, EveryTriangleInExactlyOneLeaf) {
     for (size_t i = 0; i < n; ++i) ASSERT_EQ(in_leaves[i], 1) << "leaf-order slot " << i;
     std::vector<uint32_t> ids = tree.triangle_order;
     std::sort(ids.begin(), ids.end());
-    for (uint32_t id = 0; id < n; ++id) ASSERT_EQ(ids[id], id) << "triangle " << id;
+    EXPECT_EQ(ids, distinct);
     EXPECT_EQ(bvh.stats().triangle_references, n);
   }
 }

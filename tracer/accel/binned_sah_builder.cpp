@@ -10,6 +10,8 @@
 #include <memory>
 #include <utility>
 
+#include "tracer/scene/distinct_triangles.h"
+
 namespace tracer {
 namespace {
 
@@ -536,7 +538,8 @@ BinaryBvh BinnedSahBuilder::build(const Scene& scene, const Executor& executor) 
   HugePageVector<TriangleRef> refs;
   refs.reserve(scene.triangle_count());
   NodeInput root;
-  for (uint32_t id = 0; id < scene.triangle_count(); ++id) {
+  // Exact copies never change a hit and no split parts them (distinct_triangles.h).
+  for (uint32_t id : distinct_triangles(scene)) {
     const glm::vec3 a = scene.vertex(id, 0), b = scene.vertex(id, 1), c = scene.vertex(id, 2);
     // Checked on the corners: min and max would drop a NaN silently.
     const auto finite = [](const glm::vec3& p) {

@@ -46,7 +46,8 @@ class BinnedSahBuilder {
 
   explicit BinnedSahBuilder(const Config& config) : config_(config) {}
   // Triangles with a non-finite corner are left out: the triangle test never
-  // hits them (every comparison with NaN fails, and an infinite edge gives NaN).
+  // hits them (every comparison with NaN fails, and an infinite edge gives NaN);
+  // so are exact copies of a lower id (distinct_triangles.h).
   // On build_executor(config.build).
   BinaryBvh build(const Scene& scene) const;
   // On `executor`, whatever config.build says: the same tree on any executor.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tracer/base/error.h"
+#include "tracer/scene/distinct_triangles.h"
 
 namespace tracer {
 
@@ -28,11 +29,12 @@ EmbreeScene::EmbreeScene(const Scene& scene, Intersector intersector) : handles_
   handles_->scene = rtcNewScene(handles_->device);
   if (intersector == Intersector::watertight)
     rtcSetSceneFlags(handles_->scene, RTC_SCENE_FLAG_ROBUST);
-  // Triangles with a non-finite corner are left out, as tracelab's builders do.
+  // Triangles with a non-finite corner and exact copies are left out, as
+  // tracelab's builders do (distinct_triangles.h).
   const auto finite = [](const glm::vec3& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
   };
-  for (uint32_t id = 0; id < scene.triangle_count(); ++id)
+  for (uint32_t id : distinct_triangles(scene))
     if (finite(scene.vertex(id, 0)) && finite(scene.vertex(id, 1)) && finite(scene.vertex(id, 2)))
       triangle_ids_.push_back(id);
   if (!triangle_ids_.empty()) {

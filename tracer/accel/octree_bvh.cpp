@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "tracer/geometry/triangle_box_overlap.h"
+#include "tracer/scene/distinct_triangles.h"
 
 namespace tracer {
 
@@ -188,8 +189,11 @@ size_t subdivide(const BuildContext& ctx, BuildNode& node, int depth) {
 
 OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings, Intersector intersector) {
   std::vector<uint32_t> leaf_triangles;  // triangle ids, leaf by leaf
+  // Exact copies would follow their original into every cell, and no split
+  // parts them; they never change a hit (distinct_triangles.h).
+  std::vector<uint32_t> distinct = distinct_triangles(scene);
   depth_limit_ = settings.bvh_depth < 0
-                     ? auto_octree_depth(scene.triangle_count(), settings.max_leaf_triangles)
+                     ? auto_octree_depth(distinct.size(), settings.max_leaf_triangles)
                      : std::min(settings.bvh_depth, kMaxOctreeDepth);
   const Aabb bounds = scene.bounds();
   BuildNode root;
@@ -204,9 +208,8 @@ OctreeBvh::OctreeBvh(const Scene& scene, const OctreeSettings& settings, Interse
     const float min_box_edge = std::max({e.x, e.y, e.z}) * settings.min_box_fraction;
     const Executor& executor = build_executor(settings.build);
     const BuildContext ctx{scene, settings, depth_limit_, min_box_edge, margin, executor};
-    root.budget = kOctreeBudgetPerTriangle * (scene.triangle_count() + 1);
-    root.triangles.resize(scene.triangle_count());
-    for (uint32_t id = 0; id < root.triangles.size(); ++id) root.triangles[id] = id;
+    root.triangles = std::move(distinct);
+    root.budget = kOctreeBudgetPerTriangle * (root.triangles.size() + 1);
     subdivide(ctx, root, 0);
     root_bounds_ = root.bounds.padded(margin);
 

@@ -5,7 +5,8 @@
 // max_leaf_triangles or fewer, when a box gets too small, when splitting
 // two levels further would not part any of its triangles (copies of one
 // triangle would otherwise fill 8^depth cells), or when the split would pass
-// the tree's size budget (kOctreeBudgetPerTriangle).
+// the tree's size budget (kOctreeBudgetPerTriangle). Exact copies of a
+// triangle are left out: they never change a hit (distinct_triangles.h).
 #include <cstdint>
 #include <vector>
 

@@ -22,9 +22,11 @@ target_compile_definitions(tracelab_test_scenes PUBLIC
 add_executable(tracelab_tests
   aabb_test.cpp
   box_lanes_test.cpp
+  distinct_triangles_test.cpp
   hostile_rays_test.cpp
   image_error_test.cpp
   leaf_test_test.cpp
+  obj_line_forms_test.cpp
   obj_loader_test.cpp
   octree_test.cpp
   progressive_accumulator_test.cpp

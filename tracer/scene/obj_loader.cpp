@@ -68,33 +68,39 @@ struct ObjLines {
 };
 
 // The file as both the check and tinyobjloader read it: no byte-order mark,
-// every line ending (CRLF, LF, a lone CR) one '\n'. A NUL byte is binary data.
+// every line ending (CRLF, LF, a lone CR) one '\n', and no comments: a word
+// that starts with '#' ends the line ("f 1 2 3 # top" is a face; tinyobjloader
+// would read '#' as a corner). A '#' inside a word ("usemtl red#2") is kept.
+// A NUL byte is binary data.
 std::string normalise_obj_text(const std::string& bytes, const std::string& path) {
   std::string_view in = bytes;
   if (in.substr(0, 3) == "\xEF\xBB\xBF") in.remove_prefix(3);
   std::string out;
   out.reserve(in.size() + 1);
   size_t line = 1;
+  bool in_comment = false;
   for (size_t i = 0; i < in.size(); ++i) {
     const char c = in[i];
     if (c == '\0')
       fail(path, line, "binary data (a NUL byte): not a Wavefront OBJ or MTL text file");
-    if (c == '\r') {
-      if (i + 1 < in.size() && in[i + 1] == '\n') ++i;
+    if (c == '\r' || c == '\n') {
+      if (c == '\r' && i + 1 < in.size() && in[i + 1] == '\n') ++i;
       out += '\n';
       ++line;
-    } else {
-      if (c == '\n') ++line;
-      out += c;
+      in_comment = false;
+      continue;
     }
+    if (c == '#' && (out.empty() || out.back() == '\n' || out.back() == ' ' || out.back() == '\t'))
+      in_comment = true;
+    if (!in_comment) out += c;
   }
   return out;
 }
 
 // tinyobjloader skips or misreads what it cannot parse, so a typo silently
 // drops geometry and a bad index reads out of bounds. This pass reads the same
-// normalised text the same way (a comment is a line whose first word starts
-// with '#'), so every error names the file and the line in tracelab's words.
+// normalised text the same way (comments already removed), so every error names the file and the
+// line in tracelab's words.
 ObjLines check_obj_lines(const std::string& text, const std::string& path) {
   struct Count {
     long defined = 0;
@@ -111,7 +117,7 @@ ObjLines check_obj_lines(const std::string& text, const std::string& path) {
     begin = end + 1;
     ++line;
     const std::vector<std::string_view> words = split_words(line_text);
-    if (words.empty() || words[0][0] == '#') continue;
+    if (words.empty()) continue;  // blank, or a comment normalise_obj_text() removed
     const std::string_view key = words[0];
     if (key == "v" || key == "vn" || key == "vt") {
       const size_t min_numbers = key == "vt" ? 1 : 3;
@@ -217,7 +223,7 @@ void index_mtl_lines(const std::string& text, MtlSource& source, const WarningSi
         split_words(std::string_view(text.data() + begin, end - begin));
     begin = end + 1;
     ++line;
-    if (words.empty() || words[0][0] == '#') continue;
+    if (words.empty()) continue;  // blank, or a comment normalise_obj_text() removed
     if (words[0] == "newmtl") {
       material = words.size() > 1 ? std::string(words[1]) : std::string();
       continue;

@@ -21,6 +21,7 @@ target_compile_definitions(tracelab_test_scenes PUBLIC
 
 add_executable(tracelab_tests
   aabb_test.cpp
+  atomic_file_test.cpp
   box_lanes_test.cpp
   distinct_triangles_test.cpp
   hostile_rays_test.cpp

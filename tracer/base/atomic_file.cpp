@@ -203,7 +203,8 @@ void write_file_atomically(const std::string& path, std::string_view bytes, cons
     ::close(fd);
     abandon("fsync: ");
   }
-  if (injected(WriteStep::close) || ::close(fd) != 0) abandon("close: ");
+  const bool injected_close = injected(WriteStep::close);  // errno survives a close that works
+  if (::close(fd) != 0 || injected_close) abandon("close: ");
   if (injected(WriteStep::rename) || ::rename(temporary.c_str(), target.c_str()) != 0)
     abandon("rename: ");
   unregister_partial(slot);

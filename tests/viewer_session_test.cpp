@@ -3,6 +3,7 @@
 #include "app/viewer/viewer_session.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <chrono>
 #include <cstdint>
@@ -84,6 +85,23 @@ TEST(ViewerSession, OpenSceneKeepsTheCurrentOneWhenTheNewOneFails) {
       << session.scene_message();
   EXPECT_NE(session.scene_message().find(broken + ":4"), std::string::npos)
       << session.scene_message();
+
+  // What else a user may open by mistake: each is refused with its path, and
+  // none blocks the load thread (a FIFO is never opened for reading).
+  std::string garbage(20000, '\0');
+  for (size_t i = 0; i < garbage.size(); ++i) garbage[i] = char((i * 2654435761u) >> 13);
+  const std::string fifo = dir.file("pipe.obj");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& path :
+       {dir.write("empty.obj", ""), dir.write("garbage.obj", garbage), dir.path().string(), fifo,
+        dir.file("missing.obj"), dir.write("comments.obj", "# nothing\n\n# here\n")}) {
+    SCOPED_TRACE(path);
+    session.open_scene(path);
+    wait_for_load();
+    EXPECT_EQ(session.scene(), first.get());
+    EXPECT_EQ(session.scene_message().rfind("not loaded", 0), 0u) << session.scene_message();
+    EXPECT_NE(session.scene_message().find(path), std::string::npos) << session.scene_message();
+  }
 
   const std::string sphere = tracer::tests::scene_path("tests/sphere.obj");
   session.open_scene(sphere);

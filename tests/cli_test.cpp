@@ -434,6 +434,8 @@ std::vector<HostileCase> hostile_cases() {
   for (int i = 1; i <= 100000; ++i) polygon += " " + std::to_string(i);
   polygon += "\n";
   const std::string triangle = three_vertices("0 1 0");
+  std::string million_copies = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  for (int i = 0; i < 1'000'000; ++i) million_copies += "f 1 2 3\n";
   return {
       {"random bytes as a scene",
        shell("head -c 20000 /dev/urandom > s.obj"),
@@ -532,7 +534,31 @@ std::vector<HostileCase> hostile_cases() {
        nullptr,
        render({"--stage", "embree", "--eye", "0,1,1e20", "--target", "0,1,0"}),
        2,
-       {"1e+20", "1e12"},
+       {"1e+20", "4e12"},
+       nullptr},
+      {"a scene 1e12 across, default view",
+       write("s.obj", "v 0 0 0\nv 1e12 0 0\nv 0 1e12 0\nf 1 2 3\n"),
+       render({"s.obj"}),
+       0,
+       {},
+       nullptr},
+      {"a million copies of one triangle",
+       write("s.obj", million_copies),
+       render({"s.obj", "--stage", "octree"}),
+       0,
+       {},
+       nullptr},
+      {"--light at 1e30",
+       nullptr,
+       render({"--light", "1e30,0,0"}),
+       2,
+       {"--light", "4e12"},
+       nullptr},
+      {"--light of intensity 1e38",
+       nullptr,
+       render({"--light", "0,2,2,1e38"}),
+       2,
+       {"--light", "intensity"},
        nullptr},
       {"-o /dev/null",
        nullptr,

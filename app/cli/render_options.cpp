@@ -6,6 +6,7 @@
 
 #include "tracer/base/error.h"
 #include "tracer/base/name_table.h"
+#include "tracer/geometry/coordinate_range.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
 
@@ -36,8 +37,15 @@ tracer::PointLight parse_light(const std::string& text) {
   tracer::PointLight light;
   light.position = to_vec3({values[0], values[1], values[2]}, "--light");
   if (values.size() == 4) light.intensity = values[3];
-  if (!std::isfinite(light.intensity) || light.intensity < 0.0f)
-    throw tracer::InputError("--light '" + text + "': intensity must be finite and >= 0");
+  if (!(light.intensity >= 0.0f && light.intensity <= tracer::kMaxLightIntensity))
+    throw tracer::InputError("--light '" + text + "': intensity must be from 0 to 1e6");
+  const glm::vec3 p = light.position;
+  if (!(std::fabs(p.x) <= tracer::kMaxViewCoordinate &&
+        std::fabs(p.y) <= tracer::kMaxViewCoordinate &&
+        std::fabs(p.z) <= tracer::kMaxViewCoordinate))
+    throw tracer::InputError("--light '" + text +
+                             "': the position must lie within +-4e12 (float ray arithmetic "
+                             "overflows beyond)");
   return light;
 }
 

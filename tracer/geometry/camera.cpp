@@ -37,8 +37,8 @@ std::string text(const glm::vec3& v) {
 }
 
 bool within_range(const glm::vec3& v) {
-  return std::fabs(v.x) <= kMaxCoordinate && std::fabs(v.y) <= kMaxCoordinate &&
-         std::fabs(v.z) <= kMaxCoordinate;  // false for NaN too
+  return std::fabs(v.x) <= kMaxViewCoordinate && std::fabs(v.y) <= kMaxViewCoordinate &&
+         std::fabs(v.z) <= kMaxViewCoordinate;  // false for NaN too
 }
 
 }  // namespace
@@ -48,7 +48,7 @@ Camera::Camera(const CameraSettings& s, int width, int height)
   if (!within_range(s.eye) || !within_range(s.target) || !within_range(s.up))
     throw InputError("camera: eye " + text(s.eye) + " and target " + text(s.target) + " (up " +
                      text(s.up) +
-                     ") must lie within +-1e12 (float ray arithmetic overflows beyond)");
+                     ") must lie within +-4e12 (float ray arithmetic overflows beyond)");
   if (!(s.vertical_fov_degrees >= kMinFovDegrees && s.vertical_fov_degrees <= kMaxFovDegrees))
     throw InputError("camera: field of view " + std::to_string(s.vertical_fov_degrees) +
                      " degrees; it must be between 0.001 and 179.9");

@@ -8,6 +8,13 @@ namespace tracer {
 
 inline constexpr float kMaxCoordinate = 1e12f;
 
+// The largest |coordinate| of the points outside the scene: the eye, the
+// target and the lights. Four times the scene's, so the default view of any
+// scene that loads (its eye about 1.3 extents from the centre) is inside,
+// while a difference of a view point and a vertex stays within 5e12:
+// (5e12)^2 * 2e12 * 3 terms = 1.5e38, below float's 3.4e38.
+inline constexpr float kMaxViewCoordinate = 4e12f;
+
 // The smallest extent a scene may have: a ray-triangle determinant is a
 // product of two edge lengths, and below about 1e-19 each it underflows to 0
 // (every ray misses); 1e-12 keeps a margin for the products around it.

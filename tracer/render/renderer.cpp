@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "tracer/accel/octree_bvh.h"
 #include "tracer/base/error.h"
 #include "tracer/geometry/camera.h"
+#include "tracer/geometry/coordinate_range.h"
 #include "tracer/render/pixel_samples.h"
 #include "tracer/render/sample_stream.h"
 #include "tracer/render/stage_table.h"
@@ -102,12 +104,15 @@ void validate_settings(const RenderSettings& s) {
             fov_range(s.camera->vertical_fov_degrees));
   }
   for (const PointLight& light : s.lights)
-    require(finite(light.position) && std::isfinite(light.intensity) && light.intensity >= 0.0f,
-            "--light must be finite x,y,z with a non-negative intensity");
+    require(glm::all(glm::lessThanEqual(glm::abs(light.position), glm::vec3(kMaxViewCoordinate))) &&
+                light.intensity >= 0.0f && light.intensity <= kMaxLightIntensity,
+            "--light must be x,y,z within +-4e12 with an intensity from 0 to 1e6");
 }
 
 uint8_t encode_channel(float linear) {
-  const float c = std::clamp(linear, 0.0f, 1.0f);  // NaN-free: the shader never makes NaN
+  // The shader bounds what it returns (whitted_shader.h); a NaN here would
+  // still be black, not undefined behaviour in the conversion below.
+  const float c = std::isnan(linear) ? 0.0f : std::clamp(linear, 0.0f, 1.0f);
   return uint8_t(std::pow(c, 1.0f / 2.2f) * 255.0f + 0.5f);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "tracer/geometry/unit_vector.h"
@@ -23,6 +24,17 @@ namespace {
 // this is the last line, and it costs a few compares per ray.
 bool traceable(const Ray& ray) { return is_finite(ray.origin) && is_finite(ray.direction); }
 
+// What a sample may add to a pixel. A surface that touches an area light
+// divides by a distance squared near 0, and inf times a colour's 0 is NaN:
+// such a sample counts as black, and any other is capped far below float's
+// overflow, so 65536 of them still sum to a finite value. Every ordinary
+// sample passes unchanged, bit for bit.
+glm::vec3 bounded_radiance(const glm::vec3& c) {
+  constexpr float kMaxRadiance = 1e30f;
+  if (!(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b))) return glm::vec3(0.0f);
+  return glm::min(c, glm::vec3(kMaxRadiance));
+}
+
 }  // namespace
 
 glm::vec3 WhittedShader::trace_primary(const Ray& ray, RayCounts& rays,
@@ -31,14 +43,14 @@ glm::vec3 WhittedShader::trace_primary(const Ray& ray, RayCounts& rays,
   Path path{rays, traversal, samples};
   if (!traceable(ray)) return glm::vec3(0.0f);
   const Hit hit = accel_.closest_hit(ray, traversal);
-  return hit.found() ? shade(ray, hit, 0, path) : glm::vec3(0.0f);
+  return hit.found() ? bounded_radiance(shade(ray, hit, 0, path)) : glm::vec3(0.0f);
 }
 
 glm::vec3 WhittedShader::shade_primary_hit(const Ray& ray, const Hit& hit, RayCounts& rays,
                                            TraversalCounters& traversal) const {
   ++rays.primary;
   Path path{rays, traversal, nullptr};
-  return hit.found() ? shade(ray, hit, 0, path) : glm::vec3(0.0f);
+  return hit.found() ? bounded_radiance(shade(ray, hit, 0, path)) : glm::vec3(0.0f);
 }
 
 glm::vec3 WhittedShader::trace(const Ray& ray, int depth, Path& path) const {

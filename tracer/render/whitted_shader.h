@@ -48,7 +48,8 @@ struct ShadingSettings {
 class WhittedShader {
  public:
   WhittedShader(const Scene& scene, const Accel& accel, const ShadingSettings& settings);
-  // Linear radiance along a primary ray. samples supplies the path's random
+  // Linear radiance along a primary ray, finite and at most 1e30 per channel
+  // (a sample that is not finite is black). samples supplies the path's random
   // numbers (area lights); without them only the point-light model runs.
   glm::vec3 trace_primary(const Ray& ray, RayCounts& rays, TraversalCounters& traversal,
                           SampleStream* samples = nullptr) const;

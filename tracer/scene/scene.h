@@ -31,6 +31,10 @@ struct Shape {
   std::vector<uint32_t> triangles;  // ids, increasing
 };
 
+// A point light adds intensity * cosine, with no fall-off: 1e6 is bright
+// beyond use and far from float overflow, whatever the number of lights.
+inline constexpr float kMaxLightIntensity = 1e6f;
+
 struct PointLight {
   glm::vec3 position{0.0f};
   float intensity = 1.0f;

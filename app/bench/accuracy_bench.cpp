@@ -156,7 +156,7 @@ int run_accuracy_bench(const std::string& scene_path, const tracer::RenderSettin
         << "," << error.psnr_db << "," << error.mean_absolute << "," << error.max_absolute << ","
         << error.differing_pixels << "," << error.pixels << "\n";
   }
-  if (!bench.csv_path.empty()) write_text_file(bench.csv_path, csv.str());
+  if (!bench.csv_path.empty()) write_text_file(bench.csv_path, csv.str(), "accuracy CSV");
   return 0;
 }
 

@@ -41,7 +41,7 @@ int run_stability_bench(const std::string& csv_path, bool quick) {
         << (r.pass ? "pass" : "fail") << "\n";
   }
   std::printf("\n%d of %zu rules failed.\n", failed, results.size());
-  if (!csv_path.empty()) write_text_file(csv_path, csv.str());
+  if (!csv_path.empty()) write_text_file(csv_path, csv.str(), "stability CSV");
   return failed == 0 ? 0 : 1;
 }
 

@@ -155,7 +155,7 @@ int run_bench_command(const BenchCommand& command) {
     growth.sphere_triangles = command.growth_triangles;
     all_match = run_growth_table(scene, settings, growth, csv) && all_match;
   }
-  if (!command.csv_path.empty()) write_text_file(command.csv_path, csv.str());
+  if (!command.csv_path.empty()) write_text_file(command.csv_path, csv.str(), "bench CSV");
   if (!all_match) {
     std::fprintf(stderr, "bench: some stage did not reproduce the sequential image or tree\n");
     return 1;

@@ -32,7 +32,8 @@ int run_compare_command(const CompareCommand& command) {
   std::printf("mean abs    %.6f\nmax abs     %.6f\n", e.mean_absolute, e.max_absolute);
   std::printf("differing   %ld of %ld pixels (%.4f%%)\n", e.differing_pixels, e.pixels,
               100.0 * e.differing_share());
-  if (!command.json_path.empty()) write_text_file(command.json_path, image_error_json(e) + "\n");
+  if (!command.json_path.empty())
+    write_text_file(command.json_path, image_error_json(e) + "\n", "error JSON");
   return 0;
 }
 

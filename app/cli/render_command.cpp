@@ -90,7 +90,8 @@ int run_render_command(const RenderCommand& command) {
   std::printf("wrote      %s\n", command.output.c_str());
   if (!command.stats_path.empty()) {
     write_text_file(command.stats_path,
-                    frame_stats_json(*scene, settings, frame, build_ms, error ? &*error : nullptr));
+                    frame_stats_json(*scene, settings, frame, build_ms, error ? &*error : nullptr),
+                    "stats JSON");
     std::printf("wrote      %s\n", command.stats_path.c_str());
   }
   return 0;

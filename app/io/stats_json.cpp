@@ -83,8 +83,8 @@ std::string frame_stats_json(const tracer::Scene& scene, const tracer::RenderSet
   return j.str();
 }
 
-void write_text_file(const std::string& path, const std::string& text) {
-  tracer::write_file_atomically(path, text, "file");
+void write_text_file(const std::string& path, const std::string& text, const char* what) {
+  tracer::write_file_atomically(path, text, what);
 }
 
 std::string image_error_json(const tracer::ImageError& e) {

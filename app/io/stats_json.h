@@ -12,7 +12,8 @@ namespace tracelab {
 std::string frame_stats_json(const tracer::Scene& scene, const tracer::RenderSettings& settings,
                              const tracer::FrameStats& frame, double build_ms,
                              const tracer::ImageError* error = nullptr);
-void write_text_file(const std::string& path, const std::string& text);
+// Atomically (atomic_file.h); `what` names the content in messages ("stats JSON").
+void write_text_file(const std::string& path, const std::string& text, const char* what);
 // {"rmse": ..., "psnr_db": ..., ...}: one object, for stats and compare.
 std::string image_error_json(const tracer::ImageError& error);
 

@@ -87,6 +87,42 @@ TEST(ObjLoader, TriangulatesQuadsAndPentagons) {
   EXPECT_NEAR(area, 1.0f + pentagon, 1e-4f);
 }
 
+// tinyobjloader stores a face's corner count in an unsigned char: a face of
+// 300 corners came back as 44 (42 triangles, no error), and the faces after
+// it read the wrong corners.
+TEST(ObjLoader, FacesOfMoreThan255CornersKeepEveryCorner) {
+  const tests::TempDir dir;
+  for (const int corners : {255, 256, 300, 1000}) {
+    SCOPED_TRACE(corners);
+    std::string text;
+    for (int i = 0; i < corners; ++i)
+      text += "v " + std::to_string(std::cos(i * 6.283185307 / corners)) + " " +
+              std::to_string(std::sin(i * 6.283185307 / corners)) + " 0\n";
+    text += "v 5 0 1\nv 6 0 1\nv 5 1 1\nf";
+    for (int i = 1; i <= corners; ++i) text += " " + std::to_string(i);
+    text += "\nf -3 -2 -1\n";  // the face after it: its own three corners
+    const auto loaded = tests::load_with_warnings(dir.write("polygon.obj", text));
+    const Scene& scene = loaded.scene;
+    ASSERT_EQ(scene.triangle_count(), size_t(corners - 2 + 1));
+    const uint32_t last = uint32_t(corners - 2);
+    EXPECT_EQ(scene.vertex(last, 0), glm::vec3(5, 0, 1));
+    EXPECT_EQ(scene.vertex(last, 1), glm::vec3(6, 0, 1));
+    EXPECT_EQ(scene.vertex(last, 2), glm::vec3(5, 1, 1));
+  }
+  // Concave and past the ear-clipping limit: refused at its line, not cut short.
+  std::string star;
+  for (int i = 0; i < 300; ++i) {
+    const double r = i % 2 ? 1.5 : 1.0;
+    star += "v " + std::to_string(r * std::cos(i * 6.283185307 / 300)) + " " +
+            std::to_string(r * std::sin(i * 6.283185307 / 300)) + " 0\n";
+  }
+  star += "f";
+  for (int i = 1; i <= 300; ++i) star += " " + std::to_string(i);
+  const std::string path = dir.write("star.obj", star + "\n");
+  EXPECT_NE(load_error(path).find(path + ":301: a concave face of 300 vertices"),
+            std::string::npos);
+}
+
 TEST(ObjLoader, LoadsCrlfBoxWithMaterials) {
   const auto scene = tests::load_scene(tests::scene_path("tests/crlf_box.obj"));
   ASSERT_EQ(scene->triangle_count(), 3u);

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <string_view>
+#include <type_traits>
 
 #include "tracer/base/error.h"
 #include "tracer/base/read_file.h"
@@ -64,7 +65,8 @@ struct ObjLines {
   std::vector<size_t> vertex_line;  // the line of each `v`
   size_t normals = 0;
   size_t texcoords = 0;
-  std::vector<size_t> face_line;  // the line of each `f`
+  std::vector<size_t> face_line;     // the line of each `f`
+  std::vector<size_t> face_corners;  // and its number of corners
 };
 
 // The file as both the check and tinyobjloader read it: no byte-order mark,
@@ -184,7 +186,10 @@ ObjLines check_obj_lines(const std::string& text, const std::string& path) {
           if (slash == corner.size()) break;
         }
       }
-      if (face) seen.face_line.push_back(line);
+      if (face) {
+        seen.face_line.push_back(line);
+        seen.face_corners.push_back(words.size() - 1);
+      }
     } else if (key == "vw") {
       // Skin weights: tinyobjloader stops at a negative joint; nothing here uses them.
       for (size_t i = 2; i < words.size(); i += 2) {
@@ -464,7 +469,16 @@ Scene parse_obj(const std::string& bytes, const std::string& path, const Warning
     const tinyobj::mesh_t& mesh = file_shape.mesh;
     size_t corner = 0;
     for (size_t face = 0; face < mesh.num_face_vertices.size(); ++face) {
-      const size_t corners = mesh.num_face_vertices[face];
+      // Debian's tinyobjloader keeps a face's corner count in an unsigned
+      // char: a face of 300 corners came back as one of 44, and every face
+      // after it read the wrong indices. Its index list is whole, so the
+      // count is the check's, and what tinyobjloader kept must agree with it.
+      const size_t corners = lines.face_corners[face_number];
+      using StoredCount = std::decay_t<decltype(mesh.num_face_vertices[face])>;
+      if (mesh.num_face_vertices[face] != StoredCount(corners) ||
+          corner + corners > mesh.indices.size())
+        fail(path, lines.face_line[face_number],
+             "tinyobjloader read this face's " + std::to_string(corners) + " corners differently");
       const int file_material = face < mesh.material_ids.size() ? mesh.material_ids[face] : -1;
       const uint32_t material = material_for(file_material);
       // A new shape whenever the group or its material changes, as the report's

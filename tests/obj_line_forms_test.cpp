@@ -200,5 +200,51 @@ TEST(ObjLineForms, EveryFormLoadsAsItMeansOrNamesItsLine) {
   EXPECT_EQ(refused, kFiles / 3);
 }
 
+// Number spellings beyond printf's: each must load as the value it spells
+// (what strtof reads from all of it) or be refused at its line; never read
+// as something else by tinyobjloader.
+TEST(ObjLineForms, NumberSpellingsReadAsTheyMeanOrAreRefused) {
+  for (const char* spelling : {"0x1p3",
+                               "0X1P-1",
+                               "5.",
+                               ".5",
+                               "+.5e+1",
+                               "-.0",
+                               "1e-50",
+                               "1e-40",
+                               "1.17549435e-38",
+                               "00000000000000000000000000000000001",
+                               "1e+0000000000000000000000000000000001",
+                               "0.50000000000000000000000000000000000000000000000000000001",
+                               "123456789012",
+                               "0.1",
+                               "3.4028235e38",
+                               "1d3",
+                               "1,5",
+                               "1_000",
+                               "0x",
+                               "e5",
+                               "1e",
+                               "--1",
+                               "+-1",
+                               "1e5e5",
+                               "0b101",
+                               "1.5f",
+                               "infinity",
+                               "NaN(1)"}) {
+    SCOPED_TRACE(spelling);
+    const std::string text = std::string("v 0 0 0\nv ") + spelling + " 0 1\nv 0 1 0\nf 1 2 3\n";
+    char* end = nullptr;
+    const float spelled = std::strtof(spelling, &end);
+    try {
+      const Scene scene = parse_obj(text, "n.obj", [](const std::string&) {});
+      ASSERT_EQ(*end, '\0') << "loaded what strtof does not read whole";
+      EXPECT_EQ(scene.vertex(0, 1).x, spelled) << "read as " << scene.vertex(0, 1).x;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("n.obj:2: ", 0), 0u) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tracer

@@ -36,12 +36,40 @@ std::vector<std::string_view> split_words(std::string_view text) {
   return words;
 }
 
+// [+-] digits [. digits] [(e|E) [+-] digits], at least one digit before the
+// exponent: the decimal numbers tinyobjloader reads as strtof does. It reads
+// a hex float ("0x1p3") as 0, so those are no number here.
+bool is_decimal(std::string_view w) {
+  size_t i = 0, digits = 0;
+  const auto skip_digits = [&] {
+    size_t n = 0;
+    while (i < w.size() && w[i] >= '0' && w[i] <= '9') ++i, ++n;
+    return n;
+  };
+  if (i < w.size() && (w[i] == '+' || w[i] == '-')) ++i;
+  digits += skip_digits();
+  if (i < w.size() && w[i] == '.') {
+    ++i;
+    digits += skip_digits();
+  }
+  if (digits == 0) return false;
+  if (i < w.size() && (w[i] == 'e' || w[i] == 'E')) {
+    ++i;
+    if (i < w.size() && (w[i] == '+' || w[i] == '-')) ++i;
+    if (skip_digits() == 0) return false;
+  }
+  return i == w.size();
+}
+
+// A decimal number, or "inf" / "nan" and their spellings, which the callers
+// refuse by name as not finite.
 bool parse_float(std::string_view word, float& out) {
   const std::string text(word);
   char* end = nullptr;
   errno = 0;
   out = std::strtof(text.c_str(), &end);
-  return end == text.c_str() + text.size() && !text.empty();
+  if (end != text.c_str() + text.size() || text.empty()) return false;
+  return is_decimal(word) || !std::isfinite(out);
 }
 
 // An OBJ index: tinyobjloader keeps them in an int, so anything beyond is out

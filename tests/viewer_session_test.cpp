@@ -291,6 +291,22 @@ TEST(ViewerSession, ReadsTheReferenceTheCliCachedForThisView) {
   EXPECT_EQ(reader.accuracy_points().points()[0].error->rmse, want.rmse);
 }
 
+// The cache only saves time: when its folder cannot be made (here a file
+// stands where it would go) the reference is still rendered and returned,
+// with a warning, and nothing is cached.
+TEST(ReferenceImages, AnUnusableCacheStillGivesTheReference) {
+  const PrivateCache cache;
+  const std::string blocker = cache.dir().write("references", "a file, not a folder");
+  const std::string file = tests::scene_path("tests/cube.obj");
+  const auto scene = tests::load_scene(file);
+  const Reference reference = load_or_render_reference(file, scene, tiny_view(8, 6));
+  EXPECT_FALSE(reference.cached);
+  EXPECT_TRUE(reference.path.empty());
+  EXPECT_EQ(reference.image.width, 8);
+  EXPECT_EQ(reference.image.height, 6);
+  EXPECT_TRUE(std::filesystem::is_regular_file(blocker));
+}
+
 // The chart's bookkeeping: measured against the reference of its view,
 // replaced when the same frame comes again (the faster time stays), other
 // views dropped, the Pareto front fastest first with falling error.

@@ -114,7 +114,8 @@ int run_accuracy_bench(const std::string& scene_path, const tracer::RenderSettin
   std::printf(
       "Reference: %d spp, %d light samples, depth %d, robust offsets, watertight test (%s, "
       "%s).\n\n",
-      ref.spp, ref.light_samples, ref.bounces, reference.path.c_str(),
+      ref.spp, ref.light_samples, ref.bounces,
+      reference.path.empty() ? "not cached" : reference.path.c_str(),
       reference.cached ? "cached" : "rendered now");
   std::printf(
       "| configuration | stage | threads | best ms | Mrays/s | RMSE | PSNR dB | "

@@ -45,7 +45,7 @@ int run_render_command(const RenderCommand& command) {
       std::printf("reference  cached: %s\n", reference.path.c_str());
     else
       std::printf("reference  rendered in %.1f s: %s\n", reference.render_ms / 1e3,
-                  reference.path.c_str());
+                  reference.path.empty() ? "(not cached)" : reference.path.c_str());
     std::printf("wrote      %s\n", command.output.c_str());
     return 0;
   }

@@ -136,12 +136,20 @@ Reference load_or_render_reference(const std::string& scene_file,
   renderer.render(settings, encoded, nullptr, nullptr, &reference.image);
   reference.render_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  // The cache only saves time: a folder that cannot hold it (read-only, a
+  // file, a full disk) costs the next run a render, not this one its result.
   std::error_code error;
-  std::filesystem::create_directories(std::filesystem::path(reference.path).parent_path(), error);
-  if (error)
-    throw tracer::OutputError(cache_directory() +
-                              ": cannot create the cache directory: " + error.message());
-  tracer::write_pfm(reference.image, reference.path);
+  const std::filesystem::path folder = std::filesystem::path(reference.path).parent_path();
+  std::filesystem::create_directories(folder, error);
+  try {
+    if (error)
+      throw tracer::OutputError(folder.string() +
+                                ": cannot create the cache folder: " + error.message());
+    tracer::write_pfm(reference.image, reference.path);
+  } catch (const tracer::OutputError& e) {
+    std::fprintf(stderr, "tracelab: warning: %s; the reference is not cached\n", e.what());
+    reference.path.clear();
+  }
   return reference;
 }
 

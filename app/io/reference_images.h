@@ -35,7 +35,7 @@ std::string reference_path(const std::string& scene_file, const tracer::RenderSe
 
 struct Reference {
   tracer::FloatImage image;
-  std::string path;
+  std::string path;     // where it is cached; empty when the cache could not take it
   bool cached = false;  // read from disk, not rendered now
   double render_ms = 0.0;
 };

@@ -92,7 +92,8 @@ TEST(ObjLoader, TriangulatesQuadsAndPentagons) {
 // it read the wrong corners.
 TEST(ObjLoader, FacesOfMoreThan255CornersKeepEveryCorner) {
   const tests::TempDir dir;
-  for (const int corners : {255, 256, 300, 1000}) {
+  // 100,000 corners written with 6 decimals: convex up to the rounding.
+  for (const int corners : {255, 256, 300, 1000, 100000}) {
     SCOPED_TRACE(corners);
     std::string text;
     for (int i = 0; i < corners; ++i)

@@ -1,6 +1,7 @@
 #include "tracer/scene/polygon_triangulation.h"
 
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 namespace tracer {
@@ -36,9 +37,18 @@ double cross(const glm::dvec2& o, const glm::dvec2& a, const glm::dvec2& b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
 }
 
+// Every turn to the left, or so nearly straight that the file's rounding may
+// have bent it: a circle of 100,000 corners written with 6 decimals has
+// turns of 1e-13 and rounding errors of 1e-10, so a strict test called it
+// concave. The tolerance is an area, relative to the polygon's size; a real
+// dent (a star's) is many orders above it.
 bool is_convex(const std::vector<glm::dvec2>& p) {
+  glm::dvec2 lo = p[0], hi = p[0];
+  for (const glm::dvec2& q : p) lo = glm::min(lo, q), hi = glm::max(hi, q);
+  const glm::dvec2 size = hi - lo;
+  const double tolerance = 1e-9 * glm::dot(size, size);
   for (size_t i = 0; i < p.size(); ++i)
-    if (cross(p[i], p[(i + 1) % p.size()], p[(i + 2) % p.size()]) < 0.0) return false;
+    if (cross(p[i], p[(i + 1) % p.size()], p[(i + 2) % p.size()]) < -tolerance) return false;
   return true;
 }
 

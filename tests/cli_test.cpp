@@ -434,11 +434,18 @@ std::vector<HostileCase> hostile_cases() {
   for (int i = 1; i <= 100000; ++i) polygon += " " + std::to_string(i);
   polygon += "\n";
   const std::string triangle = three_vertices("0 1 0");
+  // Fixed garbage (a 64-bit LCG), so docs/hostile-inputs.md is the same on every run.
+  std::string random_bytes(20000, '\0');
+  uint64_t state = 0x9E3779B97F4A7C15ull;
+  for (char& byte : random_bytes) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    byte = char(state >> 56);
+  }
   std::string million_copies = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
   for (int i = 0; i < 1'000'000; ++i) million_copies += "f 1 2 3\n";
   return {
       {"random bytes as a scene",
-       shell("head -c 20000 /dev/urandom > s.obj"),
+       write("s.obj", random_bytes),
        render({"s.obj"}),
        2,
        {"s.obj:", "binary data"},

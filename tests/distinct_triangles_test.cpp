@@ -83,7 +83,9 @@ TEST(DistinctTriangles, CopiesChangeNoHitInAnyStructure) {
       const Hit got = accel->closest_hit(ray, counters);
       EXPECT_EQ(got.triangle, want.triangle);
       EXPECT_EQ(got.t, want.t);
-      if (got.found()) EXPECT_LT(got.triangle, distinct) << "a copy won a tie";
+      if (got.found()) {
+        EXPECT_LT(got.triangle, distinct) << "a copy won a tie";
+      }
       EXPECT_EQ(accel->occluded(ray, counters), flat->occluded(ray, counters));
       hits += want.found() ? 1 : 0;
     }

@@ -7,9 +7,12 @@
 // refused with that file and line: never a NaN read as 0 or a face dropped in silence.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tracer/base/error.h"
@@ -103,24 +106,9 @@ class LineForms {
   }
 
   std::string number(float value) {
+    static constexpr const char* kFormats[] = {"%g", "%.6f", "%e", "%+.3E", "%.17g"};
     char text[32];
-    switch (random_() % 5) {
-      case 0:
-        std::snprintf(text, sizeof text, "%g", double(value));
-        break;
-      case 1:
-        std::snprintf(text, sizeof text, "%.6f", double(value));
-        break;
-      case 2:
-        std::snprintf(text, sizeof text, "%e", double(value));
-        break;
-      case 3:
-        std::snprintf(text, sizeof text, "%+.3E", double(value));
-        break;
-      default:
-        std::snprintf(text, sizeof text, "%.17g", double(value));
-        break;
-    }
+    std::snprintf(text, sizeof text, kFormats[random_() % std::size(kFormats)], double(value));
     return text;
   }
 
@@ -134,35 +122,19 @@ class LineForms {
 
   // One line that must be refused, in any of the forms above.
   void bad(Generated& out, size_t defined) {
-    switch (random_() % 9) {
-      case 0:
-        line(out, "v", {"nan", "0", "0"});
-        break;
-      case 1:
-        line(out, "v", {"0", "-inf", "0"});
-        break;
-      case 2:
-        line(out, "v", {"1", "2"});
-        break;
-      case 3:
-        line(out, "v", {"1", "x", "2"});
-        break;
-      case 4:
-        line(out, "v", {"1e13", "0", "0"});
-        break;
-      case 5:
-        line(out, "f", {"1", "2"});
-        break;
-      case 6:
-        line(out, "f", {"1", "2", std::to_string(defined + 1000)});  // never defined
-        break;
-      case 7:
-        line(out, "f", {"1", "0", "2"});
-        break;
-      default:
-        line(out, "f", {"1", "2", "-" + std::to_string(defined + 1)});
-        break;
-    }
+    const std::pair<const char*, std::vector<std::string>> kBad[] = {
+        {"v", {"nan", "0", "0"}},
+        {"v", {"0", "-inf", "0"}},
+        {"v", {"1", "2"}},
+        {"v", {"1", "x", "2"}},
+        {"v", {"1e13", "0", "0"}},
+        {"f", {"1", "2"}},
+        {"f", {"1", "2", std::to_string(defined + 1000)}},  // never defined
+        {"f", {"1", "0", "2"}},
+        {"f", {"1", "2", "-" + std::to_string(defined + 1)}},
+    };
+    const auto& [key, words] = kBad[random_() % std::size(kBad)];
+    line(out, key, words);
   }
 
   std::mt19937 random_;

@@ -39,10 +39,7 @@ tracer::PointLight parse_light(const std::string& text) {
   if (values.size() == 4) light.intensity = values[3];
   if (!(light.intensity >= 0.0f && light.intensity <= tracer::kMaxLightIntensity))
     throw tracer::InputError("--light '" + text + "': intensity must be from 0 to 1e6");
-  const glm::vec3 p = light.position;
-  if (!(std::fabs(p.x) <= tracer::kMaxViewCoordinate &&
-        std::fabs(p.y) <= tracer::kMaxViewCoordinate &&
-        std::fabs(p.z) <= tracer::kMaxViewCoordinate))
+  if (!tracer::within_view_range(light.position))
     throw tracer::InputError("--light '" + text +
                              "': the position must lie within +-4e12 (float ray arithmetic "
                              "overflows beyond)");

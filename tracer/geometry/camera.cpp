@@ -36,16 +36,11 @@ std::string text(const glm::vec3& v) {
   return buffer;
 }
 
-bool within_range(const glm::vec3& v) {
-  return std::fabs(v.x) <= kMaxViewCoordinate && std::fabs(v.y) <= kMaxViewCoordinate &&
-         std::fabs(v.z) <= kMaxViewCoordinate;  // false for NaN too
-}
-
 }  // namespace
 
 Camera::Camera(const CameraSettings& s, int width, int height)
     : eye_(s.eye), inv_width_(1.0f / float(width)), inv_height_(1.0f / float(height)) {
-  if (!within_range(s.eye) || !within_range(s.target) || !within_range(s.up))
+  if (!within_view_range(s.eye) || !within_view_range(s.target) || !within_view_range(s.up))
     throw InputError("camera: eye " + text(s.eye) + " and target " + text(s.target) + " (up " +
                      text(s.up) +
                      ") must lie within +-4e12 (float ray arithmetic overflows beyond)");

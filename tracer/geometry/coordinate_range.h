@@ -4,6 +4,9 @@
 // (Moller-Trumbore's t is a dot product of a cross product), so (2e12)^3
 // must stay below float's 3.4e38; beyond it a ray's arithmetic overflows to
 // infinity and NaN. Loaders and flags refuse what lies beyond, naming it.
+#include <cmath>
+#include <glm/vec3.hpp>
+
 namespace tracer {
 
 inline constexpr float kMaxCoordinate = 1e12f;
@@ -14,6 +17,12 @@ inline constexpr float kMaxCoordinate = 1e12f;
 // while a difference of a view point and a vertex stays within 5e12:
 // (5e12)^2 * 2e12 * 3 terms = 1.5e38, below float's 3.4e38.
 inline constexpr float kMaxViewCoordinate = 4e12f;
+
+// True when every coordinate of p is within +-kMaxViewCoordinate (false for NaN).
+inline bool within_view_range(const glm::vec3& p) {
+  return std::fabs(p.x) <= kMaxViewCoordinate && std::fabs(p.y) <= kMaxViewCoordinate &&
+         std::fabs(p.z) <= kMaxViewCoordinate;
+}
 
 // The smallest extent a scene may have: a ray-triangle determinant is a
 // product of two edge lengths, and below about 1e-19 each it underflows to 0

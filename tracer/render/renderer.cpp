@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
-#include <glm/vector_relational.hpp>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -104,8 +103,8 @@ void validate_settings(const RenderSettings& s) {
             fov_range(s.camera->vertical_fov_degrees));
   }
   for (const PointLight& light : s.lights)
-    require(glm::all(glm::lessThanEqual(glm::abs(light.position), glm::vec3(kMaxViewCoordinate))) &&
-                light.intensity >= 0.0f && light.intensity <= kMaxLightIntensity,
+    require(within_view_range(light.position) && light.intensity >= 0.0f &&
+                light.intensity <= kMaxLightIntensity,
             "--light must be x,y,z within +-4e12 with an intensity from 0 to 1e6");
 }
 

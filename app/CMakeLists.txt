@@ -2,7 +2,7 @@
 # and seeing only the layers it links (cmake/tracelab_layer.cmake):
 #
 #   cli       the executable: main, the shared render flags, one file per
-#    |        command (view, render, compare, bench)
+#    |        command (view, render, compare, bench, inspect)
 #    |\______________
 #    |       \       \
 #  window   bench     |    window: the GLFW window and its event loop
@@ -20,6 +20,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 tracelab_layer(tracelab_io app/io
+  io/ray_tree_json.cpp
   io/reference_images.cpp
   io/scene_files.cpp
   io/stats_json.cpp)
@@ -83,6 +84,7 @@ target_link_libraries(tracelab_window PUBLIC tracelab_display PRIVATE glfw OpenG
 tracelab_layer(tracelab_cli app/cli
   cli/bench_command.cpp
   cli/compare_command.cpp
+  cli/inspect_command.cpp
   cli/render_command.cpp
   cli/render_options.cpp
   cli/view_command.cpp)

@@ -63,6 +63,8 @@ tracelab_layer(tracer_render tracer/render
   render/area_lights.cpp
   render/background_renderer.cpp
   render/progressive_accumulator.cpp
+  render/ray_tree.cpp
+  render/ray_tree_retrace.cpp
   render/render_settings.cpp
   render/renderer.cpp
   render/stage_table.cpp

@@ -6,6 +6,7 @@
 
 #include "app/cli/bench_command.h"
 #include "app/cli/compare_command.h"
+#include "app/cli/inspect_command.h"
 #include "app/cli/render_command.h"
 #include "app/cli/view_command.h"
 #include "tracer/base/atomic_file.h"
@@ -19,10 +20,12 @@ int main(int argc, char** argv) {
   tracelab::BenchCommand bench;
   tracelab::ViewCommand view;
   tracelab::CompareCommand compare;
+  tracelab::InspectCommand inspect;
   CLI::App* view_app = tracelab::add_view_command(app, view);
   CLI::App* render_app = tracelab::add_render_command(app, render);
   CLI::App* bench_app = tracelab::add_bench_command(app, bench);
   CLI::App* compare_app = tracelab::add_compare_command(app, compare);
+  CLI::App* inspect_app = tracelab::add_inspect_command(app, inspect);
   app.name("tracelab");
   // No command: the viewer on the bundled scene.
   const char* default_command[] = {argv[0], "view"};
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
     if (render_app->parsed()) return tracelab::run_render_command(render);
     if (bench_app->parsed()) return tracelab::run_bench_command(bench);
     if (compare_app->parsed()) return tracelab::run_compare_command(compare);
+    if (inspect_app->parsed()) return tracelab::run_inspect_command(inspect);
   } catch (const tracer::InputError& e) {
     std::fprintf(stderr, "tracelab: error: %s\n", e.what());
     return 2;

@@ -11,9 +11,8 @@
 #include "tracer/render/stage_table.h"
 
 namespace tracelab {
-namespace {
 
-std::string quoted(const std::string& text) {
+std::string json_quoted(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {
     if (c == '"' || c == '\\') out += '\\';
@@ -28,8 +27,6 @@ std::string quoted(const std::string& text) {
   return out + "\"";
 }
 
-}  // namespace
-
 std::string frame_stats_json(const tracer::Scene& scene, const tracer::RenderSettings& s,
                              const tracer::FrameStats& f, double build_ms,
                              const tracer::ImageError* error) {
@@ -41,17 +38,17 @@ std::string frame_stats_json(const tracer::Scene& scene, const tracer::RenderSet
   std::ostringstream j;
   j.precision(6);
   j << "{\n";
-  j << "  \"scene\": " << quoted(scene.source) << ",\n";
+  j << "  \"scene\": " << json_quoted(scene.source) << ",\n";
   j << "  \"triangles\": " << triangles << ",\n";
   j << "  \"shapes\": " << scene.shapes.size() << ",\n";
   j << "  \"materials\": " << scene.materials.size() << ",\n";
   j << "  \"width\": " << s.width << ",\n";
   j << "  \"height\": " << s.height << ",\n";
-  j << "  \"stage\": " << quoted(stage ? stage->name : "custom") << ",\n";
-  j << "  \"accel\": " << quoted(s.accel) << ",\n";
-  j << "  \"scheduler\": " << quoted(s.scheduler) << ",\n";
+  j << "  \"stage\": " << json_quoted(stage ? stage->name : "custom") << ",\n";
+  j << "  \"accel\": " << json_quoted(s.accel) << ",\n";
+  j << "  \"scheduler\": " << json_quoted(s.scheduler) << ",\n";
   j << "  \"threads\": " << f.threads << ",\n";
-  j << "  \"build\": " << quoted(tracer::build_mode_name(s.build)) << ",\n";
+  j << "  \"build\": " << json_quoted(tracer::build_mode_name(s.build)) << ",\n";
   j << "  \"bvh_depth\": " << f.accel.depth_limit << ",\n";
   j << "  \"bvh_depth_auto\": " << (s.bvh_depth < 0 ? "true" : "false") << ",\n";
   j << "  \"bvh_max_leaf_depth\": " << f.accel.depth << ",\n";
@@ -73,9 +70,9 @@ std::string frame_stats_json(const tracer::Scene& scene, const tracer::RenderSet
   j << "  \"spp\": " << s.spp << ",\n";
   j << "  \"light_samples\": " << s.light_samples << ",\n";
   j << "  \"bounces\": " << s.bounces << ",\n";
-  j << "  \"offset\": " << quoted(tracer::offset_method_name(s.offset)) << ",\n";
-  j << "  \"intersector\": " << quoted(tracer::intersector_name(s.intersector)) << ",\n";
-  j << "  \"packets\": " << quoted(tracer::packet_mode_name(s.packets)) << ",\n";
+  j << "  \"offset\": " << json_quoted(tracer::offset_method_name(s.offset)) << ",\n";
+  j << "  \"intersector\": " << json_quoted(tracer::intersector_name(s.intersector)) << ",\n";
+  j << "  \"packets\": " << json_quoted(tracer::packet_mode_name(s.packets)) << ",\n";
   j << "  \"seed\": " << s.seed << ",\n";
   if (error) j << "  \"error_vs_reference\": " << image_error_json(*error) << ",\n";
   j << "  \"mrays_per_s\": " << f.mrays_per_second() << "\n";

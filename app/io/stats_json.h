@@ -14,6 +14,8 @@ std::string frame_stats_json(const tracer::Scene& scene, const tracer::RenderSet
                              const tracer::ImageError* error = nullptr);
 // Atomically (atomic_file.h); `what` names the content in messages ("stats JSON").
 void write_text_file(const std::string& path, const std::string& text, const char* what);
+// text as a JSON string: quoted, with quotes, backslashes and control characters escaped.
+std::string json_quoted(const std::string& text);
 // {"rmse": ..., "psnr_db": ..., ...}: one object, for stats and compare.
 std::string image_error_json(const tracer::ImageError& error);
 

@@ -29,13 +29,17 @@ Hit FlatTriangles::closest_hit(const Ray& ray, TraversalCounters& counters) cons
 }
 
 bool FlatTriangles::occluded(const Ray& ray, TraversalCounters& counters) const {
-  if (!is_traceable(ray)) return false;
+  return first_occluder(ray, counters) != kNoTriangle;
+}
+
+uint32_t FlatTriangles::first_occluder(const Ray& ray, TraversalCounters& counters) const {
+  if (!is_traceable(ray)) return kNoTriangle;
 
   const uint32_t n = uint32_t(leaf_test_.triangles().size());
   // One at a time up to the first that blocks the ray: that many were tested.
   const uint32_t blocker = leaf_test_.first_occluder(leaf_test_.prepare(ray), 0, n);
   counters.triangles_tested += blocker < n ? blocker + 1 : n;
-  return blocker < n;
+  return blocker < n ? blocker : kNoTriangle;  // leaf position = id in this layout
 }
 
 AccelStats FlatTriangles::stats() const {

@@ -67,6 +67,9 @@ class FlatTriangles final : public Accel {
   Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
   bool occluded(const Ray& ray, TraversalCounters& counters) const override;
   AccelStats stats() const override;
+  // What occluded() finds, by name: the lowest id in the way, kNoTriangle
+  // when nothing is (`tracelab inspect` shows which triangle shadows a point).
+  uint32_t first_occluder(const Ray& ray, TraversalCounters& counters) const;
 
  private:
   LeafTest<FlatTriangleArrays> leaf_test_;  // every triangle in one range, by id

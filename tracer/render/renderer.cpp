@@ -58,6 +58,34 @@ void trace_primary_band(const Accel& accel, const Camera& camera, const PixelRec
   }
 }
 
+// One sample at the pixel centre and no area lights: the report's tracer,
+// with no random number drawn at all. A later progressive pass jitters.
+bool sampled_pixels(const RenderSettings& s) {
+  return s.spp > 1 || s.light_samples > 0 || s.pass > 0;
+}
+
+// The mean of pixel (x, y)'s samples, each primary ray traced alone; tree,
+// when given, records their rays (Renderer::trace_pixel).
+glm::vec3 pixel_radiance(const WhittedShader& shader, const Camera& camera, const RenderSettings& s,
+                         int x, int y, RayCounts& rays, TraversalCounters& traversal,
+                         RayTree* tree = nullptr) {
+  if (!sampled_pixels(s))
+    return shader.trace_primary(camera.primary_ray(x, y), rays, traversal, nullptr, tree);
+  const uint32_t first_sample = uint32_t(s.pass) * uint32_t(s.spp);
+  const uint64_t pixel = uint64_t(y) * uint64_t(s.width) + uint64_t(x);
+  glm::vec3 colour(0.0f);
+  for (int sample = 0; sample < s.spp; ++sample) {
+    if (tree) tree->begin_sample(sample);
+    SampleStream stream(s.seed, pixel, first_sample + uint32_t(sample));
+    const glm::vec2 offset =
+        render_sample(s.seed, pixel, s.pass, uint32_t(sample), uint32_t(s.spp));
+    colour +=
+        shader.trace_primary(camera.primary_ray_through(float(x) + offset.x, float(y) + offset.y),
+                             rays, traversal, &stream, tree);
+  }
+  return colour * (1.0f / float(s.spp));
+}
+
 }  // namespace
 
 void validate_settings(const RenderSettings& s) {
@@ -108,6 +136,13 @@ void validate_settings(const RenderSettings& s) {
             "--light must be x,y,z within +-4e12 with an intensity from 0 to 1e6");
 }
 
+void validate_pixel(const RenderSettings& s, int x, int y) {
+  require(x >= 0 && x < s.width && y >= 0 && y < s.height,
+          "--pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
+              std::to_string(s.width) + "x" + std::to_string(s.height) + " image (x from 0 to " +
+              std::to_string(s.width - 1) + ", y from 0 to " + std::to_string(s.height - 1) + ")");
+}
+
 uint8_t encode_channel(float linear) {
   // The shader bounds what it returns (whitted_shader.h); a NaN here would
   // still be black, not undefined behaviour in the conversion below.
@@ -129,6 +164,20 @@ Renderer::Renderer(std::shared_ptr<const Scene> scene)
 Renderer::~Renderer() = default;
 
 double Renderer::prepare(const RenderSettings& s) {
+  const double build_ms = prepare_accel(s);
+  const SchedulerKind& scheduler = *find_scheduler(s.scheduler);
+  std::string scheduler_key = s.scheduler;
+  if (scheduler.uses_threads) scheduler_key += "/" + std::to_string(s.resolved_threads());
+  if (!scheduler_ || scheduler_key != scheduler_key_) {
+    scheduler_.reset();  // join the old pool first
+    scheduler_key_.clear();
+    scheduler_ = scheduler.make(s.resolved_threads());
+    scheduler_key_ = scheduler_key;
+  }
+  return build_ms;
+}
+
+double Renderer::prepare_accel(const RenderSettings& s) {
   validate_settings(s);
   if (s.light_samples > 0 && area_lights_.empty())
     throw InputError(
@@ -147,16 +196,19 @@ double Renderer::prepare(const RenderSettings& s) {
     build_ms = milliseconds_since(start);
     accel_key_ = accel_key;
   }
-  const SchedulerKind& scheduler = *find_scheduler(s.scheduler);
-  std::string scheduler_key = s.scheduler;
-  if (scheduler.uses_threads) scheduler_key += "/" + std::to_string(s.resolved_threads());
-  if (!scheduler_ || scheduler_key != scheduler_key_) {
-    scheduler_.reset();  // join the old pool first
-    scheduler_key_.clear();
-    scheduler_ = scheduler.make(s.resolved_threads());
-    scheduler_key_ = scheduler_key;
-  }
   return build_ms;
+}
+
+RayTree Renderer::trace_pixel(const RenderSettings& s, int x, int y) {
+  prepare_accel(s);
+  validate_pixel(s, x, y);
+  const Camera camera(camera_for(s), s.width, s.height);
+  const WhittedShader shader(*scene_, *accel_, shading_for(s));
+  RayTree tree;
+  RayCounts rays;
+  TraversalCounters traversal;
+  tree.radiance = pixel_radiance(shader, camera, s, x, y, rays, traversal, &tree);
+  return tree;
 }
 
 CameraSettings Renderer::camera_for(const RenderSettings& s) const {
@@ -187,11 +239,7 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
     costs->resize(s.width, s.height);
   if (linear && (linear->width != s.width || linear->height != s.height))
     *linear = FloatImage(s.width, s.height);
-  // One sample at the pixel centre and no area lights: the report's tracer,
-  // with no random number drawn at all. A later progressive pass jitters.
-  const bool sampled = s.spp > 1 || s.light_samples > 0 || s.pass > 0;
-  const uint32_t first_sample = uint32_t(s.pass) * uint32_t(s.spp);
-  const float inverse_spp = 1.0f / float(s.spp);
+  const bool sampled = sampled_pixels(s);
   // Primary rays in 4x2 packets when the structure has a packet kernel: the
   // same hits (ray_packet.h), traced a band of two rows ahead of shading.
   // Not with the cost image, which needs each pixel's own traversal work.
@@ -220,19 +268,8 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
           const Hit& hit =
               band[size_t(y - band_y) * size_t(rect.x1 - rect.x0) + size_t(x - rect.x0)];
           colour = shader.shade_primary_hit(camera.primary_ray(x, y), hit, rays, traversal);
-        } else if (!sampled) {
-          colour = shader.trace_primary(camera.primary_ray(x, y), rays, traversal);
         } else {
-          const uint64_t pixel = uint64_t(y) * uint64_t(s.width) + uint64_t(x);
-          for (int sample = 0; sample < s.spp; ++sample) {
-            SampleStream stream(s.seed, pixel, first_sample + uint32_t(sample));
-            const glm::vec2 offset =
-                render_sample(s.seed, pixel, s.pass, uint32_t(sample), uint32_t(s.spp));
-            colour += shader.trace_primary(
-                camera.primary_ray_through(float(x) + offset.x, float(y) + offset.y), rays,
-                traversal, &stream);
-          }
-          colour *= inverse_spp;
+          colour = pixel_radiance(shader, camera, s, x, y, rays, traversal);
         }
         if (linear) linear->at(x, y) = colour;
         uint8_t* out = image.pixel(x, y);

@@ -11,6 +11,7 @@
 #include "tracer/image/float_image.h"
 #include "tracer/image/image.h"
 #include "tracer/render/area_lights.h"
+#include "tracer/render/ray_tree.h"
 #include "tracer/render/render_settings.h"
 #include "tracer/render/traversal_image.h"
 #include "tracer/render/whitted_shader.h"
@@ -60,6 +61,14 @@ class Renderer {
   FrameStats render(const RenderSettings& settings, Image& image, RenderControl* control = nullptr,
                     TraversalImage* costs = nullptr, FloatImage* linear = nullptr);
 
+  // The rays pixel (x, y) of a frame with these settings traces, recorded
+  // (ray_tree.h), and its radiance: every sample of the pixel, each ray
+  // traced alone, as render() traces them without packets (a packet's hits
+  // are its rays' bit for bit). Builds what prepare() builds but the
+  // scheduler. Throws InputError as prepare() does, and for a pixel outside
+  // the image.
+  RayTree trace_pixel(const RenderSettings& settings, int x, int y);
+
   const Scene& scene() const { return *scene_; }
   const Accel& accelerator() const { return *accel_; }
   // The camera and shading a frame with these settings uses.
@@ -67,6 +76,8 @@ class Renderer {
   ShadingSettings shading_for(const RenderSettings& settings) const;
 
  private:
+  double prepare_accel(const RenderSettings& settings);  // prepare() without the scheduler
+
   std::shared_ptr<const Scene> scene_;
   std::unique_ptr<Accel> accel_;
   std::string accel_key_;
@@ -82,6 +93,8 @@ class Renderer {
 
 // Checks every number and name; throws InputError naming the offending field.
 void validate_settings(const RenderSettings& settings);
+// Throws InputError naming --pixel when (x, y) lies outside the settings' image.
+void validate_pixel(const RenderSettings& settings, int x, int y);
 
 // Linear radiance to an 8-bit sRGB-like value (clamp, then gamma 1/2.2).
 uint8_t encode_channel(float linear);

@@ -62,7 +62,7 @@ constexpr AccelKind kAccels[] = {
      [](const Scene& scene, const RenderSettings& s) -> std::unique_ptr<Accel> {
        return std::make_unique<EmbreeScene>(scene, s.intersector);
      },
-     false},
+     false, false},
 #endif
 };
 

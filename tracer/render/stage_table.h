@@ -26,6 +26,9 @@ struct AccelKind {
   // kernel (Embree) is not: the parity tests and the bench measure its
   // difference instead of requiring none.
   bool exact = true;
+  // True when its traversal fills TraversalCounters (boxes and triangles
+  // tested). Embree's kernel does not say what it tested.
+  bool counts_traversal = true;
 };
 
 struct SchedulerKind {

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "tracer/geometry/unit_vector.h"
+#include "tracer/render/ray_tree.h"
 
 namespace tracer {
 
@@ -38,9 +39,12 @@ glm::vec3 bounded_radiance(const glm::vec3& c) {
 }  // namespace
 
 glm::vec3 WhittedShader::trace_primary(const Ray& ray, RayCounts& rays,
-                                       TraversalCounters& traversal, SampleStream* samples) const {
+                                       TraversalCounters& traversal, SampleStream* samples,
+                                       RayTree* tree) const {
   ++rays.primary;
-  Path path{rays, traversal, samples};
+  Path path{rays, traversal, samples, tree};
+  if (tree) [[unlikely]]
+    return bounded_radiance(trace_recorded(ray, 0, RayKind::primary, path));
   if (!traceable(ray)) return glm::vec3(0.0f);
   const Hit hit = accel_.closest_hit(ray, traversal);
   return hit.found() ? bounded_radiance(shade(ray, hit, 0, path)) : glm::vec3(0.0f);
@@ -49,15 +53,34 @@ glm::vec3 WhittedShader::trace_primary(const Ray& ray, RayCounts& rays,
 glm::vec3 WhittedShader::shade_primary_hit(const Ray& ray, const Hit& hit, RayCounts& rays,
                                            TraversalCounters& traversal) const {
   ++rays.primary;
-  Path path{rays, traversal, nullptr};
+  Path path{rays, traversal, nullptr, nullptr};
   return hit.found() ? bounded_radiance(shade(ray, hit, 0, path)) : glm::vec3(0.0f);
 }
 
-glm::vec3 WhittedShader::trace(const Ray& ray, int depth, Path& path) const {
+glm::vec3 WhittedShader::trace(const Ray& ray, int depth, RayKind kind, Path& path) const {
   ++path.rays.secondary;
+  if (path.tree) [[unlikely]]
+    return trace_recorded(ray, depth, kind, path);
   if (!traceable(ray)) return glm::vec3(0.0f);
   const Hit hit = accel_.closest_hit(ray, path.traversal);
   return hit.found() ? shade(ray, hit, depth, path) : glm::vec3(0.0f);
+}
+
+glm::vec3 WhittedShader::trace_recorded(const Ray& ray, int depth, RayKind kind, Path& path) const {
+  const bool traced = traceable(ray);
+  const Hit hit = traced ? accel_.closest_hit(ray, path.traversal) : Hit{};
+  const int parent = path.tree->enter(kind, ray, traced, hit);  // the parent of what shade() casts
+  const glm::vec3 colour = hit.found() ? shade(ray, hit, depth, path) : glm::vec3(0.0f);
+  path.tree->leave(parent);
+  return colour;
+}
+
+bool WhittedShader::reaches_light(const Ray& shadow, Path& path) const {
+  const bool traced = traceable(shadow);
+  const bool occluded = traced && accel_.occluded(shadow, path.traversal);
+  if (path.tree) [[unlikely]]
+    path.tree->add_shadow(shadow, traced, occluded);
+  return traced && !occluded;
 }
 
 glm::vec3 WhittedShader::area_light(const glm::vec3& normal, const glm::vec3& shadow_origin,
@@ -80,7 +103,7 @@ glm::vec3 WhittedShader::area_light(const glm::vec3& normal, const glm::vec3& sh
     shadow.t_min = 0.0f;
     shadow.t_max = 1.0f - 1e-4f;  // short of the emitter, which must not shadow itself
     ++path.rays.shadow;
-    if (traceable(shadow) && !accel_.occluded(shadow, path.traversal))
+    if (reaches_light(shadow, path))
       sum += light.emission * (cos_surface * cos_light / (distance2 * light.pdf_area));
   }
   return sum * (1.0f / (float(M_PI) * float(n)));
@@ -92,7 +115,6 @@ glm::vec3 WhittedShader::direct_light(const glm::vec3& point, const glm::vec3& n
   if (settings_.light_samples > 0 && settings_.area_lights && path.samples)
     return sum + area_light(normal, shadow_origin, path);
   RayCounts& rays = path.rays;
-  TraversalCounters& traversal = path.traversal;
   for (const PointLight& light : settings_.lights) {
     const glm::vec3 to_light = light.position - point;
     const float distance = glm::length(to_light);
@@ -106,7 +128,7 @@ glm::vec3 WhittedShader::direct_light(const glm::vec3& point, const glm::vec3& n
     shadow.t_min = 0.0f;
     shadow.t_max = 1.0f;  // the light itself, with an unnormalised direction
     ++rays.shadow;
-    if (traceable(shadow) && !accel_.occluded(shadow, traversal)) sum += light.intensity * cosine;
+    if (reaches_light(shadow, path)) sum += light.intensity * cosine;
   }
   return sum;
 }
@@ -155,12 +177,12 @@ glm::vec3 WhittedShader::shade(const Ray& ray, const Hit& hit, int depth, Path& 
   reflected.origin = above;
   reflected.direction = reflected_direction;
   if (material.kind == MaterialKind::mirror)
-    return colour + material.specular * trace(reflected, depth + 1, path);
+    return colour + material.specular * trace(reflected, depth + 1, RayKind::reflection, path);
 
   // Dielectric: exact Fresnel for unpolarised light, total internal reflection.
   const float eta = front ? 1.0f / material.index_of_refraction : material.index_of_refraction;
   const float sin2_t = eta * eta * std::max(0.0f, 1.0f - cos_i * cos_i);
-  if (sin2_t >= 1.0f) return colour + trace(reflected, depth + 1, path);
+  if (sin2_t >= 1.0f) return colour + trace(reflected, depth + 1, RayKind::reflection, path);
   const float cos_t = std::sqrt(1.0f - sin2_t);
   const float r_s = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
   const float r_p = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
@@ -168,8 +190,8 @@ glm::vec3 WhittedShader::shade(const Ray& ray, const Hit& hit, int depth, Path& 
   Ray refracted;
   refracted.origin = below;
   refracted.direction = eta * d + (eta * cos_i - cos_t) * normal;
-  return colour + fresnel * trace(reflected, depth + 1, path) +
-         (1.0f - fresnel) * trace(refracted, depth + 1, path);
+  return colour + fresnel * trace(reflected, depth + 1, RayKind::reflection, path) +
+         (1.0f - fresnel) * trace(refracted, depth + 1, RayKind::refraction, path);
 }
 
 }  // namespace tracer

@@ -20,6 +20,9 @@
 
 namespace tracer {
 
+class RayTree;                 // ray_tree.h: the inspector's record of one pixel's rays
+enum class RayKind : uint8_t;  // ray_tree.h
+
 struct RayCounts {
   uint64_t primary = 0;
   uint64_t shadow = 0;
@@ -51,8 +54,10 @@ class WhittedShader {
   // Linear radiance along a primary ray, finite and at most 1e30 per channel
   // (a sample that is not finite is black). samples supplies the path's random
   // numbers (area lights); without them only the point-light model runs.
+  // tree, when given, records every ray traced (ray_tree.h): `tracelab
+  // inspect`. A frame passes none, and pays one test of the pointer a ray.
   glm::vec3 trace_primary(const Ray& ray, RayCounts& rays, TraversalCounters& traversal,
-                          SampleStream* samples = nullptr) const;
+                          SampleStream* samples = nullptr, RayTree* tree = nullptr) const;
   // The same, for a primary ray whose closest hit was already traced (a ray
   // packet): hit must be accel.closest_hit(ray).
   glm::vec3 shade_primary_hit(const Ray& ray, const Hit& hit, RayCounts& rays,
@@ -63,8 +68,13 @@ class WhittedShader {
     RayCounts& rays;
     TraversalCounters& traversal;
     SampleStream* samples;
+    RayTree* tree;  // nullptr but in the inspector
   };
-  glm::vec3 trace(const Ray& ray, int depth, Path& path) const;
+  glm::vec3 trace(const Ray& ray, int depth, RayKind kind, Path& path) const;
+  // trace() with the ray, its hit and the rays its hit point casts recorded in path.tree.
+  glm::vec3 trace_recorded(const Ray& ray, int depth, RayKind kind, Path& path) const;
+  // True when the shadow ray reaches its light (recorded in path.tree if any).
+  bool reaches_light(const Ray& shadow, Path& path) const;
   glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, Path& path) const;
   glm::vec3 direct_light(const glm::vec3& point, const glm::vec3& normal,
                          const glm::vec3& shadow_origin, Path& path) const;

@@ -1,6 +1,7 @@
 # The GoogleTest suite, as three programs so CI can run each where it belongs:
 #   tracelab_tests         everything on one thread's worth of logic (geometry,
-#                          loader, settings, every stage against the reference)
+#                          loader, settings, every stage against the reference,
+#                          the inspector's ray tree)
 #   tracelab_thread_tests  thread pool, schedulers, the viewer's render thread
 #                          and the parallel octree and SAH builds only: the one
 #                          CI runs under ThreadSanitizer
@@ -26,6 +27,7 @@ add_executable(tracelab_tests
   distinct_triangles_test.cpp
   hostile_rays_test.cpp
   image_error_test.cpp
+  inspect_test.cpp
   leaf_test_test.cpp
   obj_line_forms_test.cpp
   obj_loader_test.cpp

@@ -93,6 +93,81 @@ TEST(Cli, RenderWritesPngAndStats) {
   EXPECT_EQ(json.front(), '{');
 }
 
+// JSON whose braces and brackets pair up outside its strings: a loose check
+// that it parses, without a JSON library.
+bool balanced_json(const std::string& json) {
+  std::string open;
+  bool in_string = false;
+  for (size_t i = 0; i < json.size(); ++i) {
+    const char c = json[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    if (c == '{' || c == '[') open += c;
+    if (c == '}' || c == ']') {
+      if (open.empty() || open.back() != (c == '}' ? '{' : '[')) return false;
+      open.pop_back();
+    }
+  }
+  return open.empty() && !in_string;
+}
+
+// The glass sphere of the default view: primary, shadow, reflection and
+// refraction rays, each shown, and again per structure.
+TEST(Cli, InspectPrintsTheRayTreeAndWritesJson) {
+  const tests::TempDir dir;
+  const CliResult run = run_tracelab(dir, {"inspect", "--pixel", "700,500", "--json", "t.json"});
+  ASSERT_EQ(run.exit_code, 0) << "stderr: " << run.err;
+  EXPECT_EQ(run.err, "");
+  for (const char* part : {"ray tree", "primary", "shadow", "reflection", "refraction",
+                           "glassSphere", "pixel      700,500 of 1024x768", "total", "agree"})
+    EXPECT_TRUE(contains(run.out, part)) << "no '" << part << "' in\n" << run.out;
+  const std::string json = read_file(dir.file("t.json"));
+  ASSERT_FALSE(json.empty());
+  EXPECT_EQ(json.front(), '{');
+  EXPECT_TRUE(balanced_json(json)) << json;
+  for (const char* key :
+       {"scene", "pixel", "accel", "rays", "kind", "depth", "parent", "origin", "direction",
+        "hit_triangle", "t", "shape", "material", "structures", "boxes", "triangles", "occluded"})
+    EXPECT_TRUE(contains(json, "\"" + std::string(key) + "\":")) << "no key " << key;
+  EXPECT_TRUE(contains(json, "\"pixel\": [700, 500]")) << json.substr(0, 400);
+  EXPECT_TRUE(contains(json, "\"accel\": \"octree\"")) << json.substr(0, 400);
+  EXPECT_TRUE(contains(json, "\"kind\": \"refraction\"")) << "the glass sphere refracts";
+  for (const AccelKind& kind : accel_kinds())
+    EXPECT_TRUE(contains(json, "\"" + std::string(kind.name) + "\": {\"boxes\":")) << kind.name;
+}
+
+TEST(Cli, InspectTakesTheRenderFlags) {
+  const tests::TempDir dir;
+  const CliResult run =
+      run_tracelab(dir, {"inspect", tests::scene_path("tests/sphere.obj"), "--pixel", "3,2",
+                         "--width", "8", "--height", "6", "--stage", "wide", "--spp", "2"});
+  ASSERT_EQ(run.exit_code, 0) << "stderr: " << run.err;
+  EXPECT_TRUE(contains(run.out, "3,2 of 8x6, 2 samples")) << run.out;
+  EXPECT_TRUE(contains(run.out, "stage      wide (wide + tiles)")) << run.out;
+  expect_input_error(run_tracelab(dir, {"inspect", "--pixel", "1,1", "--stage", "bogus"}),
+                     {"--stage", "bogus"});
+}
+
+TEST(Cli, InspectRejectsBadPixels) {
+  const tests::TempDir dir;
+  for (const char* pixel : {"1024,0", "0,768", "5", "1.5,2", "nan,3", "3,nan", "a,b", "1,2,3", ",",
+                            "1,", "99999999999,1", "+1,2", " 1,2", "1,2\nx", "inf,0"}) {
+    SCOPED_TRACE(std::string("--pixel '") + pixel + "'");
+    expect_input_error(run_tracelab(dir, {"inspect", "--pixel", pixel, "--width", "1024"}),
+                       {"--pixel"});
+  }
+  expect_input_error(run_tracelab(dir, {"inspect", "--pixel=-1,5"}), {"--pixel", "outside"});
+  expect_input_error(run_tracelab(dir, {"inspect", "--pixel", "4,3", "--width", "4"}),
+                     {"--pixel 4,3 is outside the 4x768 image"});
+  expect_input_error(run_tracelab(dir, {"inspect"}), {"--pixel"});
+}
+
 TEST(Cli, RejectsZeroThreads) {
   const tests::TempDir dir;
   expect_input_error(run_tracelab(dir, {"render", "--threads", "0"}), {"--threads"});
@@ -109,7 +184,7 @@ TEST(Cli, HelpNamesEveryCommand) {
   const tests::TempDir dir;
   const CliResult run = run_tracelab(dir, {"--help"});
   EXPECT_EQ(run.exit_code, 0);
-  for (const char* command : {"view", "render", "bench"})
+  for (const char* command : {"view", "render", "bench", "compare", "inspect"})
     EXPECT_TRUE(contains(run.out, command)) << run.out;
 }
 

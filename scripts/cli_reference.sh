@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # docs/cli.md from the program's own help, so the reference cannot go stale:
-# `tracelab --help`, then `tracelab view|render|compare|bench --help`.
+# `tracelab --help`, then `tracelab view|render|compare|bench|inspect --help`.
 #   bash scripts/cli_reference.sh          write docs/cli.md
 #   bash scripts/cli_reference.sh --check  exit 1 if docs/cli.md differs from
 #                                          what the binary prints (CI runs it)
@@ -48,7 +48,7 @@ default; `tracelab` with no command runs `view`.
 
 EOF
   section "tracelab --help"
-  for command in view render compare bench; do
+  for command in view render compare bench inspect; do
     printf '\n'
     section "tracelab $command --help" "$command"
   done

@@ -64,13 +64,14 @@ bool sampled_pixels(const RenderSettings& s) {
   return s.spp > 1 || s.light_samples > 0 || s.pass > 0;
 }
 
-// The mean of pixel (x, y)'s samples, each primary ray traced alone; tree,
-// when given, records their rays (Renderer::trace_pixel).
-glm::vec3 pixel_radiance(const WhittedShader& shader, const Camera& camera, const RenderSettings& s,
-                         int x, int y, RayCounts& rays, TraversalCounters& traversal,
-                         RayTree* tree = nullptr) {
-  if (!sampled_pixels(s))
-    return shader.trace_primary(camera.primary_ray(x, y), rays, traversal, nullptr, tree);
+// The mean of a sampled pixel's samples (sampled_pixels(s)), each primary
+// ray traced alone; tree, when given, records their rays. Out of line: the
+// pixel traces spp paths, beside which a call is nothing, and inlined into
+// the frame's loop it cost a wide frame (packets) 0.15% more instructions.
+[[gnu::noinline]] glm::vec3 sampled_pixel_radiance(const WhittedShader& shader,
+                                                   const Camera& camera, const RenderSettings& s,
+                                                   int x, int y, RayCounts& rays,
+                                                   TraversalCounters& traversal, RayTree* tree) {
   const uint32_t first_sample = uint32_t(s.pass) * uint32_t(s.spp);
   const uint64_t pixel = uint64_t(y) * uint64_t(s.width) + uint64_t(x);
   glm::vec3 colour(0.0f);
@@ -84,6 +85,19 @@ glm::vec3 pixel_radiance(const WhittedShader& shader, const Camera& camera, cons
                              rays, traversal, &stream, tree);
   }
   return colour * (1.0f / float(s.spp));
+}
+
+// Pixel (x, y)'s radiance as a frame traces it, one primary ray at a time;
+// tree, when given, records its rays (Renderer::trace_pixel). sampled is
+// sampled_pixels(s), which a frame computes once. Inlined by force: as a
+// call, g++'s choice, it cost 57 instructions a pixel, 0.8% of an octree
+// frame's (callgrind).
+[[gnu::always_inline]] inline glm::vec3 pixel_radiance(
+    const WhittedShader& shader, const Camera& camera, const RenderSettings& s, bool sampled, int x,
+    int y, RayCounts& rays, TraversalCounters& traversal, RayTree* tree = nullptr) {
+  if (!sampled)
+    return shader.trace_primary(camera.primary_ray(x, y), rays, traversal, nullptr, tree);
+  return sampled_pixel_radiance(shader, camera, s, x, y, rays, traversal, tree);
 }
 
 }  // namespace
@@ -207,7 +221,8 @@ RayTree Renderer::trace_pixel(const RenderSettings& s, int x, int y) {
   RayTree tree;
   RayCounts rays;
   TraversalCounters traversal;
-  tree.radiance = pixel_radiance(shader, camera, s, x, y, rays, traversal, &tree);
+  tree.radiance =
+      pixel_radiance(shader, camera, s, sampled_pixels(s), x, y, rays, traversal, &tree);
   return tree;
 }
 
@@ -269,7 +284,7 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
               band[size_t(y - band_y) * size_t(rect.x1 - rect.x0) + size_t(x - rect.x0)];
           colour = shader.shade_primary_hit(camera.primary_ray(x, y), hit, rays, traversal);
         } else {
-          colour = pixel_radiance(shader, camera, s, x, y, rays, traversal);
+          colour = pixel_radiance(shader, camera, s, sampled, x, y, rays, traversal);
         }
         if (linear) linear->at(x, y) = colour;
         uint8_t* out = image.pixel(x, y);

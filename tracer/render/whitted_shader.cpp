@@ -29,8 +29,10 @@ bool traceable(const Ray& ray) { return is_finite(ray.origin) && is_finite(ray.d
 // divides by a distance squared near 0, and inf times a colour's 0 is NaN:
 // such a sample counts as black, and any other is capped far below float's
 // overflow, so 65536 of them still sum to a finite value. Every ordinary
-// sample passes unchanged, bit for bit.
-glm::vec3 bounded_radiance(const glm::vec3& c) {
+// sample passes unchanged, bit for bit. Inlined by force: with the ray
+// tree's second call in trace_primary, g++ made it a call, 0.4% more
+// instructions for an octree frame (callgrind).
+[[gnu::always_inline]] inline glm::vec3 bounded_radiance(const glm::vec3& c) {
   constexpr float kMaxRadiance = 1e30f;
   if (!(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b))) return glm::vec3(0.0f);
   return glm::min(c, glm::vec3(kMaxRadiance));
@@ -75,7 +77,10 @@ glm::vec3 WhittedShader::trace_recorded(const Ray& ray, int depth, RayKind kind,
   return colour;
 }
 
-bool WhittedShader::reaches_light(const Ray& shadow, Path& path) const {
+// Inlined by force: out of line, g++'s choice beside area_light, it cost an
+// area-light frame 0.8% more instructions (callgrind).
+[[gnu::always_inline]] inline bool WhittedShader::reaches_light(const Ray& shadow,
+                                                                Path& path) const {
   const bool traced = traceable(shadow);
   const bool occluded = traced && accel_.occluded(shadow, path.traversal);
   if (path.tree) [[unlikely]]

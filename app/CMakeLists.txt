@@ -44,7 +44,9 @@ target_link_libraries(tracelab_bench PUBLIC tracelab_io)
 
 tracelab_layer(tracelab_viewer app/viewer
   viewer/accuracy_points.cpp
+  viewer/draw_rate.cpp
   viewer/orbit_camera.cpp
+  viewer/plot_scale.cpp
   viewer/view_reference.cpp
   viewer/viewer_session.cpp)
 target_link_libraries(tracelab_viewer PUBLIC tracelab_io)
@@ -66,6 +68,7 @@ add_custom_command(
 # Calls GL but links no GL provider, so the GLFW window (libGL) and the
 # headless test (OSMesa) both use it.
 tracelab_layer(tracelab_display app/display
+  display/elided_text.cpp
   display/frame_texture.cpp
   display/image_pass.cpp
   display/shader_program.cpp

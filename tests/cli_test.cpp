@@ -188,6 +188,21 @@ TEST(Cli, HelpNamesEveryCommand) {
     EXPECT_TRUE(contains(run.out, command)) << run.out;
 }
 
+// The viewer's image follows the window unless a size is given: its help
+// must not claim render's 1024x768, which render's help still gives.
+TEST(Cli, ViewHelpSaysTheImageFollowsTheWindow) {
+  const tests::TempDir dir;
+  const CliResult view = run_tracelab(dir, {"view", "--help"});
+  EXPECT_EQ(view.exit_code, 0);
+  const size_t width = view.out.find("--width");
+  ASSERT_NE(width, std::string::npos) << view.out;
+  const std::string line = view.out.substr(width, view.out.find('\n', width) - width);
+  EXPECT_TRUE(contains(line, "follows the window")) << line;
+  EXPECT_FALSE(contains(line, "=1024")) << line;
+  const CliResult render = run_tracelab(dir, {"render", "--help"});
+  EXPECT_TRUE(contains(render.out, "--width INT=1024")) << render.out;
+}
+
 // `tracelab` alone opens the viewer on the bundled scene; with no display it
 // says so and renders that scene to a PNG instead.
 TEST(Cli, NoCommandWithoutDisplayRendersTheDefaultScene) {
@@ -238,6 +253,8 @@ TEST(ViewerOnDisplay, ScreenshotEqualsRenderAndTheWindowShowsIt) {
                                            "--window-shot", "window.png", "--threads", "2"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(contains(run.out, "3 frames")) << run.out;
+  EXPECT_TRUE(contains(run.out, "saved " + dir.file("frame.png")))
+      << "not the whole path: " << run.out;
   const Image frame = read_png(dir.file("frame.png"));
   const Image window = read_png(dir.file("window.png"));
   EXPECT_EQ(window.width, 1280);

@@ -13,6 +13,8 @@
 
 #include "app/io/reference_images.h"
 #include "app/viewer/accuracy_points.h"
+#include "app/viewer/draw_rate.h"
+#include "app/viewer/plot_scale.h"
 #include "tests/test_scenes.h"
 #include "tracer/base/error.h"
 #include "tracer/render/renderer.h"
@@ -101,6 +103,10 @@ TEST(ViewerSession, OpenSceneKeepsTheCurrentOneWhenTheNewOneFails) {
     EXPECT_EQ(session.scene(), first.get());
     EXPECT_EQ(session.scene_message().rfind("not loaded", 0), 0u) << session.scene_message();
     EXPECT_NE(session.scene_message().find(path), std::string::npos) << session.scene_message();
+    if (path == dir.path().string()) {  // not "no such file": it is there, and a folder
+      EXPECT_NE(session.scene_message().find("is a directory"), std::string::npos)
+          << session.scene_message();
+    }
   }
 
   const std::string sphere = tracer::tests::scene_path("tests/sphere.obj");
@@ -309,7 +315,7 @@ TEST(ReferenceImages, AnUnusableCacheStillGivesTheReference) {
 
 // The chart's bookkeeping: measured against the reference of its view,
 // replaced when the same frame comes again (the faster time stays), other
-// views dropped, the Pareto front fastest first with falling error.
+// views off the chart, the Pareto front fastest first with falling error.
 TEST(AccuracyPoints, MeasureReplaceAndParetoFront) {
   tracer::RenderSettings view = view_of(tiny_view(2, 1));
   tracer::DisplayImage reference{2, 1, std::vector<float>(6, 0.5f)};
@@ -342,7 +348,159 @@ TEST(AccuracyPoints, MeasureReplaceAndParetoFront) {
   tracer::RenderSettings other = view;
   other.width = 3;
   points.set_reference(view_of(other), {}, 0, false);
-  EXPECT_TRUE(points.points().empty()) << "points of another view stayed";
+  EXPECT_TRUE(points.points().empty()) << "points of another view stayed on the chart";
+}
+
+// The panel's render, rays and Mrays/s rows are one set of passes: the sum
+// over the accumulated passes of what each pass rendered alone, so rays over
+// render time is the Mrays/s shown. A tree kept from an earlier frame says
+// so, with the time it took to build, instead of a 0 ms build.
+TEST(ViewerSession, StatsSumTheAccumulatedPassesAndACachedTreeSaysSo) {
+  const PrivateCache cache;
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  tracer::RenderSettings settings = tiny_view(40, 30);
+  settings.accel = "octree";
+  ViewerSession session(settings, true);
+  session.max_accumulated_spp = 3;
+  session.set_scene(scene, tests::scene_path("default.obj"));
+  double now = 0.0;
+  update_until(session, now, [&] { return passes_done(session, 3); });
+  const tracer::FrameStats& f = session.accumulated_stats();
+  EXPECT_EQ(session.accumulated_stats_passes(), 3);
+  uint64_t rays = 0, primary = 0, boxes = 0;
+  tracer::RenderSettings pass = session.request();
+  for (pass.pass = 0; pass.pass < 3; ++pass.pass) {
+    tracer::Renderer renderer(scene);
+    tracer::Image image;
+    const tracer::FrameStats alone = renderer.render(pass, image);
+    rays += alone.rays.total();
+    primary += alone.rays.primary;
+    boxes += alone.traversal.boxes_tested;
+  }
+  EXPECT_EQ(f.rays.total(), rays);
+  EXPECT_EQ(f.rays.primary, primary);
+  EXPECT_EQ(f.traversal.boxes_tested, boxes);
+  const auto& history = session.history();
+  ASSERT_GE(history.size(), 3u);
+  double render_ms = 0.0;
+  for (size_t i = history.size() - 3; i < history.size(); ++i) render_ms += history[i].render_ms;
+  EXPECT_DOUBLE_EQ(f.render_ms, render_ms);
+  EXPECT_DOUBLE_EQ(f.mrays_per_second(), double(f.rays.total()) / (f.render_ms * 1e3));
+  EXPECT_FALSE(f.tree_cached) << "the session's first frame built its tree";
+  const double built_ms = f.build_ms;
+  EXPECT_GT(built_ms, 0.0);
+
+  // Samples per pixel change the frame, not the tree: pass 0 reuses it.
+  session.settings.spp = 2;
+  session.max_accumulated_spp = 2;
+  update_until(session, now, [&] { return passes_done(session, 1); });
+  EXPECT_TRUE(session.accumulated_stats().tree_cached);
+  EXPECT_EQ(session.accumulated_stats().build_ms, 0.0);
+  EXPECT_EQ(session.accumulated_stats().tree_build_ms, built_ms);
+}
+
+// Resizing the window and back, or moving the camera and putting it back,
+// finds that view's reference passes and chart points again; sizes passed
+// through on the way do not push them out.
+TEST(ViewerSession, ComingBackToAViewFindsItsReferenceAndPoints) {
+  const PrivateCache cache;
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  ViewerSession session(tiny_view(16, 12), true);
+  session.max_accumulated_spp = 1;
+  session.set_scene(scene, tests::scene_path("default.obj"));
+  double now = 0.0;
+  update_until(session, now, [&] {
+    return session.reference().complete() && passes_done(session, 1) &&
+           session.accuracy_points().reference_spp() == kReferenceSpp;
+  });
+  const int reference_spp = session.reference().samples_per_pixel();
+  const tracer::RenderSettings first_view = session.reference().view();
+  // Transient sizes (a resize drag), each rendered until its frame is in.
+  for (int width = 17; width < 17 + 2 * int(ViewReference::kKeptViews); ++width) {
+    session.settings.width = width;
+    update_until(session, now, [&] { return passes_done(session, 1); });
+  }
+  session.settings.width = 16;
+  session.update(0, 0, now += 0.01);
+  EXPECT_EQ(session.reference().view(), first_view);
+  EXPECT_GE(session.reference().samples_per_pixel(), reference_spp)
+      << "the reference of the view it came back to started again";
+  update_until(session, now, [&] { return passes_done(session, 1); });
+  const auto& points = session.accuracy_points().points();
+  ASSERT_FALSE(points.empty());
+  for (const AccuracyPoint& p : points) EXPECT_EQ(p.view, first_view);
+  EXPECT_TRUE(points[0].error.has_value());
+}
+
+// A screenshot's image and window files carry one stamp.
+TEST(ViewerSession, ScreenshotPairSharesOneStamp) {
+  ViewerSession session(tiny_view(8, 6), true);
+  session.set_scene(tests::load_scene(tests::scene_path("tests/cube.obj")), "dir/cube.obj");
+  const std::string stamp = ViewerSession::screenshot_stamp();
+  const std::string image = session.screenshot_name("", stamp);
+  const std::string window = session.screenshot_name("-window", stamp);
+  EXPECT_EQ(image.substr(0, image.size() - 4) + "-window.png", window);
+  EXPECT_NE(image.find("cube"), std::string::npos);
+  EXPECT_NE(image.find(stamp), std::string::npos);
+}
+
+// The panel's "UI n draws/s" counts back from when it is read: after a
+// second without a draw it is 0, not the last burst's rate.
+TEST(DrawRate, DecaysToZeroWhenIdle) {
+  DrawRate rate;
+  for (int i = 0; i < 26; ++i) rate.drew(10.0 + i * 0.03);
+  EXPECT_EQ(rate.in_last_second(10.8), 26);
+  EXPECT_EQ(rate.in_last_second(11.4), 12);  // 10.42 .. 10.75
+  EXPECT_EQ(rate.in_last_second(60.0), 0);
+  rate.drew(60.0);
+  EXPECT_EQ(rate.in_last_second(60.0), 1);
+}
+
+// One slow frame among many fast ones is clipped (and counted) instead of
+// flattening the others; a steady series keeps its slowest at the top.
+TEST(PlotScale, ClipsAnOutlierAndKeepsASteadySeries) {
+  std::vector<float> times(300, 40.0f);
+  for (size_t i = 0; i < times.size(); ++i) times[i] += float(i % 7);
+  const PlotScale steady = robust_plot_scale(times);
+  EXPECT_FALSE(steady.robust);
+  EXPECT_EQ(steady.clipped, 0);
+  EXPECT_GE(steady.top, 46.0f);
+  times[120] = 249000.0f;
+  const PlotScale robust = robust_plot_scale(times);
+  EXPECT_TRUE(robust.robust);
+  EXPECT_EQ(robust.clipped, 1);
+  EXPECT_EQ(robust.slowest, 249000.0f);
+  EXPECT_LT(robust.top, 100.0f);
+  EXPECT_GE(robust.top, 46.0f);
+  EXPECT_EQ(robust_plot_scale({}).clipped, 0);
+}
+
+// Views kept aside: a view left comes back with its points; of the views
+// kept, the one measured against the poorest reference goes first.
+TEST(AccuracyPoints, KeepsOtherViewsPointsForWhenTheyComeBack) {
+  const tracer::DisplayImage reference{2, 1, std::vector<float>(6, 0.5f)};
+  const auto view = [](int width) { return view_of(tiny_view(width, 1)); };
+  const auto point = [&](int width) {
+    AccuracyPoint p;
+    p.configuration = "c";
+    p.view = view(width);
+    p.image = tracer::Image(width, 1);
+    return p;
+  };
+  AccuracyPoints points;
+  points.add(point(2));
+  points.set_reference(view(2), reference, 8, false);
+  ASSERT_TRUE(points.points()[0].error.has_value());
+  for (int width = 3; width < 3 + 2 * int(AccuracyPoints::kKeptViews); ++width) {
+    points.set_reference(view(width), {}, 0, false);
+    points.add(point(width));
+    for (const AccuracyPoint& p : points.points()) EXPECT_EQ(p.view, view(width));
+  }
+  points.set_reference(view(2), {}, 0, false);
+  ASSERT_EQ(points.points().size(), 1u) << "the measured view was pushed out by unmeasured ones";
+  EXPECT_EQ(points.points()[0].view, view(2));
+  EXPECT_TRUE(points.points()[0].error.has_value());
+  EXPECT_LE(points.kept_points().size(), AccuracyPoints::kKeptViews);
 }
 
 }  // namespace

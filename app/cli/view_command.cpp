@@ -43,6 +43,18 @@ CLI::App* add_view_command(CLI::App& app, ViewCommand& command) {
       "view",
       "Open the interactive viewer (the default command; renders a PNG when there is no display)");
   add_render_options(*sub, command.options, OptionSet::render);
+  // The shared options give render's fixed size as the default; here the
+  // image follows the window unless a size is given.
+  const tracer::RenderSettings defaults;
+  const std::string fixed = "; --width or --height fixes the size, the edge not given at " +
+                            std::to_string(defaults.width) + "x" + std::to_string(defaults.height) +
+                            "'s";
+  sub->get_option("--width")
+      ->description("Image width in pixels (default: the image follows the window" + fixed + ")")
+      ->default_str("");
+  sub->get_option("--height")
+      ->description("Image height in pixels (default: the image follows the window" + fixed + ")")
+      ->default_str("");
   sub->add_option("--frames", command.frames, "Render this many complete frames, save, and exit")
       ->check(CLI::Range(1, 100000));
   sub->add_flag("--accumulate", command.accumulate,

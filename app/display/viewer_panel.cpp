@@ -8,7 +8,10 @@
 #include <cstdio>
 #include <span>
 #include <string>
+#include <string_view>
 
+#include "app/display/elided_text.h"
+#include "app/viewer/plot_scale.h"
 #include "tracer/accel/octree_bvh.h"
 #include "tracer/base/name_table.h"
 #include "tracer/render/render_settings.h"
@@ -30,6 +33,7 @@ const ImU32 kFrontColour = IM_COL32(120, 220, 120, 200);
 const ImU32 kGridColour = IM_COL32(255, 255, 255, 40);
 constexpr float kChartHeight = 170.0f;  // pixels
 constexpr int kMaxPanelAccumulatedSpp = 4096;
+constexpr int kScreenshotLines = 2;  // the image's and the window's "saved" lines
 
 // A combo over a table's names, each row's summary as its tooltip; returns
 // true when the user picked another one.
@@ -37,7 +41,8 @@ template <class Row>
 bool name_combo(const char* label, std::string& value, std::span<const Row> rows,
                 const char* shown) {
   bool changed = false;
-  if (ImGui::BeginCombo(label, shown)) {
+  // HeightLargest: the default (8 items) hid the stage table's ninth.
+  if (ImGui::BeginCombo(label, shown, ImGuiComboFlags_HeightLargest)) {
     for (const Row& row : rows) {
       const bool selected = value == row.name;
       if (ImGui::Selectable(row.name, selected)) {
@@ -76,9 +81,15 @@ void stage_section(ViewerSession& session) {
     s.accel = picked->accel;
     s.scheduler = picked->scheduler;
   }
+  // Always one line, so the combos below stay where the mouse expects them.
+  char report[96];
   if (preset && preset->report_ms > 0)
-    ImGui::TextColored(kDimColour, "report: %.0f ms (1024x768, CornellBox-Water)",
-                       preset->report_ms);
+    std::snprintf(report, sizeof report, "report: %.0f ms (1024x768, CornellBox-Water)",
+                  preset->report_ms);
+  else
+    std::snprintf(report, sizeof report, "report: no figure for this %s",
+                  preset ? "stage" : "pair");
+  ImGui::TextColored(kDimColour, "%s", report);
   name_combo("accel", s.accel, tracer::accel_kinds(), s.accel.c_str());
   name_combo("scheduler", s.scheduler, tracer::scheduler_kinds(), s.scheduler.c_str());
 
@@ -92,24 +103,42 @@ void stage_section(ViewerSession& session) {
   ImGui::SliderInt("threads", &s.threads, Settings::kThreadsSliderRange.min,
                    Settings::kThreadsSliderRange.max, thread_format, ImGuiSliderFlags_AlwaysClamp);
   ImGui::EndDisabled();
-  if (!pooled) ImGui::TextColored(kDimColour, "%s", scheduler ? scheduler->summary : "");
+  elided_text(scheduler ? scheduler->summary : "", kDimColour);  // one line, pooled or not
 
   const tracer::AccelKind* structure = tracer::find_accel(s.accel);
-  ImGui::BeginDisabled(!(structure && structure->uses_tree_settings));
+  const bool tree = structure && structure->uses_tree_settings;
+  ImGui::BeginDisabled(!tree);
+  // "auto" is a checkbox of its own: on the slider it sat at -1 beside 0
+  // (one leaf), and typing 0 gave depth 0, not auto.
+  bool automatic = s.bvh_depth == Settings::kAutoBvhDepth;
+  const auto& last = session.last_complete();
+  const int auto_depth =
+      last && last->settings.bvh_depth < 0 && last->stats.accel.depth_limit > 0
+          ? last->stats.accel.depth_limit
+      : session.scene() ? tracer::auto_octree_depth(session.scene()->triangle_count(), s.leaf_size)
+                        : 0;
+  const float slider_right = ImGui::GetCursorPosX() + ImGui::CalcItemWidth();
+  if (ImGui::Checkbox("auto##bvh_depth", &automatic))
+    s.bvh_depth = automatic ? Settings::kAutoBvhDepth : auto_depth;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("depth chosen from the scene's size");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(std::max(slider_right - ImGui::GetCursorPosX(), 40.0f));
   char depth_format[48] = "%d";
-  if (s.bvh_depth == Settings::kAutoBvhDepth) {
-    const auto& last = session.last_complete();
-    const int automatic = last && last->settings.bvh_depth < 0 ? last->stats.accel.depth_limit
-                          : session.scene()                    ? tracer::auto_octree_depth(
-                                                                     session.scene()->triangle_count(), s.leaf_size)
-                                            : 0;
-    std::snprintf(depth_format, sizeof depth_format, "auto (%d)", automatic);
-  }
-  ImGui::SliderInt("BVH depth", &s.bvh_depth, Settings::kAutoBvhDepth, Settings::kBvhDepthRange.max,
-                   depth_format, ImGuiSliderFlags_AlwaysClamp);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("leftmost: chosen from the scene's size");
+  if (!tree)
+    std::snprintf(depth_format, sizeof depth_format, "n/a for this structure");
+  else if (automatic)
+    std::snprintf(depth_format, sizeof depth_format, "auto: %d", auto_depth);
+  int depth = automatic ? auto_depth : s.bvh_depth;
+  ImGui::BeginDisabled(automatic);
+  if (ImGui::SliderInt("BVH depth", &depth, Settings::kBvhDepthRange.min,
+                       Settings::kBvhDepthRange.max, depth_format, ImGuiSliderFlags_AlwaysClamp) &&
+      !automatic)
+    s.bvh_depth = depth;
+  ImGui::EndDisabled();
   char leaf_format[48] = "%d";
-  if (s.leaf_size == kDefaultLeafSize)
+  if (!tree)
+    std::snprintf(leaf_format, sizeof leaf_format, "n/a for this structure");
+  else if (s.leaf_size == kDefaultLeafSize)
     std::snprintf(leaf_format, sizeof leaf_format, "%d (default)", kDefaultLeafSize);
   ImGui::SliderInt("leaf size", &s.leaf_size, Settings::kLeafSizeSliderRange.min,
                    Settings::kLeafSizeSliderRange.max, leaf_format, ImGuiSliderFlags_AlwaysClamp);
@@ -195,8 +224,23 @@ void frame_section(ViewerSession& session) {
   const auto& history = session.history();
   const FrameTimes last = history.empty() ? FrameTimes{} : history.back();
   const auto& complete = session.last_complete();
-  const tracer::FrameStats f = complete ? complete->stats : tracer::FrameStats{};
+  const tracer::FrameStats& f = session.accumulated_stats();
   const bool known = complete.has_value();
+  // Until the new configuration's frame completes, the numbers are the
+  // previous one's: greyed, and the line above says so.
+  const bool stale = known && !session.current_frame_complete();
+  const int passes = session.accumulated_stats_passes();
+  if (!known)
+    ImGui::TextColored(kDimColour, "after the first frame");
+  else if (stale)
+    ImGui::TextColored(kWarningColour, "previous configuration's, until this one completes");
+  else
+    ImGui::TextColored(kDimColour, "totals of %d %s on screen; frame, upload: the last", passes,
+                       passes == 1 ? "pass" : "passes");
+  const tracer::AccelKind* structure =
+      known ? tracer::find_accel(complete->settings.accel) : nullptr;
+  const bool counted = structure && structure->counts_traversal;  // embree does not count
+  const ImVec4 value_colour = stale ? kDimColour : ImGui::GetStyleColorVec4(ImGuiCol_Text);
   // Two facts per row: name, value, name, value.
   if (ImGui::BeginTable("timings", 4)) {
     // Fixed name columns, equal value columns: widths must not follow the
@@ -205,42 +249,79 @@ void frame_section(ViewerSession& session) {
     ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableSetupColumn("name2", ImGuiTableColumnFlags_WidthFixed, 70.0f);
     ImGui::TableSetupColumn("value2", ImGuiTableColumnFlags_WidthStretch);
-    const auto row = [known](const char* name, const char* format, auto value) {
+    const auto cell = [&](const char* name, const char* text) {
       ImGui::TableNextColumn();
       ImGui::TextColored(kDimColour, "%s", name);
       ImGui::TableNextColumn();
-      if (known)
-        ImGui::Text(format, value);
-      else
-        ImGui::TextColored(kDimColour, "-");
+      ImGui::TextColored(known ? value_colour : kDimColour, "%s", known ? text : "-");
     };
-    row("render", "%.1f ms", last.render_ms);
-    row("BVH build", "%.2f ms", last.build_ms);
+    const auto row = [&](const char* name, const char* format, auto value) {
+      char text[64];
+      std::snprintf(text, sizeof text, format, value);
+      cell(name, text);
+    };
+    const auto count = [&](const char* name, uint64_t value, bool valid = true) {
+      if (valid)
+        row(name, "%llu", (unsigned long long)value);
+      else
+        cell(name, "n/a");
+    };
+    // Render, rays and Mrays/s: one set of passes, so Mrays/s = rays / render.
+    row("render", "%.1f ms", f.render_ms);
+    row("Mrays/s", "%.2f", f.mrays_per_second());
+    count("rays", f.rays.total());
+    count("primary", f.rays.primary);
+    count("shadow", f.rays.shadow);
+    count("secondary", f.rays.secondary);
+    count("boxes", f.traversal.boxes_tested, counted);
+    count("triangles", f.traversal.triangles_tested, counted);
     row("frame", "%.1f ms", last.frame_ms);
     row("upload", "%.2f ms", last.upload_ms);
-    row("Mrays/s", "%.2f", f.mrays_per_second());
     row("threads", "%d", f.threads);
-    row("primary", "%llu", (unsigned long long)f.rays.primary);
-    row("shadow", "%llu", (unsigned long long)f.rays.shadow);
-    row("secondary", "%llu", (unsigned long long)f.rays.secondary);
-    row("rays", "%llu", (unsigned long long)f.rays.total());
-    row("boxes", "%llu", (unsigned long long)f.traversal.boxes_tested);
-    row("triangles", "%llu", (unsigned long long)f.traversal.triangles_tested);
+    row("passes", "%d", passes);
     ImGui::EndTable();
   }
+  // A reused tree took no time this frame, but it was built once.
+  char build[64] = "-";
+  if (known && f.tree_cached)
+    std::snprintf(build, sizeof build, "cached (built in %.1f ms)", f.tree_build_ms);
+  else if (known)
+    std::snprintf(build, sizeof build, "%.2f ms", f.build_ms);
+  ImGui::TextColored(kDimColour, "BVH build");
+  ImGui::SameLine(76.0f);
+  ImGui::TextColored(known ? value_colour : kDimColour, "%s", build);
+
   float times[ViewerSession::kHistoryFrames];
-  const int count = int(std::min(history.size(), ViewerSession::kHistoryFrames));
-  float slowest = 0.0f;
-  for (int i = 0; i < count; ++i) {
-    times[i] = float(history[history.size() - size_t(count) + size_t(i)].render_ms);
-    slowest = std::max(slowest, times[i]);
-  }
-  char plot_label[64];
-  std::snprintf(plot_label, sizeof plot_label, "render ms, last %d frames (max %.1f)", count,
-                slowest);
+  const int frames = int(std::min(history.size(), ViewerSession::kHistoryFrames));
+  for (int i = 0; i < frames; ++i)
+    times[i] = float(history[history.size() - size_t(frames) + size_t(i)].render_ms);
+  const PlotScale scale = robust_plot_scale(std::span<const float>(times, size_t(frames)));
+  char plot_label[96];
+  if (scale.robust)
+    std::snprintf(plot_label, sizeof plot_label, "render ms, %d frames: top %.1f (p95), %d above",
+                  frames, scale.top, scale.clipped);
+  else
+    std::snprintf(plot_label, sizeof plot_label, "render ms, last %d frames (max %.1f)", frames,
+                  scale.slowest);
   // ImGui 1.86's PlotLines takes its size literally (no -FLT_MIN = "to the edge").
-  ImGui::PlotLines("##frame_times", times, count, 0, plot_label, 0.0f, slowest * 1.1f + 1e-3f,
+  ImGui::PlotLines("##frame_times", times, frames, 0, plot_label, 0.0f, scale.top,
                    ImVec2(ImGui::GetContentRegionAvail().x, 48.0f));
+  if (scale.clipped > 0 && frames > 1) {
+    // A red tick on the top edge over each frame the scale clips.
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    const ImVec2 pad = ImGui::GetStyle().FramePadding;
+    const float x0 = lo.x + pad.x, x1 = hi.x - pad.x;
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    for (int i = 0; i < frames; ++i)
+      if (times[i] > scale.top) {
+        const float x = x0 + (x1 - x0) * float(i) / float(frames - 1);
+        draw->AddLine(ImVec2(x, lo.y + pad.y), ImVec2(x, lo.y + pad.y + 6.0f),
+                      ImGui::GetColorU32(kErrorColour), 2.0f);
+      }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("red: %d frames above the scale (slowest %.1f ms)", scale.clipped,
+                        scale.slowest);
+  }
 }
 
 void scene_section(ViewerSession& session, PanelActions& actions, std::string& scene_field) {
@@ -480,18 +561,29 @@ PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoBringToFrontOnFocus;
   if (ImGui::Begin("tracelab", nullptr, flags)) {
-    ImGui::TextColored(kDimColour, "UI %.0f draws/s (it draws only on a change)   %dx%d%s",
-                       status.ui_frames_per_second, session.request().width,
-                       session.request().height, session.previewing() ? " preview" : "");
+    char draws[48];
+    if (status.ui_frames_per_second > 0.0f)
+      std::snprintf(draws, sizeof draws, "UI %.0f draws/s", status.ui_frames_per_second);
+    else
+      std::snprintf(draws, sizeof draws, "UI idle");
+    ImGui::TextColored(kDimColour, "%s (it draws only on a change)   %dx%d%s", draws,
+                       session.request().width, session.request().height,
+                       session.previewing() ? " preview" : "");
     if (ImGui::Button("save screenshot (F12)")) actions.screenshot = true;
     ImGui::SameLine();
     ImGui::TextColored(
         kDimColour, "%s",
         status.screenshot_pending ? "when the frame completes..." : "image + window PNGs");
-    if (!status.screenshot_message.empty()) {
-      ImGui::PushTextWrapPos(0.0f);
-      ImGui::TextUnformatted(status.screenshot_message.c_str());
-      ImGui::PopTextWrapPos();
+    // Always kScreenshotLines lines, each cut to the panel's width (the whole
+    // text as its tooltip), so a save never pushes the controls down.
+    std::string_view message = status.screenshot_message;
+    for (int line = 0; line < kScreenshotLines; ++line) {
+      const size_t end = line + 1 < kScreenshotLines ? message.find('\n') : std::string_view::npos;
+      std::string text(message.substr(0, end));
+      std::replace(text.begin(), text.end(), '\n', ' ');  // the last line holds the rest
+      message = end == std::string_view::npos ? std::string_view{} : message.substr(end + 1);
+      const bool failed = text.rfind("saved ", 0) != 0 && !text.empty();
+      elided_text(text, failed ? kErrorColour : ImGui::GetStyleColorVec4(ImGuiCol_Text));
     }
     ImGui::PushItemWidth(-110.0f);
     if (ImGui::CollapsingHeader("Stage", ImGuiTreeNodeFlags_DefaultOpen)) stage_section(session);

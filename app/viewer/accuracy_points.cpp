@@ -34,9 +34,8 @@ void AccuracyPoints::measure(AccuracyPoint& point) const {
 void AccuracyPoints::add(AccuracyPoint point) {
   measure(point);
   // A moving camera makes a new view every frame: keep only the last one of
-  // those, beside the reference's view.
-  std::erase_if(points_,
-                [&](const AccuracyPoint& p) { return p.view != point.view && p.view != view_; });
+  // those beside the reference's view, the others aside.
+  keep_aside(point.view, view_);
   for (AccuracyPoint& old : points_)
     if (old.configuration == point.configuration && old.passes == point.passes &&
         old.view == point.view) {
@@ -55,13 +54,56 @@ void AccuracyPoints::set_reference(const tracer::RenderSettings& view,
   reference_ = reference;
   reference_spp_ = reference_spp;
   complete_ = complete;
-  std::erase_if(points_, [&](const AccuracyPoint& p) { return p.view != view_; });
+  keep_aside(view_, view_);
+  // The points kept for this view come back (their errors were measured
+  // against this view's reference, which ViewReference kept too).
+  for (AccuracyPoint& point : kept_)
+    if (point.view == view_) points_.push_back(std::move(point));
+  std::erase_if(kept_, [&](const AccuracyPoint& p) { return p.view == view_; });
+  while (points_.size() > kMaxPoints) points_.erase(points_.begin());
   for (AccuracyPoint& point : points_)
     if (!point.image.rgba.empty()) measure(point);
 }
 
+void AccuracyPoints::keep_aside(const tracer::RenderSettings& view,
+                                const tracer::RenderSettings& other) {
+  for (AccuracyPoint& point : points_)
+    if (point.view != view && point.view != other) kept_.push_back(std::move(point));
+  std::erase_if(points_, [&](const AccuracyPoint& p) { return p.view != view && p.view != other; });
+  trim_kept();
+}
+
+void AccuracyPoints::trim_kept() {
+  const auto views = [&] {
+    std::vector<const tracer::RenderSettings*> distinct;
+    for (const AccuracyPoint& p : kept_)
+      if (std::none_of(distinct.begin(), distinct.end(), [&](auto* v) { return *v == p.view; }))
+        distinct.push_back(&p.view);
+    return distinct;
+  };
+  for (auto distinct = views(); distinct.size() > kKeptViews || kept_.size() > kMaxPoints;
+       distinct = views()) {
+    // The view measured against the poorest reference (0: not measured),
+    // the oldest of equals.
+    const tracer::RenderSettings* poorest = nullptr;
+    int poorest_spp = 0;
+    for (const tracer::RenderSettings* v : distinct) {
+      int spp = 0;
+      for (const AccuracyPoint& p : kept_)
+        if (p.view == *v && p.error) spp = std::max(spp, p.reference_spp);
+      if (!poorest || spp < poorest_spp) {
+        poorest = v;
+        poorest_spp = spp;
+      }
+    }
+    const tracer::RenderSettings gone = *poorest;
+    std::erase_if(kept_, [&](const AccuracyPoint& p) { return p.view == gone; });
+  }
+}
+
 void AccuracyPoints::clear() {
   points_.clear();
+  kept_.clear();
   reference_ = {};
   reference_spp_ = 0;
   complete_ = false;

@@ -49,15 +49,21 @@ bool ViewReference::update(std::shared_ptr<const tracer::Scene> scene,
   if (new_view) {
     renderer_.stop();
     in_flight_ = false;
+    error_.clear();
+    ++version_;
+    kept_view_back_ = swap_view(scene, view);
+    scene_ = std::move(scene);
+    view_ = view;
+    renderer_.set_scene(scene_);
+  }
+  if (new_view && kept_view_back_) {
+    // Its cache was looked up when it was new; the old view's lookup is moot.
+    cache_lookup_ = {};
+  } else if (new_view) {
     accumulator_.reset();
     cached_ = false;
     cached_image_.reset();
-    error_.clear();
-    ++version_;
-    scene_ = std::move(scene);
-    view_ = view;
     reference_ = reference_settings(settings, *scene_);
-    renderer_.set_scene(scene_);
     // The CLI's cache is keyed by the scene file's bytes: hashing a large
     // OBJ and reading a PFM must not stall the UI thread.
     cache_lookup_ = std::async(std::launch::async, [scene_file, reference = reference_] {
@@ -84,6 +90,35 @@ bool ViewReference::update(std::shared_ptr<const tracer::Scene> scene,
     in_flight_ = true;
   }
   return new_view;
+}
+
+bool ViewReference::swap_view(const std::shared_ptr<const tracer::Scene>& scene,
+                              const tracer::RenderSettings& view) {
+  // Another scene's views will not come back.
+  std::erase_if(kept_, [&](const KeptView& k) { return k.scene != scene; });
+  std::optional<KeptView> back;
+  for (auto it = kept_.begin(); it != kept_.end(); ++it)
+    if (it->view == view) {
+      back = std::move(*it);
+      kept_.erase(it);
+      break;
+    }
+  if (scene_ == scene && (accumulator_.passes() > 0 || cached_)) {
+    kept_.push_back(
+        {scene_, view_, reference_, std::move(accumulator_), cached_, std::move(cached_image_)});
+    if (kept_.size() > kKeptViews) {
+      const auto poorest = std::min_element(
+          kept_.begin(), kept_.end(),
+          [](const KeptView& a, const KeptView& b) { return a.samples() < b.samples(); });
+      kept_.erase(poorest);
+    }
+  }
+  if (!back) return false;
+  reference_ = back->reference;
+  accumulator_ = std::move(back->accumulator);
+  cached_ = back->cached;
+  cached_image_ = std::move(back->cached_image);
+  return true;
 }
 
 void ViewReference::pause() {

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tracer/image/image_error.h"
 #include "tracer/render/background_renderer.h"
@@ -32,6 +33,11 @@ class ViewReference {
   // sample at the pixel centre), so the first error comes soon.
   static constexpr int kPassSpp = 2;
   static constexpr int kRenderNice = 19;  // below the viewer's own frames (nice 5)
+  // Views left (a resize, a camera moved and put back) whose passes are kept
+  // for when they come back, about 17 MB each at 890x800. Past this, the
+  // one with the fewest samples goes first: the sizes a resize drag passes
+  // through have none.
+  static constexpr size_t kKeptViews = 3;
 
   ViewReference();
 
@@ -61,6 +67,22 @@ class ViewReference {
  private:
   void take_finished_pass();
   void take_cached();
+  // Keeps the view on screen aside and brings back `view`'s passes if they
+  // were kept; returns true if they were.
+  bool swap_view(const std::shared_ptr<const tracer::Scene>& scene,
+                 const tracer::RenderSettings& view);
+
+  struct KeptView {
+    std::shared_ptr<const tracer::Scene> scene;
+    tracer::RenderSettings view;
+    tracer::RenderSettings reference;
+    tracer::ProgressiveAccumulator accumulator;
+    bool cached = false;
+    std::optional<tracer::FloatImage> cached_image;
+    int samples() const { return cached ? reference.spp : accumulator.passes() * kPassSpp; }
+  };
+  std::vector<KeptView> kept_;   // oldest first
+  bool kept_view_back_ = false;  // the last new view was one of kept_
 
   tracer::BackgroundRenderer renderer_;
   std::shared_ptr<const tracer::Scene> scene_;

@@ -37,6 +37,9 @@ void ViewerSession::set_scene(std::shared_ptr<const tracer::Scene> scene, const 
   scene_ = std::move(scene);
   scene_path_ = path;
   if (!first) initial_camera_.reset();  // a camera given for the first scene means nothing here
+  // Another scene's points may share a view (the same size, the camera
+  // unset) but not its reference.
+  if (!first) points_.clear();
   camera = initial_camera_;
   last_complete_.reset();
   full_frame_ms_ = 0.0;
@@ -187,12 +190,19 @@ void ViewerSession::frame_finished(tracer::BackgroundRenderer::FinishedFrame fra
     accumulator_.reset();
     accumulator_.add(frame.linear);
     accumulated_ms_ = frame.stats.render_ms;
+    accumulated_stats_ = frame.stats;
+    accumulated_stats_passes_ = 1;
     add_point(shown_, accumulated_ms_);
     last_complete_ = std::move(frame);
     return;
   }
   accumulator_.add(frame.linear);
   accumulated_ms_ += frame.stats.render_ms;
+  accumulated_stats_.render_ms += frame.stats.render_ms;
+  accumulated_stats_.rays += frame.stats.rays;
+  accumulated_stats_.traversal.boxes_tested += frame.stats.traversal.boxes_tested;
+  accumulated_stats_.traversal.triangles_tested += frame.stats.traversal.triangles_tested;
+  ++accumulated_stats_passes_;
   accumulator_.encode(shown_);
   u.rows = tracer::BackgroundRenderer::RowSpan{0, shown_.height, false};
   // The accumulated state as points too, at 2, 4, 8, ... passes and the last.
@@ -247,16 +257,21 @@ void ViewerSession::update_reference(double now, Update& u) {
   points_.set_reference(reference_.view(), reference_.display(), spp, reference_.complete());
 }
 
-std::string ViewerSession::screenshot_name(const std::string& suffix) const {
-  const std::string scene = std::filesystem::path(scene_path_).stem().string();
-  const tracer::StagePreset* stage = tracer::stage_of(configuration_);
-  const std::string method =
-      stage ? stage->name : configuration_.accel + "+" + configuration_.scheduler;
+std::string ViewerSession::screenshot_stamp() {
   const std::time_t now = std::time(nullptr);
   std::tm local{};
   localtime_r(&now, &local);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  return stamp;
+}
+
+std::string ViewerSession::screenshot_name(const std::string& suffix,
+                                           const std::string& stamp) const {
+  const std::string scene = std::filesystem::path(scene_path_).stem().string();
+  const tracer::StagePreset* stage = tracer::stage_of(configuration_);
+  const std::string method =
+      stage ? stage->name : configuration_.accel + "+" + configuration_.scheduler;
   return "tracelab-" + (scene.empty() ? std::string("scene") : scene) + "-" + method + "-" + stamp +
          suffix + ".png";
 }

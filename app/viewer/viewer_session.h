@@ -110,6 +110,13 @@ class ViewerSession {
   }
   const std::string& render_error() const { return render_error_; }
   const std::deque<FrameTimes>& history() const { return history_; }
+  // The statistics of the passes in last_complete()'s configuration, summed
+  // over them: render time, rays and tests of every pass, so that
+  // rays / render time is their Mrays/s; the build (and tree_cached) is
+  // pass 0's, the only pass that may build.
+  const tracer::FrameStats& accumulated_stats() const { return accumulated_stats_; }
+  // The passes accumulated_stats() sums.
+  int accumulated_stats_passes() const { return accumulated_stats_passes_; }
 
   // --- Accumulation and accuracy ---------------------------------------------
   // Passes in the image on screen (0 until pass 0 completes; previews: 0).
@@ -131,9 +138,12 @@ class ViewerSession {
   const std::string& configuration() const { return configuration_label_; }
 
   // --- Screenshots -------------------------------------------------------------
-  // "tracelab-<scene>-<stage>-<YYYYmmdd-HHMMSS>.png": saved by the viewer once
-  // the current frame is complete.
-  std::string screenshot_name(const std::string& suffix) const;
+  // "tracelab-<scene>-<stage>-<YYYYmmdd-HHMMSS><suffix>.png": saved by the
+  // viewer once the current frame is complete. One stamp for a pair of
+  // files (the image and the window) taken at one time.
+  std::string screenshot_name(const std::string& suffix, const std::string& stamp) const;
+  // Local time as screenshot names stamp it.
+  static std::string screenshot_stamp();
 
  private:
   static constexpr double kMovingGraceSeconds = 0.2;  // still "moving" this long after input
@@ -183,6 +193,8 @@ class ViewerSession {
 
   tracer::ProgressiveAccumulator accumulator_;
   double accumulated_ms_ = 0.0;  // render time of the passes on screen
+  tracer::FrameStats accumulated_stats_;
+  int accumulated_stats_passes_ = 0;
   ViewReference reference_;
   uint64_t reference_version_ = 0;  // the last one the points were measured against
   int measured_reference_spp_ = 0;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <deque>
+#include <filesystem>
 #include <glm/geometric.hpp>
 #include <string>
 
@@ -16,6 +17,7 @@
 #include "app/display/display_error.h"
 #include "app/display/viewer_display.h"
 #include "app/display/window_capture.h"
+#include "app/viewer/draw_rate.h"
 #include "app/viewer/orbit_camera.h"
 #include "tracer/base/error.h"
 #include "tracer/image/image.h"
@@ -130,24 +132,13 @@ class CameraControls {
   double last_x_ = 0.0, last_y_ = 0.0;
 };
 
-// Draws per second over the last second, measured by the loop itself (ImGui's
-// own average assumes a steady stream of frames).
-class DrawRate {
- public:
-  void drew(double now) {
-    times_.push_back(now);
-    while (!times_.empty() && times_.front() < now - 1.0) times_.pop_front();
-  }
-  float per_second() const { return float(times_.size()); }
-
- private:
-  std::deque<double> times_;
-};
-
 void save_png(const tracer::Image& image, const std::string& path, std::string& message) {
   try {
     tracer::write_png(image, path);
-    message += (message.empty() ? "saved " : "\nsaved ") + path;
+    // The whole path: the panel's "saved" line must say where, whatever the cwd.
+    std::error_code error;
+    const std::filesystem::path absolute = std::filesystem::absolute(path, error);
+    message += (message.empty() ? "saved " : "\nsaved ") + (error ? path : absolute.string());
   } catch (const tracer::InputError& e) {
     message += (message.empty() ? "" : "\n") + std::string(e.what());
   }
@@ -228,7 +219,10 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
 
   while (!glfwWindowShouldClose(window)) {
     const bool busy = session.progress().busy || session.loading_scene() || scripted;
-    if (redraw_frames > 0 || camera.dragging())
+    // While a frame renders every draw waits for the busy pace, settle
+    // frames too: rows and finished frames each asked for kSettleFrames
+    // unpaced draws, and scripted runs drew 50-67 times a second.
+    if ((redraw_frames > 0 || camera.dragging()) && !busy)
       glfwPollEvents();
     else if (busy)
       glfwWaitEventsTimeout(std::max(0.001, kBusyFrameSeconds - (glfwGetTime() - last_draw)));
@@ -259,9 +253,11 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     if (screenshot_pending && session.current_frame_complete()) {
       screenshot_pending = false;
       status.screenshot_message.clear();
-      save_png(session.screenshot_image(), session.screenshot_name(""), status.screenshot_message);
+      const std::string stamp = ViewerSession::screenshot_stamp();
+      save_png(session.screenshot_image(), session.screenshot_name("", stamp),
+               status.screenshot_message);
       window_shot_pending = true;
-      window_shot_path = session.screenshot_name("-window");
+      window_shot_path = session.screenshot_name("-window", stamp);
     }
     if (scripted && update.frame_finished) {
       if (!session.render_error().empty()) {
@@ -284,18 +280,24 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
                          scripted_done;
     input.event_seen = false;
     if (changed) redraw_frames = std::max(redraw_frames, kSettleFrames);
+    const bool paced = now - last_draw >= kBusyFrameSeconds;
     // While a frame renders, redraw at the busy pace for the progress bar.
-    if (busy && now - last_draw >= kBusyFrameSeconds) redraw_frames = std::max(redraw_frames, 1);
-    if (redraw_frames <= 0) continue;
+    if (busy && paced) redraw_frames = std::max(redraw_frames, 1);
+    // A second after the last draw, one more (not counted) so the panel's
+    // draw rate comes down to the truth: idle.
+    const bool idle_refresh =
+        redraw_frames <= 0 && !busy && status.ui_frames_per_second > 0.0f && now - last_draw >= 1.0;
+    if (redraw_frames <= 0 && !idle_refresh) continue;
+    if (busy && !paced) continue;
 
-    status.ui_frames_per_second = draw_rate.per_second();
+    if (!idle_refresh) draw_rate.drew(now);
+    status.ui_frames_per_second = float(draw_rate.in_last_second(now));
     status.screenshot_pending = screenshot_pending;
     ImGui_ImplGlfw_NewFrame();
     const display::PanelActions actions = viewer.draw(session, width, height, status);
-    draw_rate.drew(now);
-    ++draws;
+    if (!idle_refresh) ++draws;
     last_draw = now;
-    --redraw_frames;
+    redraw_frames = std::max(redraw_frames - 1, 0);
     if (actions.reset_camera) session.reset_camera();
     if (actions.screenshot) screenshot_pending = true;
     if (!actions.open_scene.empty()) session.open_scene(actions.open_scene);

@@ -203,11 +203,13 @@ double Renderer::prepare_accel(const RenderSettings& s) {
     accel_key += "/" + std::to_string(s.bvh_depth) + "/" + std::to_string(s.leaf_size) + "/" +
                  build_mode_name(s.build);
   double build_ms = 0.0;
-  if (!accel_ || accel_key != accel_key_) {
+  accel_reused_ = accel_ && accel_key == accel_key_;
+  if (!accel_reused_) {
     accel_.reset();  // free the old structure before building the new one
     const auto start = std::chrono::steady_clock::now();
     accel_ = accel.build(*scene_, s);
     build_ms = milliseconds_since(start);
+    accel_build_ms_ = build_ms;
     accel_key_ = accel_key;
   }
   return build_ms;
@@ -247,6 +249,8 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
                             TraversalImage* costs, FloatImage* linear) {
   FrameStats stats;
   stats.build_ms = prepare(s);
+  stats.tree_cached = accel_reused_;
+  stats.tree_build_ms = accel_build_ms_;
   const Camera camera(camera_for(s), s.width, s.height);
   const WhittedShader shader(*scene_, *accel_, shading_for(s));
   if (image.width != s.width || image.height != s.height) image = Image(s.width, s.height);

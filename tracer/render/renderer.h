@@ -33,6 +33,11 @@ struct RenderControl {
 
 struct FrameStats {
   double build_ms = 0.0;  // time to build the accel structure; 0 if it was reused
+  // The structure came from an earlier frame (same structure and tree
+  // settings); tree_build_ms is what building it took then, so a cached tree
+  // can say so instead of reading 0 ms.
+  bool tree_cached = false;
+  double tree_build_ms = 0.0;
   double render_ms = 0.0;
   bool complete = true;  // false when cancelled
   RayCounts rays;
@@ -81,6 +86,8 @@ class Renderer {
   std::shared_ptr<const Scene> scene_;
   std::unique_ptr<Accel> accel_;
   std::string accel_key_;
+  double accel_build_ms_ = 0.0;  // what building accel_ took
+  bool accel_reused_ = false;    // the last prepare kept accel_
   std::unique_ptr<Scheduler> scheduler_;
   std::string scheduler_key_;
   // What every frame derives from the scene, computed once: each is a pass

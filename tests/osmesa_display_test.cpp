@@ -75,7 +75,8 @@ class HeadlessDisplay {
   }
 
   // One UI frame, as the GLFW loop does it minus the window.
-  display::PanelActions frame(ViewerSession& session, display::ViewerDisplay& display, double now) {
+  display::PanelActions frame(ViewerSession& session, display::ViewerDisplay& display, double now,
+                              const display::PanelStatus& status = {}) {
     const display::WindowLayout layout =
         display::layout_window(width_, height_, std::min(display::kPanelWidth, width_ / 2));
     const ViewerSession::Update update =
@@ -84,7 +85,7 @@ class HeadlessDisplay {
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(float(width_), float(height_));
     io.DeltaTime = 1.0f / 60.0f;
-    const display::PanelActions actions = display.draw(session, width_, height_, {});
+    const display::PanelActions actions = display.draw(session, width_, height_, status);
     glFinish();
     return actions;
   }
@@ -297,6 +298,52 @@ TEST(ViewerPanel, SpeedVsAccuracyChartDrawsTheMeasuredPoint) {
         if (p[0] == 255 && p[1] == 150 && p[2] == 30) ++orange;
       }
     EXPECT_GT(orange, 10) << "no point of the configuration on screen in the chart";
+  }
+  display.reset();
+}
+
+// The lines that come and go at the top (what a screenshot saved, or why
+// not) keep their place: the Stage section below does not move by a pixel
+// when they appear, however long the paths, so a click lands where the
+// user aimed.
+TEST(ViewerPanel, SavedLinesDoNotMoveTheControlsBelow) {
+  const PrivateCache cache;
+  HeadlessDisplay window(800, 800);
+  if (!window.ready()) GTEST_SKIP() << "OSMesa gave no GL 3.3 core context";
+  auto display = std::make_unique<display::ViewerDisplay>();
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  {
+    ViewerSession session(tiny_view(16, 12), true);
+    session.accumulate = false;
+    session.set_scene(scene, tests::scene_path("default.obj"));
+    window.frames_until_complete(session, *display);
+    // The Stage section's rows: below the top lines, above what the
+    // reference's progress changes.
+    const int top = 100, bottom = 300;
+    const auto band = [&] {
+      std::vector<uint8_t> pixels;
+      for (int y = top; y < bottom; ++y)
+        pixels.insert(pixels.end(), window.pixel(0, y), window.pixel(display::kPanelWidth, y));
+      return pixels;
+    };
+    double now = 100.0;
+    window.frame(session, *display, now += 0.016);
+    window.frame(session, *display, now += 0.016);
+    const std::vector<uint8_t> before = band();
+    display::PanelStatus saved;
+    const std::string folder = "/a/folder/deep/enough/that/the/path/needs/more/than/one/line/";
+    saved.screenshot_message = "saved " + folder +
+                               "tracelab-default-octree-20261216-101010.png\n"
+                               "saved " +
+                               folder + "tracelab-default-octree-20261216-101010-window.png";
+    window.frame(session, *display, now += 0.016, saved);
+    window.frame(session, *display, now += 0.016, saved);
+    window.dump("saved_lines");
+    EXPECT_TRUE(band() == before) << "the Stage section moved when the saved lines appeared";
+    saved.screenshot_message = "one line\nand\nthree more\nlines";
+    window.frame(session, *display, now += 0.016, saved);
+    window.frame(session, *display, now += 0.016, saved);
+    EXPECT_TRUE(band() == before) << "more lines than the panel keeps moved the Stage section";
   }
   display.reset();
 }

@@ -473,6 +473,9 @@ TEST(PlotScale, ClipsAnOutlierAndKeepsASteadySeries) {
   EXPECT_LT(robust.top, 100.0f);
   EXPECT_GE(robust.top, 46.0f);
   EXPECT_EQ(robust_plot_scale({}).clipped, 0);
+  const std::vector<float> two = {600.0f, 1300.0f};  // too few for a percentile
+  EXPECT_FALSE(robust_plot_scale(two).robust);
+  EXPECT_EQ(robust_plot_scale(two).clipped, 0);
 }
 
 // Views kept aside: a view left comes back with its points; of the views

@@ -128,7 +128,8 @@ void stage_section(ViewerSession& session) {
     std::snprintf(depth_format, sizeof depth_format, "n/a for this structure");
   else if (automatic)
     std::snprintf(depth_format, sizeof depth_format, "auto: %d", auto_depth);
-  int depth = automatic ? auto_depth : s.bvh_depth;
+  // No tree: the grab rests at the left, off the "n/a" text.
+  int depth = !tree ? Settings::kBvhDepthRange.min : automatic ? auto_depth : s.bvh_depth;
   ImGui::BeginDisabled(automatic);
   if (ImGui::SliderInt("BVH depth", &depth, Settings::kBvhDepthRange.min,
                        Settings::kBvhDepthRange.max, depth_format, ImGuiSliderFlags_AlwaysClamp) &&
@@ -140,7 +141,8 @@ void stage_section(ViewerSession& session) {
     std::snprintf(leaf_format, sizeof leaf_format, "n/a for this structure");
   else if (s.leaf_size == kDefaultLeafSize)
     std::snprintf(leaf_format, sizeof leaf_format, "%d (default)", kDefaultLeafSize);
-  ImGui::SliderInt("leaf size", &s.leaf_size, Settings::kLeafSizeSliderRange.min,
+  int no_leaf = Settings::kLeafSizeSliderRange.min;
+  ImGui::SliderInt("leaf size", tree ? &s.leaf_size : &no_leaf, Settings::kLeafSizeSliderRange.min,
                    Settings::kLeafSizeSliderRange.max, leaf_format, ImGuiSliderFlags_AlwaysClamp);
   choice_radios("build", s.build, tracer::build_modes());
   ImGui::EndDisabled();
@@ -397,7 +399,11 @@ void display_section(DisplaySettings& display, const ViewerSession& session) {
     const auto& costs = session.shown_costs();
     const auto& values = display.heat_channel == CostChannel::boxes ? costs.boxes : costs.triangles;
     const uint32_t most = values.empty() ? 0 : *std::max_element(values.begin(), values.end());
-    ImGui::TextColored(kDimColour, "black 0 ... white %u (log scale)", most);
+    const tracer::AccelKind* structure = tracer::find_accel(session.request().accel);
+    if (structure && !structure->counts_traversal)
+      ImGui::TextColored(kDimColour, "n/a: %s does not count its tests", structure->name);
+    else
+      ImGui::TextColored(kDimColour, "black 0 ... white %u (log scale)", most);
   }
 }
 

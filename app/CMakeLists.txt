@@ -44,6 +44,8 @@ target_link_libraries(tracelab_bench PUBLIC tracelab_io)
 
 tracelab_layer(tracelab_viewer app/viewer
   viewer/accuracy_points.cpp
+  viewer/frame_comparison.cpp
+  viewer/image_difference.cpp
   viewer/orbit_camera.cpp
   viewer/view_reference.cpp
   viewer/viewer_session.cpp)
@@ -66,6 +68,8 @@ add_custom_command(
 # Calls GL but links no GL provider, so the GLFW window (libGL) and the
 # headless test (OSMesa) both use it.
 tracelab_layer(tracelab_display app/display
+  display/compare_display.cpp
+  display/compare_panel.cpp
   display/frame_texture.cpp
   display/image_pass.cpp
   display/shader_program.cpp

@@ -7,11 +7,15 @@
 //   and gamma 2.2 the bytes pass through untouched.
 //   heat-map mode: a pixel's traversal cost (boxes or triangles its rays
 //   tested), log scaled against the frame's largest, in false colour.
+//   split mode: colour mode, from u_image left of the divider and from
+//   u_second (B of the A/B comparison, the same size) right of it.
 uniform sampler2D u_image;
 uniform usampler2D u_cost;
+uniform sampler2D u_second;      // split mode: the right side's image
+uniform int u_split_x;           // split mode: the divider, pixels from the rectangle's left
 uniform ivec4 u_rect;            // x, y (window pixels, bottom-left origin), width, height
 uniform ivec2 u_texture_size;
-uniform int u_mode;              // 0: colour, 1: heat map
+uniform int u_mode;              // 0: colour, 1: heat map, 2: split
 uniform bool u_identity;         // exposure 0 and gamma 2.2: pass the bytes through
 uniform float u_exposure_scale;  // 2^exposure
 uniform float u_inverse_gamma;   // 1 / display gamma
@@ -41,7 +45,8 @@ void main() {
     frag_colour = vec4(heat_colour(log2(1.0 + cost) / u_cost_log_max), 1.0);
     return;
   }
-  vec4 c = texelFetch(u_image, texel, 0);
+  vec4 c = u_mode == 2 && p.x >= u_split_x ? texelFetch(u_second, texel, 0)
+                                           : texelFetch(u_image, texel, 0);
   if (u_identity) {
     frag_colour = c;
     return;

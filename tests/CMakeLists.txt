@@ -6,7 +6,7 @@
 #                          and the parallel octree and SAH builds only: the one
 #                          CI runs under ThreadSanitizer
 #   tracelab_app_tests     the app's layers that need no GL (viewer session,
-#                          chart points, stability scenarios)
+#                          chart points, A/B difference, stability scenarios)
 #   tracelab_cli_tests     runs the real `tracelab` executable (when it is built)
 # Each test shows up in ctest on its own through gtest_discover_tests.
 include(GoogleTest)
@@ -74,6 +74,8 @@ endif()
 # the bench's stability scenarios.
 if(TARGET tracelab_viewer)
   add_executable(tracelab_app_tests
+    frame_comparison_test.cpp
+    image_difference_test.cpp
     stability_test.cpp
     viewer_session_test.cpp)
   target_link_libraries(tracelab_app_tests PRIVATE

@@ -1,6 +1,8 @@
 #include "app/cli/view_command.h"
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "app/cli/render_command.h"
 #include "app/display/display_error.h"
@@ -20,6 +22,28 @@ void parse_window_size(const std::string& text, WindowOptions& window) {
     throw tracer::InputError("--window '" + text + "': expected WIDTHxHEIGHT, 64 to 16384 each");
   window.width = width;
   window.height = height;
+}
+
+// --compare's names: how the scripted run shows the frame against its view's reference.
+struct CompareChoice {
+  const char* name;
+  CompareMode mode;
+  bool showing_b;
+  const char* summary;
+};
+constexpr CompareChoice kCompareChoices[] = {
+    {"reference", CompareMode::toggle, true, "the reference instead of the frame"},
+    {"split", CompareMode::split, false, "the frame left, the reference right"},
+    {"diff", CompareMode::difference, false, "max |frame - reference| per pixel, false colour"},
+};
+
+std::string compare_help() {
+  std::string help =
+      "With --frames: show the frame against its view's reference (waits for the reference's "
+      "first pass):";
+  for (const CompareChoice& c : kCompareChoices)
+    help += std::string(" ") + c.name + " (" + c.summary + ")";
+  return help;
 }
 
 // No window: the same frame `tracelab render` makes, to the fallback PNG.
@@ -52,6 +76,10 @@ CLI::App* add_view_command(CLI::App& app, ViewCommand& command) {
                   "With --frames: save the traced image here (full resolution PNG)");
   sub->add_option("--window-shot", command.window_shot,
                   "With --frames: save the whole window, panel included, here");
+  std::vector<std::string> compare_names;
+  for (const CompareChoice& c : kCompareChoices) compare_names.emplace_back(c.name);
+  sub->add_option("--compare", command.compare, compare_help())
+      ->check(CLI::IsMember(compare_names));
   sub->add_option("--nice", command.render_nice,
                   "Nice increment of the render threads (0: equal to the UI thread)")
       ->check(CLI::Range(0, 19))
@@ -72,8 +100,17 @@ int run_view_command(ViewCommand& command) {
   if (command.frames == 0 && (!command.screenshot.empty() || !command.window_shot.empty()))
     throw tracer::InputError(
         "--screenshot and --window-shot need --frames N (in the window, press F12)");
+  if (command.frames == 0 && !command.compare.empty())
+    throw tracer::InputError(
+        "--compare needs --frames N (in the window, pick a mode at the bottom "
+        "of the panel)");
   WindowOptions window;
   parse_window_size(command.window_size, window);
+  for (const CompareChoice& c : kCompareChoices)
+    if (command.compare == c.name) {
+      window.compare = c.mode;
+      window.compare_showing_b = c.showing_b;
+    }
   window.frames = command.frames;
   window.accumulate = command.accumulate;
   window.screenshot = command.screenshot;

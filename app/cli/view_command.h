@@ -16,6 +16,7 @@ struct ViewCommand {
   bool accumulate = false;  // with --frames: N accumulated passes, not N renders of pass 0
   std::string screenshot;   // the traced image after the last frame (needs --frames)
   std::string window_shot;  // the whole window, panel included (needs --frames)
+  std::string compare;      // with --frames: reference, split or diff against the reference
   std::string window_size = "1280x800";
   std::string fallback_output = "tracelab.png";  // written when there is no display
   int render_nice = 5;                           // the tracer's threads yield to the UI thread

@@ -39,6 +39,7 @@ double ViewerDisplay::upload(const ViewerSession& session, const ViewerSession::
   } else {
     uploaded_heat_ = false;
   }
+  compare_.upload(session);
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
 }
@@ -51,15 +52,19 @@ PanelActions ViewerDisplay::draw(ViewerSession& session, int width, int height,
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
-  const PanelActions actions =
-      draw_viewer_panel(session, settings, layout_.panel, status, scene_field);
+  // The A/B controls take the column's bottom, the panel the rest.
+  ScreenRect panel = layout_.panel;
+  panel.height = std::max(0, panel.height - compare_panel_.height());
+  const PanelActions actions = draw_viewer_panel(session, settings, panel, status, scene_field);
+  compare_panel_.draw(compare_.comparison, session, layout_.panel, image_rect_);
   ImGui::Render();
 
   glViewport(0, 0, width, height);
   glDisable(GL_SCISSOR_TEST);
   glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  pass_.draw(texture_, image_rect_, height, settings, max_cost_);
+  if (!compare_.draw_image(pass_, texture_, image_rect_, height, settings))
+    pass_.draw(texture_, image_rect_, height, settings, max_cost_);
   glViewport(0, 0, width, height);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   return actions;

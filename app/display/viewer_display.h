@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "app/display/compare_display.h"
+#include "app/display/compare_panel.h"
 #include "app/display/display_settings.h"
 #include "app/display/frame_texture.h"
 #include "app/display/image_pass.h"
@@ -31,6 +33,8 @@ class ViewerDisplay {
 
   DisplaySettings settings;
   std::string scene_field;  // the panel's file field
+  // The A/B comparison (compare_panel.h): its mode, B, the divider, the scale.
+  FrameComparison& comparison() { return compare_.comparison; }
 
  private:
   FrameTexture texture_;
@@ -40,6 +44,8 @@ class ViewerDisplay {
   bool uploaded_heat_ = false;  // the cost texture holds the channel settings ask for
   CostChannel uploaded_channel_ = CostChannel::triangles;
   uint32_t max_cost_ = 0;
+  CompareDisplay compare_;
+  ComparePanel compare_panel_;
 };
 
 }  // namespace tracelab::display

@@ -212,6 +212,8 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     throw display::DisplayError("ImGui's GLFW/OpenGL3 backends did not start");
 
   display::ViewerDisplay viewer;
+  viewer.comparison().mode = options.compare;
+  viewer.comparison().showing_b = options.compare_showing_b;
   CameraControls camera;
   DrawRate draw_rate;
   display::PanelStatus status;
@@ -220,6 +222,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
   std::string window_shot_path;
   int redraw_frames = kSettleFrames;
   int frames_done = 0;
+  int ready_draws = 0;  // draws since the scripted run had all it waits for
   double last_draw = -1.0;
   double last_time = glfwGetTime();
   const double start_time = last_time;
@@ -273,15 +276,22 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
       else if (session.current_frame_complete() && ++frames_done < options.frames)
         session.restart(now);
     }
-    // With --accumulate the chart needs an error: the reference's first pass.
-    const bool reference_ready = !options.accumulate ||
+    // With --accumulate the chart needs an error: the reference's first pass;
+    // --compare needs it too, and the comparison of the frame with it.
+    const bool compared = options.compare == CompareMode::off || viewer.comparison().comparable() ||
+                          !session.reference().error().empty();
+    const bool reference_ready = (!options.accumulate && options.compare == CompareMode::off) ||
                                  session.reference().samples_per_pixel() > 0 ||
                                  !session.reference().error().empty();
-    const bool scripted_done = scripted && frames_done >= options.frames && reference_ready;
+    const bool scripted_ready =
+        scripted && frames_done >= options.frames && reference_ready && compared;
+    // ImGui sizes a window that grew (the comparison's rows) on the next
+    // draws: the shots wait for them.
+    const bool scripted_done = scripted_ready && ready_draws >= kSettleFrames;
 
     const bool changed = input.event_seen || update.rows || update.frame_finished ||
                          update.accuracy_changed || update.scene_changed || window_shot_pending ||
-                         scripted_done;
+                         scripted_ready;
     input.event_seen = false;
     if (changed) redraw_frames = std::max(redraw_frames, kSettleFrames);
     // While a frame renders, redraw at the busy pace for the progress bar.
@@ -294,6 +304,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     const display::PanelActions actions = viewer.draw(session, width, height, status);
     draw_rate.drew(now);
     ++draws;
+    if (scripted_ready) ++ready_draws;
     last_draw = now;
     --redraw_frames;
     if (actions.reset_camera) session.reset_camera();

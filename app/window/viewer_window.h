@@ -4,6 +4,7 @@
 // that draws only when something changed.
 #include <string>
 
+#include "app/viewer/frame_comparison.h"
 #include "app/viewer/viewer_session.h"
 
 namespace tracelab {
@@ -17,6 +18,11 @@ struct WindowOptions {
   bool accumulate = false;
   std::string screenshot;   // scripted: traced image path
   std::string window_shot;  // scripted: whole-window path
+  // The A/B comparison against the view's reference from the start (the
+  // scripted run also waits for the reference's first pass); showing_b: in
+  // toggle mode, the reference on screen.
+  CompareMode compare = CompareMode::off;
+  bool compare_showing_b = false;
 };
 
 // Why a window could not open ("" when it can): no display, no GL 3.3.

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "app/viewer/image_difference.h"
 #include "tests/test_scenes.h"
 #include "tracer/image/image.h"
 #include "tracer/render/stage_table.h"
@@ -306,6 +308,135 @@ TEST(ViewerOnDisplay, AccumulateSavesTheMeanOfThePasses) {
   const long differing = count_differing_pixels(shot, pass0);
   EXPECT_GT(differing, 0) << "the passes after the first added nothing";
   EXPECT_LT(differing, 64 * 48) << "the mean is not an image of the same frame";
+}
+
+// `compare --diff-image`: where two images differ, as the false-colour PNG,
+// on the scale printed.
+TEST(Cli, CompareWritesTheDifferenceImageOnItsScale) {
+  const tests::TempDir dir;
+  Image a(10, 6);
+  for (size_t i = 0; i < a.rgba.size(); ++i) a.rgba[i] = uint8_t(i % 4 == 3 ? 255 : 30 + i % 97);
+  Image b = a;
+  b.pixel(7, 2)[2] = uint8_t(a.pixel(7, 2)[2] + 51);  // 0.2 in display values
+  write_png(a, dir.file("a.png"));
+  write_png(b, dir.file("b.png"));
+  const auto pixel = [](const Image& image, int x, int y) {
+    return std::array<uint8_t, 3>{image.pixel(x, y)[0], image.pixel(x, y)[1], image.pixel(x, y)[2]};
+  };
+
+  CliResult run = run_tracelab(dir, {"compare", "a.png", "b.png", "--diff-image", "d.png"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(contains(run.out, "diff scale  0.200000 (max")) << run.out;
+  Image d = read_png(dir.file("d.png"));
+  ASSERT_EQ(d.width, 10);
+  ASSERT_EQ(d.height, 6);
+  EXPECT_EQ(pixel(d, 7, 2), tracelab::ramp_colour(1.0f));
+  for (int y = 0; y < 6; ++y)
+    for (int x = 0; x < 10; ++x)
+      if (x != 7 || y != 2) {
+        EXPECT_EQ(pixel(d, x, y), tracelab::ramp_colour(0.0f)) << x << "," << y;
+      }
+
+  run = run_tracelab(dir,
+                     {"compare", "a.png", "b.png", "--diff-image", "d.png", "--diff-scale", "0.4"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(contains(run.out, "diff scale  0.400000 (0.4")) << run.out;
+  d = read_png(dir.file("d.png"));
+  EXPECT_EQ(pixel(d, 7, 2), tracelab::ramp_colour(0.5f));
+
+  // One pixel of 60 is above the 99th percentile: the scale is the smallest one.
+  run = run_tracelab(dir,
+                     {"compare", "a.png", "b.png", "--diff-image", "d.png", "--diff-scale", "p99"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(contains(run.out, "(p99")) << run.out;
+}
+
+TEST(Cli, CompareRejectsBadDiffFlags) {
+  const tests::TempDir dir;
+  write_png(Image(4, 4), dir.file("a.png"));
+  write_png(Image(4, 5), dir.file("tall.png"));
+  for (const char* scale : {"0", "-1", "1.5", "abc", "nan", ""})
+    expect_input_error(run_tracelab(dir, {"compare", "a.png", "a.png", "--diff-image", "d.png",
+                                          "--diff-scale", scale}),
+                       {"--diff-scale"});
+  expect_input_error(run_tracelab(dir, {"compare", "a.png", "a.png", "--diff-scale", "max"}),
+                     {"--diff-scale", "--diff-image"});
+  expect_input_error(run_tracelab(dir, {"compare", "a.png", "tall.png", "--diff-image", "d.png"}),
+                     {"differ in size"});
+  EXPECT_FALSE(std::filesystem::exists(dir.file("d.png")));
+}
+
+TEST(Cli, ViewRejectsCompareWithoutFramesAndUnknownModes) {
+  const tests::TempDir dir;
+  expect_input_error(run_tracelab(dir, {"view", "--compare", "split"}, kNoDisplay),
+                     {"--compare", "--frames"});
+  expect_input_error(
+      run_tracelab(dir, {"view", "--frames", "1", "--compare", "sideways"}, kNoDisplay),
+      {"--compare", "sideways"});
+}
+
+// --compare in a scripted run against the reference `render --reference`
+// cached for this view: split shows the frame left of the divider and the
+// reference right of it, pixel for pixel; diff shows their false-colour
+// difference, as `compare --diff-image` writes it (within the rounding of
+// the reference to 8 bits there).
+TEST(ViewerOnDisplay, CompareShowsTheFrameAgainstItsCachedReference) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (CI runs this under xvfb-run)";
+  const tests::TempDir dir;
+  const std::string env = "env TRACELAB_CACHE_DIR=" + shell_quoted(dir.file("cache"));
+  // The window's image area is 640 - 320 (the panel) by 360: the frame fills it exactly.
+  const std::vector<std::string> flags = {
+      tests::scene_path("tests/cube.obj"), "--width", "320", "--height", "360", "--threads", "2"};
+  const auto with_flags = [&](std::vector<std::string> args) {
+    args.insert(args.end(), flags.begin(), flags.end());
+    return args;
+  };
+  ASSERT_EQ(
+      run_tracelab(dir, with_flags({"render", "--reference", "-o", "ref.png"}), env).exit_code, 0);
+  CliResult run =
+      run_tracelab(dir,
+                   with_flags({"view", "--frames", "1", "--window", "640x360", "--compare", "split",
+                               "--screenshot", "a.png", "--window-shot", "split.png"}),
+                   env);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  run = run_tracelab(dir,
+                     with_flags({"view", "--frames", "1", "--window", "640x360", "--compare",
+                                 "diff", "--window-shot", "diff.png"}),
+                     env);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ASSERT_EQ(run_tracelab(dir, {"compare", "a.png", "ref.png", "--diff-image", "d.png"}).exit_code,
+            0);
+
+  const Image a = read_png(dir.file("a.png"));
+  const Image reference = read_png(dir.file("ref.png"));
+  const Image split = read_png(dir.file("split.png"));
+  ASSERT_EQ(a.width, 320);
+  ASSERT_EQ(split.width, 640);
+  ASSERT_EQ(split.height, 360);
+  ASSERT_GT(count_differing_pixels(a, reference), 0) << "a 1 spp frame equals its reference";
+  constexpr int kLabelRows = 30, kPanel = 320, kDivider = 160;
+  long wrong_left = 0, wrong_right = 0;
+  for (int y = kLabelRows; y < 360; ++y)
+    for (int x = 0; x < 320; ++x) {
+      if (std::abs(x - kDivider) <= 2) continue;
+      const Image& want = x < kDivider ? a : reference;
+      if (!std::equal(want.pixel(x, y), want.pixel(x, y) + 3, split.pixel(kPanel + x, y)))
+        ++(x < kDivider ? wrong_left : wrong_right);
+    }
+  EXPECT_EQ(wrong_left, 0) << "left of the divider is not the frame";
+  EXPECT_EQ(wrong_right, 0) << "right of the divider is not the cached reference";
+
+  const Image diff = read_png(dir.file("diff.png"));
+  const Image expected = read_png(dir.file("d.png"));
+  long far = 0, total = 0;
+  for (int y = kLabelRows; y < 360; ++y)
+    for (int x = 0; x < 320; ++x, ++total)
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(int(diff.pixel(kPanel + x, y)[c]) - int(expected.pixel(x, y)[c])) > 8) {
+          ++far;
+          break;
+        }
+  EXPECT_LT(far, total / 100) << "the window's difference is not the frame's against its reference";
 }
 
 TEST(Cli, RejectsNegativeWidth) {

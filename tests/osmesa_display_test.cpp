@@ -11,7 +11,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -23,6 +25,8 @@
 #include "app/display/viewer_display.h"
 #include "app/display/viewer_panel.h"
 #include "app/io/reference_images.h"
+#include "app/viewer/frame_comparison.h"
+#include "app/viewer/image_difference.h"
 #include "app/viewer/viewer_session.h"
 #include "tests/test_scenes.h"
 #include "tracer/base/error.h"
@@ -265,6 +269,116 @@ TEST_F(OsmesaDisplay, ResizeRendersAtTheNewSizeAndKeepsBothAreasRight) {
   EXPECT_EQ(rect.width, 1100 - display::kPanelWidth);
   EXPECT_EQ(rect.height, (1100 - display::kPanelWidth) / 2);
   EXPECT_EQ(rect.y, (640 - rect.height) / 2);
+}
+
+// B for the A/B tests: a copy of the frame on screen, of its view, that the
+// test then alters where it wants a difference.
+PinnedFrame pinned_copy(const ViewerSession& session, tracer::Image image) {
+  PinnedFrame b;
+  b.image = std::move(image);
+  b.label = "test";
+  b.view = view_of(session.request());
+  b.scene_path = session.scene_path();
+  b.scene = session.scene();
+  return b;
+}
+
+// Rows at the image's top hold the comparison's labels (ImGui draws them
+// over the image); the pixel checks start below them.
+constexpr int kLabelRows = 30;
+
+// The difference view shows the CPU's false colours exactly: B differs from
+// A at two known pixels, by 60 and by 30 in one channel, so on the "max"
+// scale the first is the ramp's top and everything else its bottom but the
+// second.
+TEST_F(OsmesaDisplay, DifferenceViewShowsTheFalseColourOfAKnownDifference) {
+  session_->accumulate = false;  // A stays the frame B was copied from
+  window_->frames_until_complete(*session_, *display_);
+  const tracer::Image& a = session_->shown_image();
+  tracer::Image b = a;
+  const auto alter = [&](int x, int y, int by) {
+    uint8_t& green = b.pixel(x, y)[1];
+    green = uint8_t(green >= by ? green - by : green + by);
+  };
+  alter(200, 240, 60);
+  alter(300, 100, 30);
+  FrameComparison& comparison = display_->comparison();
+  comparison.pin(pinned_copy(*session_, b));
+  comparison.source = CompareSource::pinned;
+  comparison.mode = CompareMode::difference;
+  window_->frame(*session_, *display_, 10.0);
+  window_->frame(*session_, *display_, 10.016);
+  window_->dump("osmesa-difference");
+  ASSERT_TRUE(comparison.comparable()) << comparison.reason();
+  EXPECT_NEAR(comparison.shown_scale(), 60.0f / 255.0f, 1e-6f);
+  const display::ScreenRect& rect = display_->image_rect();
+  ASSERT_EQ(rect.width, a.width);
+  const tracer::Image& colours = comparison.difference_colours();
+  long wrong = 0;
+  for (int y = kLabelRows; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      if (!std::equal(colours.pixel(x, y), colours.pixel(x, y) + 3,
+                      window_->pixel(rect.x + x, rect.y + y)))
+        ++wrong;
+  EXPECT_EQ(wrong, 0) << "the screen is not the false-colour difference";
+  const auto shown = [&](int x, int y) {
+    const uint8_t* p = window_->pixel(rect.x + x, rect.y + y);
+    return std::array<uint8_t, 3>{p[0], p[1], p[2]};
+  };
+  EXPECT_EQ(shown(200, 240), ramp_colour(1.0f));
+  EXPECT_EQ(shown(300, 100), ramp_colour(30.0f / 60.0f));
+  EXPECT_EQ(shown(201, 240), ramp_colour(0.0f));
+  EXPECT_EQ(shown(10, 400), ramp_colour(0.0f));
+  EXPECT_GT(text_rows_in(*window_, display_->layout().panel), 60);
+}
+
+// Split: A's pixels left of the divider, B's right of it, exactly; a pinned
+// B of another view is not compared, and A shows alone.
+TEST_F(OsmesaDisplay, SplitShowsALeftOfTheDividerAndBRightOfIt) {
+  session_->accumulate = false;  // A stays the frame B was copied from
+  window_->frames_until_complete(*session_, *display_);
+  const tracer::Image a = session_->shown_image();
+  tracer::Image b = a;
+  for (size_t i = 0; i < b.rgba.size(); ++i)
+    if (i % 4 != 3) b.rgba[i] = uint8_t(255 - b.rgba[i]);  // the negative: differs everywhere
+  FrameComparison& comparison = display_->comparison();
+  comparison.pin(pinned_copy(*session_, b));
+  comparison.source = CompareSource::pinned;
+  comparison.mode = CompareMode::split;
+  const display::ScreenRect& rect = display_->image_rect();
+  for (const float split : {0.5f, 0.25f}) {
+    comparison.split = split;
+    window_->frame(*session_, *display_, 10.0);
+    window_->frame(*session_, *display_, 10.016);
+    window_->dump("osmesa-split");
+    ASSERT_TRUE(comparison.comparable()) << comparison.reason();
+    const int divider = display::split_pixel(split, rect);
+    EXPECT_EQ(divider, int(std::lround(split * float(rect.width))));
+    long wrong_left = 0, wrong_right = 0;
+    for (int y = kLabelRows; y < a.height; ++y)
+      for (int x = 0; x < a.width; ++x) {
+        if (std::abs(x - divider) <= 2) continue;  // the divider's line
+        const tracer::Image& want = x < divider ? a : b;
+        if (!std::equal(want.pixel(x, y), want.pixel(x, y) + 3,
+                        window_->pixel(rect.x + x, rect.y + y)))
+          ++(x < divider ? wrong_left : wrong_right);
+      }
+    EXPECT_EQ(wrong_left, 0) << "left of the divider is not A (split " << split << ")";
+    EXPECT_EQ(wrong_right, 0) << "right of the divider is not B (split " << split << ")";
+  }
+
+  session_->editable_camera().eye.x += 0.3f;
+  window_->frames_until_complete(*session_, *display_);
+  EXPECT_FALSE(comparison.comparable());
+  EXPECT_NE(comparison.reason().find("another camera"), std::string::npos) << comparison.reason();
+  const tracer::Image& moved = session_->shown_image();
+  long not_a = 0;
+  for (int y = kLabelRows; y < moved.height; ++y)
+    for (int x = 0; x < moved.width; ++x)
+      if (!std::equal(moved.pixel(x, y), moved.pixel(x, y) + 3,
+                      window_->pixel(rect.x + x, rect.y + y)))
+        ++not_a;
+  EXPECT_EQ(not_a, 0) << "a pair that does not compare shows A alone";
 }
 
 // The panel draws the chart: once a point has its error, its dot (the

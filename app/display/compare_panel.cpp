@@ -74,8 +74,9 @@ void label(ImDrawList* draw, float x, float y, const char* text, bool right, ImU
 
 }  // namespace
 
-void ComparePanel::draw(FrameComparison& comparison, const ViewerSession& session,
-                        const ScreenRect& column, const ScreenRect& image) {
+int ComparePanel::draw(FrameComparison& comparison, const ViewerSession& session,
+                       const ScreenRect& column, const ScreenRect& image) {
+  int height = 0;
   const float width = float(column.width);
   ImGui::SetNextWindowPos(ImVec2(float(column.x), float(column.y + column.height)),
                           ImGuiCond_Always, ImVec2(0.0f, 1.0f));
@@ -104,8 +105,8 @@ void ComparePanel::draw(FrameComparison& comparison, const ViewerSession& sessio
     if (comparison.mode != CompareMode::off && comparison.comparable()) {
       const tracer::ImageError& e = comparison.error();
       if (std::isfinite(e.psnr_db))
-        ImGui::Text("RMSE %.5f (%.1f dB), %.2f%% of pixels differ", e.rmse, e.psnr_db,
-                    100.0 * e.differing_share());
+        ImGui::Text("RMSE %.5f (%.1f dB), %ld of %ld pixels differ", e.rmse, e.psnr_db,
+                    e.differing_pixels, e.pixels);
       else
         ImGui::Text("RMSE 0: identical");
     }
@@ -128,10 +129,11 @@ void ComparePanel::draw(FrameComparison& comparison, const ViewerSession& sessio
       }
     }
     ImGui::PopItemWidth();
-    height_ = int(std::ceil(ImGui::GetWindowHeight()));
+    height = std::clamp(int(std::ceil(ImGui::GetWindowHeight())), 0, column.height);
   }
   ImGui::End();
   overlay(comparison, image);
+  return height;
 }
 
 void ComparePanel::overlay(FrameComparison& comparison, const ScreenRect& image) {

@@ -13,16 +13,14 @@ namespace tracelab::display {
 
 class ComparePanel {
  public:
-  // column: the panel's whole column (this takes its bottom); image: where the image is.
-  void draw(FrameComparison& comparison, const ViewerSession& session, const ScreenRect& column,
-            const ScreenRect& image);
-  // Pixels of the column's bottom the controls took last time (the panel gets the rest).
-  int height() const { return height_; }
+  // column: the panel's whole column; image: where the image is. Returns
+  // the pixels of the column's bottom the controls took (the panel gets the rest).
+  int draw(FrameComparison& comparison, const ViewerSession& session, const ScreenRect& column,
+           const ScreenRect& image);
 
  private:
   void overlay(FrameComparison& comparison, const ScreenRect& image);
 
-  int height_ = 60;  // until the first draw measured it
   bool dragging_divider_ = false;
 };
 

@@ -52,11 +52,10 @@ PanelActions ViewerDisplay::draw(ViewerSession& session, int width, int height,
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
-  // The A/B controls take the column's bottom, the panel the rest.
+  // The A/B controls first: they take the column's bottom, the panel the rest.
   ScreenRect panel = layout_.panel;
-  panel.height = std::max(0, panel.height - compare_panel_.height());
+  panel.height -= compare_panel_.draw(compare_.comparison, session, layout_.panel, image_rect_);
   const PanelActions actions = draw_viewer_panel(session, settings, panel, status, scene_field);
-  compare_panel_.draw(compare_.comparison, session, layout_.panel, image_rect_);
   ImGui::Render();
 
   glViewport(0, 0, width, height);

@@ -23,8 +23,9 @@ std::string view_change(const PinnedFrame& b, const void* scene, const tracer::R
   return "other lights or shading settings";
 }
 
+// As tracer::encode_channel rounds, so a reference the CLI saved as PNG has these bytes.
 uint8_t to_byte(float display_value) {
-  return uint8_t(std::lround(std::fmin(std::fmax(display_value, 0.0f), 1.0f) * 255.0f));
+  return uint8_t(std::fmin(std::fmax(display_value, 0.0f), 1.0f) * 255.0f + 0.5f);
 }
 
 tracer::Image to_bytes(const tracer::DisplayImage& image) {

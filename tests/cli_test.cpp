@@ -399,6 +399,7 @@ TEST(ViewerOnDisplay, CompareShowsTheFrameAgainstItsCachedReference) {
                                "--screenshot", "a.png", "--window-shot", "split.png"}),
                    env);
   ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(contains(run.out, "compared with reference (256 spp, complete)")) << run.out;
   run = run_tracelab(dir,
                      with_flags({"view", "--frames", "1", "--window", "640x360", "--compare",
                                  "diff", "--window-shot", "diff.png"}),

@@ -333,6 +333,15 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
         std::printf("tracelab view: %d spp in %d passes; reference %d spp\n",
                     session.accumulated_spp(), session.passes(),
                     session.reference().samples_per_pixel());
+      if (options.compare != CompareMode::off) {
+        const FrameComparison& compared_with = viewer.comparison();
+        if (compared_with.comparable())
+          std::printf("tracelab view: compared with %s: RMSE %.6f, ramp top %.6f\n",
+                      compared_with.b_label().c_str(), compared_with.error().rmse,
+                      compared_with.shown_scale());
+        else
+          std::printf("tracelab view: not compared: %s\n", compared_with.reason().c_str());
+      }
       if (!message.empty()) std::printf("%s\n", message.c_str());
       const bool failed = message.find("cannot") != std::string::npos;
       glfwSwapBuffers(window);

@@ -381,6 +381,67 @@ TEST_F(OsmesaDisplay, SplitShowsALeftOfTheDividerAndBRightOfIt) {
   EXPECT_EQ(not_a, 0) << "a pair that does not compare shows A alone";
 }
 
+// The mouse and the key, as ImGui sees them: a left press on the divider
+// drags it, one elsewhere does not; Tab shows B whole, and Tab again A.
+TEST_F(OsmesaDisplay, LeftDragMovesTheDividerAndTabFlipsAAndB) {
+  session_->accumulate = false;
+  window_->frames_until_complete(*session_, *display_);
+  const tracer::Image a = session_->shown_image();
+  tracer::Image b = a;
+  for (size_t i = 0; i < b.rgba.size(); ++i)
+    if (i % 4 != 3) b.rgba[i] = uint8_t(255 - b.rgba[i]);
+  FrameComparison& comparison = display_->comparison();
+  comparison.pin(pinned_copy(*session_, b));
+  comparison.source = CompareSource::pinned;
+  comparison.mode = CompareMode::split;
+  comparison.split = 0.5f;
+  const display::ScreenRect rect = display_->image_rect();
+  ImGuiIO& io = ImGui::GetIO();
+  double now = 10.0;
+  const auto mouse = [&](float share, bool down) {
+    io.MousePos =
+        ImVec2(float(rect.x) + share * float(rect.width), float(rect.y + rect.height / 2));
+    io.MouseDown[0] = down;
+    window_->frame(*session_, *display_, now += 0.016);
+  };
+  mouse(0.5f, false);
+  mouse(0.5f, true);  // press on the divider
+  mouse(0.4f, true);
+  mouse(0.25f, true);
+  mouse(0.25f, false);
+  EXPECT_NEAR(comparison.split, 0.25f, 1.0f / float(rect.width));
+  mouse(0.8f, true);  // a press away from it leaves it where it is
+  mouse(0.6f, true);
+  mouse(0.6f, false);
+  EXPECT_NEAR(comparison.split, 0.25f, 1.0f / float(rect.width));
+
+  constexpr int kTab = 9;  // any index: the platform backend would map GLFW's
+  io.KeyMap[ImGuiKey_Tab] = kTab;
+  const auto tab = [&] {
+    io.KeysDown[kTab] = true;
+    window_->frame(*session_, *display_, now += 0.016);
+    io.KeysDown[kTab] = false;
+    window_->frame(*session_, *display_, now += 0.016);
+  };
+  const auto shows = [&](const tracer::Image& image) {
+    long wrong = 0;
+    for (int y = kLabelRows; y < image.height; y += 7)
+      for (int x = 0; x < image.width; x += 5)
+        if (!std::equal(image.pixel(x, y), image.pixel(x, y) + 3,
+                        window_->pixel(rect.x + x, rect.y + y)))
+          ++wrong;
+    return wrong == 0;
+  };
+  tab();
+  EXPECT_EQ(comparison.mode, CompareMode::toggle);
+  EXPECT_TRUE(comparison.showing_b);
+  EXPECT_TRUE(shows(b)) << "Tab shows B whole";
+  tab();
+  EXPECT_FALSE(comparison.showing_b);
+  EXPECT_TRUE(shows(a)) << "Tab again shows A";
+  io.KeyMap[ImGuiKey_Tab] = -1;
+}
+
 // The panel draws the chart: once a point has its error, its dot (the
 // configuration on screen's orange) is in the panel.
 TEST(ViewerPanel, SpeedVsAccuracyChartDrawsTheMeasuredPoint) {

@@ -39,9 +39,10 @@ double ViewerDisplay::upload(const ViewerSession& session, const ViewerSession::
   } else {
     uploaded_heat_ = false;
   }
-  compare_.upload(session);
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
+  const double upload_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  compare_.upload(session);  // its own work, not the frame's upload the panel times
+  return upload_ms;
 }
 
 PanelActions ViewerDisplay::draw(ViewerSession& session, int width, int height,

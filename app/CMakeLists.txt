@@ -45,6 +45,8 @@ target_link_libraries(tracelab_bench PUBLIC tracelab_io)
 tracelab_layer(tracelab_viewer app/viewer
   viewer/accuracy_points.cpp
   viewer/draw_rate.cpp
+  viewer/frame_comparison.cpp
+  viewer/image_difference.cpp
   viewer/orbit_camera.cpp
   viewer/plot_scale.cpp
   viewer/view_reference.cpp
@@ -68,6 +70,8 @@ add_custom_command(
 # Calls GL but links no GL provider, so the GLFW window (libGL) and the
 # headless test (OSMesa) both use it.
 tracelab_layer(tracelab_display app/display
+  display/compare_display.cpp
+  display/compare_panel.cpp
   display/elided_text.cpp
   display/frame_texture.cpp
   display/image_pass.cpp

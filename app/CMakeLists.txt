@@ -21,6 +21,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 tracelab_layer(tracelab_io app/io
   io/ray_tree_json.cpp
+  io/ray_tree_text.cpp
   io/reference_images.cpp
   io/scene_files.cpp
   io/stats_json.cpp)
@@ -45,6 +46,8 @@ target_link_libraries(tracelab_bench PUBLIC tracelab_io)
 tracelab_layer(tracelab_viewer app/viewer
   viewer/accuracy_points.cpp
   viewer/orbit_camera.cpp
+  viewer/pixel_inspector.cpp
+  viewer/structure_boxes.cpp
   viewer/view_reference.cpp
   viewer/viewer_session.cpp)
 target_link_libraries(tracelab_viewer PUBLIC tracelab_io)
@@ -52,7 +55,9 @@ target_link_libraries(tracelab_viewer PUBLIC tracelab_io)
 # shaders/*.vert|frag become string literals in shader_sources.cpp.
 set(TRACELAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/image.vert
-  ${PROJECT_SOURCE_DIR}/shaders/image.frag)
+  ${PROJECT_SOURCE_DIR}/shaders/image.frag
+  ${PROJECT_SOURCE_DIR}/shaders/lines.vert
+  ${PROJECT_SOURCE_DIR}/shaders/lines.frag)
 set(shader_sources_cpp ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
 string(REPLACE ";" "|" shader_list "${TRACELAB_SHADERS}")  # one argument on the command line
 add_custom_command(
@@ -67,7 +72,10 @@ add_custom_command(
 # headless test (OSMesa) both use it.
 tracelab_layer(tracelab_display app/display
   display/frame_texture.cpp
+  display/box_overlay.cpp
   display/image_pass.cpp
+  display/inspector_panel.cpp
+  display/line_pass.cpp
   display/shader_program.cpp
   display/viewer_display.cpp
   display/viewer_panel.cpp
@@ -84,7 +92,9 @@ target_link_libraries(tracelab_window PUBLIC tracelab_display PRIVATE glfw OpenG
 tracelab_layer(tracelab_cli app/cli
   cli/bench_command.cpp
   cli/compare_command.cpp
+  cli/depth_range_option.cpp
   cli/inspect_command.cpp
+  cli/pixel_option.cpp
   cli/render_command.cpp
   cli/render_options.cpp
   cli/view_command.cpp)

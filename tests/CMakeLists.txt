@@ -39,6 +39,7 @@ add_executable(tracelab_tests
   stage_parity_test.cpp
   triangle_box_overlap_test.cpp
   triangle_intersect8_test.cpp
+  tree_boxes_test.cpp
   triangle_test.cpp
   wide_bvh_test.cpp
 )
@@ -74,6 +75,7 @@ endif()
 # the bench's stability scenarios.
 if(TARGET tracelab_viewer)
   add_executable(tracelab_app_tests
+    pixel_inspector_test.cpp
     stability_test.cpp
     viewer_session_test.cpp)
   target_link_libraries(tracelab_app_tests PRIVATE

@@ -168,6 +168,34 @@ TEST(Cli, InspectRejectsBadPixels) {
   expect_input_error(run_tracelab(dir, {"inspect"}), {"--pixel"});
 }
 
+// view's --inspect parses as inspect's --pixel does, naming its own flag;
+// --overlay-depth takes A..B.
+TEST(Cli, ViewRejectsBadInspectAndOverlayDepth) {
+  const tests::TempDir dir;
+  for (const char* pixel : {"5", "1.5,2", "a,b", "1,2,3", ",", "1,", "+1,2", " 1,2", "inf,0"}) {
+    SCOPED_TRACE(std::string("--inspect '") + pixel + "'");
+    expect_input_error(run_tracelab(dir, {"view", "--frames", "1", "--inspect", pixel}),
+                       {"--inspect", "expected two integers X,Y"});
+  }
+  expect_input_error(run_tracelab(dir, {"view", "--frames", "1", "--inspect", "64,3", "--width",
+                                        "64", "--height", "48"}),
+                     {"--inspect 64,3 is outside the 64x48 image"});
+  expect_input_error(run_tracelab(dir, {"view", "--inspect", "1,1"}), {"--inspect", "--frames"});
+  for (const char* depth :
+       {"3", "1..", "..2", "a..b", "3..1", "=-1..2", "0..65", "0...2", "1.5..2", "0..2x"}) {
+    SCOPED_TRACE(std::string("--overlay-depth '") + depth + "'");
+    const std::string flag = depth[0] == '=' ? std::string("--overlay-depth") + depth : "";
+    std::vector<std::string> args = {"view", "--frames", "1"};
+    if (flag.empty()) {
+      args.push_back("--overlay-depth");
+      args.push_back(depth);
+    } else {
+      args.push_back(flag);
+    }
+    expect_input_error(run_tracelab(dir, args), {"--overlay-depth", "A..B"});
+  }
+}
+
 TEST(Cli, RejectsZeroThreads) {
   const tests::TempDir dir;
   expect_input_error(run_tracelab(dir, {"render", "--threads", "0"}), {"--threads"});
@@ -263,6 +291,50 @@ TEST(ViewerOnDisplay, ScreenshotEqualsRenderAndTheWindowShowsIt) {
     for (int x = 0; x < panel; ++x)
       if (window.pixel(x, y)[0] > 200 && window.pixel(x, y)[1] > 200) ++bright_in_panel;
   EXPECT_GT(bright_in_panel, 2000);
+}
+
+// --inspect and --overlay-depth in a real window: the marker's green sits on
+// the inspected pixel and the overlay's depth colours are on the image; a
+// run without them shows neither colour.
+long count_colour(const Image& image, int x0, int y0, int x1, int y1, const uint8_t (&rgb)[3]) {
+  long n = 0;
+  for (int y = std::max(y0, 0); y < std::min(y1, image.height); ++y)
+    for (int x = std::max(x0, 0); x < std::min(x1, image.width); ++x)
+      if (std::equal(rgb, rgb + 3, image.pixel(x, y))) ++n;
+  return n;
+}
+
+TEST(ViewerOnDisplay, InspectMarksThePixelAndOverlayDrawsTheBoxes) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (CI runs this under xvfb-run)";
+  const tests::TempDir dir;
+  const std::vector<std::string> flags = {"--frames", "1",        "--width",   "320",
+                                          "--height", "240",      "--threads", "2",
+                                          "--stage",  "sah-tiles"};
+  std::vector<std::string> with = {"view", "--inspect",     "100,200", "--overlay-depth",
+                                   "0..2", "--window-shot", "with.png"};
+  with.insert(with.end(), flags.begin(), flags.end());
+  const CliResult run = run_tracelab(dir, with);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::vector<std::string> without = {"view", "--window-shot", "without.png"};
+  without.insert(without.end(), flags.begin(), flags.end());
+  ASSERT_EQ(run_tracelab(dir, without).exit_code, 0);
+  const Image shot = read_png(dir.file("with.png"));
+  const Image plain = read_png(dir.file("without.png"));
+  // The 320x240 frame letterboxed into the 890x800 image area right of the panel.
+  const int area_x = 390, area_width = 1280 - 390;
+  const int rect_height = area_width * 240 / 320, rect_y = (800 - rect_height) / 2;
+  const int cx = area_x + int((100 + 0.5) * area_width / 320);
+  const int cy = rect_y + int((200 + 0.5) * rect_height / 240);  // below the Inspector
+  const uint8_t green[3] = {0, 255, 0};
+  EXPECT_GT(count_colour(shot, cx - 16, cy - 16, cx + 17, cy + 17, green), 20)
+      << "no marker around (" << cx << ", " << cy << ")";
+  EXPECT_EQ(count_colour(plain, area_x, 0, 1280, 800, green), 0);
+  const uint8_t root_blue[3] = {40, 110, 255};   // depth_colour(0, 0, 2)
+  const uint8_t deepest_red[3] = {255, 50, 40};  // depth_colour(2, 0, 2)
+  EXPECT_GT(count_colour(shot, area_x, 0, 1280, 800, root_blue), 100);
+  EXPECT_GT(count_colour(shot, area_x, 0, 1280, 800, deepest_red), 100);
+  EXPECT_EQ(count_colour(plain, area_x, 0, 1280, 800, root_blue), 0);
+  EXPECT_EQ(count_colour(plain, area_x, 0, 1280, 800, deepest_red), 0);
 }
 
 TEST(ViewerOnDisplay, FixedResolutionScreenshotEqualsRender) {

@@ -20,12 +20,15 @@
 #include <vector>
 
 #include "app/display/gl_api.h"  // first: the GL prototypes, before osmesa.h includes gl.h
+#include "app/display/inspector_panel.h"
 #include "app/display/viewer_display.h"
 #include "app/display/viewer_panel.h"
 #include "app/io/reference_images.h"
 #include "app/viewer/viewer_session.h"
 #include "tests/test_scenes.h"
 #include "tracer/base/error.h"
+#include "tracer/geometry/camera.h"
+#include "tracer/render/pixel_inspection.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
 
@@ -265,6 +268,109 @@ TEST_F(OsmesaDisplay, ResizeRendersAtTheNewSizeAndKeepsBothAreasRight) {
   EXPECT_EQ(rect.width, 1100 - display::kPanelWidth);
   EXPECT_EQ(rect.height, (1100 - display::kPanelWidth) / 2);
   EXPECT_EQ(rect.y, (640 - rect.height) / 2);
+}
+
+// Pixels of exactly this colour in rect.
+long count_colour(const HeadlessDisplay& window, const display::ScreenRect& rect,
+                  const display::Colour& c) {
+  long n = 0;
+  for (int y = rect.y; y < rect.y + rect.height; ++y)
+    for (int x = rect.x; x < rect.x + rect.width; ++x) {
+      const uint8_t* p = window.pixel(x, y);
+      if (p[0] == c.r && p[1] == c.g && p[2] == c.b) ++n;
+    }
+  return n;
+}
+
+// The BVH overlay: the root's 12 edges, projected with the frame's camera,
+// are drawn in the root's depth colour where they project; off, that colour
+// is nowhere on the image.
+TEST_F(OsmesaDisplay, BvhOverlayDrawsTheRootsEdgesWhereTheyProject) {
+  session_->settings.accel = "sah";
+  window_->frames_until_complete(*session_, *display_);
+  const display::ScreenRect rect = display_->image_rect();
+  const display::Colour root = display::depth_colour(0, 0, 0);
+  EXPECT_EQ(count_colour(*window_, rect, root), 0) << "the overlay's colour with the overlay off";
+
+  display_->see_why.overlay.boxes = true;
+  display_->see_why.overlay.min_depth = 0;
+  display_->see_why.overlay.max_depth = 0;
+  window_->frame(*session_, *display_, 10.0);  // starts the listing
+  display_->see_why.tree.wait();
+  window_->frame(*session_, *display_, 10.1);
+  ASSERT_TRUE(display_->see_why.tree.has_tree());
+  ASSERT_FALSE(display_->see_why.tree.boxes().boxes.empty());
+  window_->dump("osmesa-overlay");
+  const tracer::RenderSettings& frame = session_->request();
+  const tracer::Camera camera(session_->shown_camera(), frame.width, frame.height);
+  const glm::mat4 m = camera.world_to_clip(1e-3f);
+  const tracer::Aabb box = display_->see_why.tree.boxes().boxes[0].box;
+  int visible = 0, found = 0;
+  for (int from = 0; from < 8; ++from)
+    for (int bit = 1; bit < 8; bit <<= 1) {
+      if (from & bit) continue;
+      const auto corner = [&](int b) {
+        return glm::vec3(b & 1 ? box.hi.x : box.lo.x, b & 2 ? box.hi.y : box.lo.y,
+                         b & 4 ? box.hi.z : box.lo.z);
+      };
+      const glm::vec4 clip = m * glm::vec4(0.5f * (corner(from) + corner(from | bit)), 1.0f);
+      if (clip.w <= 0.0f || clip.z < -clip.w) continue;
+      const float px = (clip.x / clip.w + 1.0f) * 0.5f * float(rect.width);
+      const float py = (1.0f - clip.y / clip.w) * 0.5f * float(rect.height);
+      if (px < 2 || py < 2 || px > float(rect.width - 3) || py > float(rect.height - 3)) continue;
+      ++visible;
+      const display::ScreenRect near{rect.x + int(px) - 2, rect.y + int(py) - 2, 5, 5};
+      if (count_colour(*window_, near, root) > 0) ++found;
+    }
+  ASSERT_GE(visible, 3) << "the root's edges should be on screen";
+  EXPECT_EQ(found, visible) << "edges whose midpoint shows no line";
+  EXPECT_GT(count_colour(*window_, rect, root), 200);
+
+  display_->see_why.overlay.boxes = false;
+  window_->frame(*session_, *display_, 10.2);
+  EXPECT_EQ(count_colour(*window_, rect, root), 0);
+}
+
+// A click on the image inspects the pixel under it: the inspection is that
+// pixel's (what tracelab inspect computes), the Inspector window draws its
+// table over the image, and the marker's green sits on the pixel.
+TEST_F(OsmesaDisplay, ClickInspectsThePixelDrawsTheTableAndMarksIt) {
+  window_->frames_until_complete(*session_, *display_);
+  const display::ScreenRect rect = display_->image_rect();
+  EXPECT_EQ(count_colour(*window_, rect, display::kMarkerColour), 0);
+  EXPECT_FALSE(display_->inspect_at(*session_, rect.x - 5.0, rect.y + 5.0)) << "on the panel";
+  const double wx = rect.x + 150.25, wy = rect.y + 320.75;  // below the Inspector
+  ASSERT_TRUE(display_->inspect_at(*session_, wx, wy));
+  EXPECT_TRUE(display_->see_why.inspector.busy());
+  window_->frame(*session_, *display_, 10.0);  // "inspecting..."
+  display_->see_why.inspector.wait();
+  window_->frame(*session_, *display_, 10.1);
+  window_->frame(*session_, *display_, 10.2);
+  window_->frame(*session_, *display_, 10.3);
+  window_->dump("osmesa-inspector");
+  const auto& result = display_->see_why.inspector.result();
+  ASSERT_TRUE(result.has_value()) << display_->see_why.inspector.error();
+  EXPECT_EQ(result->x, 150);  // one texel per pixel
+  EXPECT_EQ(result->y, 320);
+  EXPECT_EQ(result->settings, session_->request());
+  const tracer::PixelInspection direct =
+      tracer::inspect_pixel(scene_, session_->request(), 150, 320);
+  ASSERT_EQ(result->tree.rays().size(), direct.tree.rays().size());
+  ASSERT_EQ(result->structures.size(), tracer::accel_kinds().size());
+  ASSERT_NE(result->current(), nullptr);
+  EXPECT_EQ(result->current()->rays[0].visited, direct.current()->rays[0].visited);
+  EXPECT_EQ(result->current()->rays[0].visited.at(0), 0u) << "the root is visited first";
+
+  const display::ScreenRect around{int(wx) - 16, int(wy) - 16, 33, 33};
+  EXPECT_GT(count_colour(*window_, around, display::kMarkerColour), 20);
+  // The Inspector window: ImGui's dark window over the image's top, with a
+  // line of text per ray of the table and a few more.
+  const display::ScreenRect inspector{rect.x + 8, rect.y + 8, std::min(rect.width - 16, 900), 270};
+  EXPECT_GT(text_rows_in(*window_, inspector), 30);
+
+  display_->see_why.inspector.clear();
+  window_->frame(*session_, *display_, 10.4);
+  EXPECT_EQ(count_colour(*window_, rect, display::kMarkerColour), 0);
 }
 
 // The panel draws the chart: once a point has its error, its dot (the

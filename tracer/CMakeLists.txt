@@ -49,6 +49,7 @@ tracelab_layer(tracer_accel tracer/accel
   accel/nested_shapes.cpp
   accel/octree_bvh.cpp
   accel/sah_bvh.cpp
+  accel/tree_boxes.cpp
   accel/wide_bvh.cpp
   accel/wide_bvh_collapse.cpp)
 target_link_libraries(tracer_accel PUBLIC tracer_scene tracer_schedule)
@@ -63,6 +64,7 @@ tracelab_layer(tracer_render tracer/render
   render/area_lights.cpp
   render/background_renderer.cpp
   render/progressive_accumulator.cpp
+  render/pixel_inspection.cpp
   render/ray_tree.cpp
   render/ray_tree_retrace.cpp
   render/render_settings.cpp

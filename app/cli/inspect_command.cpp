@@ -1,18 +1,20 @@
 #include "app/cli/inspect_command.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "app/cli/pixel_option.h"
 #include "app/cli/render_options.h"
 #include "app/io/ray_tree_json.h"
+#include "app/io/ray_tree_text.h"
 #include "app/io/scene_files.h"
 #include "app/io/stats_json.h"
 #include "tracer/base/error.h"
+#include "tracer/render/pixel_inspection.h"
 #include "tracer/render/ray_tree.h"
 #include "tracer/render/ray_tree_retrace.h"
 #include "tracer/render/renderer.h"
@@ -20,34 +22,6 @@
 
 namespace tracelab {
 namespace {
-
-// What the user typed, fit for one line of an error message.
-std::string printable(const std::string& text) {
-  std::string out;
-  for (char c : text.substr(0, 40)) out += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
-  return text.size() > 40 ? out + "..." : out;
-}
-
-// "X,Y": two decimal integers and nothing else. The range is the image's,
-// checked by tracer::validate_pixel once the size is known.
-std::pair<int, int> parse_pixel(const std::string& text) {
-  const auto bad = [&text] {
-    return tracer::InputError("--pixel '" + printable(text) +
-                              "': expected two integers X,Y, the column and row from the "
-                              "image's top-left corner (e.g. --pixel 512,400)");
-  };
-  const size_t comma = text.find(',');
-  if (comma == std::string::npos) throw bad();
-  const std::string parts[2] = {text.substr(0, comma), text.substr(comma + 1)};
-  int values[2] = {0, 0};
-  for (int i = 0; i < 2; ++i) {
-    const char* first = parts[i].data();
-    const char* last = first + parts[i].size();
-    const auto [end, error] = std::from_chars(first, last, values[i]);
-    if (parts[i].empty() || error != std::errc() || end != last) throw bad();
-  }
-  return {values[0], values[1]};
-}
 
 // printf's formatting, into a string.
 template <class... Args>
@@ -67,55 +41,6 @@ void print_row(std::string row) {
 
 std::string vec3_text(const glm::vec3& v) {
   return format("(%9.4g, %9.4g, %9.4g)", double(v.x), double(v.y), double(v.z));
-}
-
-std::string triangle_text(const tracer::Scene& scene, uint32_t id) {
-  const tracer::TriangleIndices& t = scene.triangles[id];
-  return "triangle " + std::to_string(id) + ", shape '" + scene.shapes[t.shape].name +
-         "', material '" + scene.materials[t.material].name + "'";
-}
-
-// What the shader found along ray i, in words.
-std::string found_text(const tracer::Scene& scene, const tracer::RayTree& tree,
-                       const std::vector<tracer::StructureRetrace>& structures, size_t i) {
-  const tracer::TracedRay& r = tree.rays()[i];
-  if (!r.traced) return "not traced: not finite";
-  if (r.kind == tracer::RayKind::shadow) {
-    if (!r.occluded) return "lit: nothing in the way of the light";
-    const uint32_t occluder = tracer::tree_triangle(structures, tree, i);
-    return occluder == tracer::kNoTriangle ? "occluded"
-                                           : "occluded by " + triangle_text(scene, occluder);
-  }
-  if (!r.hit.found()) return "miss";
-  return format("t %.6g: ", double(r.hit.t)) + triangle_text(scene, r.hit.triangle);
-}
-
-// One structure's answer for ray i, for the table: the triangle it hit,
-// miss; shadow rays: occl or lit (flat names the occluder). Empty strings
-// for what it did not count.
-struct Cell {
-  std::string boxes, triangles, found;
-  bool differs = false;  // from what the shader found
-};
-
-Cell cell_of(const tracer::StructureRetrace& column, const tracer::TracedRay& r, size_t i) {
-  const tracer::RetracedRay& c = column.rays[i];
-  Cell cell;
-  if (!c.traced) return {"-", "-", "-", false};
-  const bool counted = column.kind->counts_traversal;
-  cell.boxes = counted ? std::to_string(c.counters.boxes_tested) : "-";
-  cell.triangles = counted ? std::to_string(c.counters.triangles_tested) : "-";
-  if (r.kind == tracer::RayKind::shadow) {
-    cell.found = !c.occluded                         ? "lit"
-                 : c.occluder != tracer::kNoTriangle ? std::to_string(c.occluder)
-                                                     : "occl";
-    cell.differs = c.occluded != r.occluded;
-  } else {
-    cell.found = c.hit.found() ? std::to_string(c.hit.triangle) : "miss";
-    cell.differs = c.hit.triangle != r.hit.triangle;
-  }
-  if (cell.differs) cell.found += "*";
-  return cell;
 }
 
 void print_tree(const tracer::Scene& scene, const tracer::RayTree& tree,
@@ -168,7 +93,7 @@ void print_structures(const tracer::RayTree& tree,
   for (size_t i = 0; i < rays.size(); ++i) {
     std::string row = format("%4zu %-11s", i, tracer::ray_kind_name(rays[i].kind));
     for (size_t k = 0; k < structures.size(); ++k) {
-      const Cell cell = cell_of(structures[k], rays[i], i);
+      const RetraceCell cell = retrace_cell(structures[k], rays[i], i);
       row +=
           format(" | %6s %7s %-7s", cell.boxes.c_str(), cell.triangles.c_str(), cell.found.c_str());
       boxes[k] += structures[k].rays[i].counters.boxes_tested;
@@ -214,15 +139,14 @@ CLI::App* add_inspect_command(CLI::App& app, InspectCommand& command) {
 
 int run_inspect_command(const InspectCommand& command) {
   const tracer::RenderSettings settings = resolve_settings(command.options);
-  const auto [x, y] = parse_pixel(command.pixel);
+  const auto [x, y] = parse_pixel(command.pixel, "--pixel");
   tracer::validate_pixel(settings, x, y);
   const std::string scene_file =
       command.options.scene.empty() ? default_scene_path() : command.options.scene;
   const auto scene = load_scene(scene_file);
-  tracer::Renderer renderer(scene);
-  const tracer::RayTree tree = renderer.trace_pixel(settings, x, y);
-  const std::vector<tracer::StructureRetrace> structures =
-      tracer::retrace_ray_tree(*scene, settings, tree);
+  const tracer::PixelInspection inspection = tracer::inspect_pixel(scene, settings, x, y);
+  const tracer::RayTree& tree = inspection.tree;
+  const std::vector<tracer::StructureRetrace>& structures = inspection.structures;
 
   const tracer::StagePreset* stage = tracer::stage_of(settings);
   const tracer::RayCounts counts = tree.counts();

@@ -2,12 +2,15 @@
 
 #include <cstdio>
 
+#include "app/cli/depth_range_option.h"
+#include "app/cli/pixel_option.h"
 #include "app/cli/render_command.h"
 #include "app/display/display_error.h"
 #include "app/io/scene_files.h"
 #include "app/viewer/viewer_session.h"
 #include "app/window/viewer_window.h"
 #include "tracer/base/error.h"
+#include "tracer/render/renderer.h"
 
 namespace tracelab {
 namespace {
@@ -52,6 +55,12 @@ CLI::App* add_view_command(CLI::App& app, ViewCommand& command) {
                   "With --frames: save the traced image here (full resolution PNG)");
   sub->add_option("--window-shot", command.window_shot,
                   "With --frames: save the whole window, panel included, here");
+  sub->add_option("--inspect", command.inspect,
+                  "With --frames: inspect pixel X,Y (column, row from the top-left corner) of "
+                  "the first complete frame, as a left click does, and wait for it before saving");
+  sub->add_option("--overlay-depth", command.overlay_depth,
+                  "Draw the BVH's boxes of depths A..B (the root is 0) over the image (octree, "
+                  "sah, wide)");
   sub->add_option("--nice", command.render_nice,
                   "Nice increment of the render threads (0: equal to the UI thread)")
       ->check(CLI::Range(0, 19))
@@ -72,13 +81,21 @@ int run_view_command(ViewCommand& command) {
   if (command.frames == 0 && (!command.screenshot.empty() || !command.window_shot.empty()))
     throw tracer::InputError(
         "--screenshot and --window-shot need --frames N (in the window, press F12)");
+  if (command.frames == 0 && !command.inspect.empty())
+    throw tracer::InputError("--inspect needs --frames N (in the window, left-click the image)");
   WindowOptions window;
   parse_window_size(command.window_size, window);
+  if (!command.inspect.empty()) window.inspect = parse_pixel(command.inspect, "--inspect");
+  if (!command.overlay_depth.empty())
+    window.overlay_depth = parse_depth_range(command.overlay_depth, "--overlay-depth");
   window.frames = command.frames;
   window.accumulate = command.accumulate;
   window.screenshot = command.screenshot;
   window.window_shot = command.window_shot;
   const tracer::RenderSettings settings = resolve_settings(command.options);
+  // A fixed size is known now: a pixel outside it fails before any window.
+  if (window.inspect && command.fixed_resolution)
+    tracer::validate_pixel(settings, window.inspect->first, window.inspect->second, "--inspect");
 
   const std::string reason = display_unavailable_reason();
   if (!reason.empty()) return render_instead(command, reason);

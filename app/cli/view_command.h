@@ -12,10 +12,12 @@ namespace tracelab {
 
 struct ViewCommand {
   RenderOptions options;
-  int frames = 0;           // 0: interactive until the window closes
-  bool accumulate = false;  // with --frames: N accumulated passes, not N renders of pass 0
-  std::string screenshot;   // the traced image after the last frame (needs --frames)
-  std::string window_shot;  // the whole window, panel included (needs --frames)
+  int frames = 0;             // 0: interactive until the window closes
+  bool accumulate = false;    // with --frames: N accumulated passes, not N renders of pass 0
+  std::string screenshot;     // the traced image after the last frame (needs --frames)
+  std::string window_shot;    // the whole window, panel included (needs --frames)
+  std::string inspect;        // "X,Y": inspect that pixel (needs --frames)
+  std::string overlay_depth;  // "A..B": the BVH overlay on, those depths
   std::string window_size = "1280x800";
   std::string fallback_output = "tracelab.png";  // written when there is no display
   int render_nice = 5;                           // the tracer's threads yield to the UI thread

@@ -5,8 +5,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <glm/geometric.hpp>
+#include <optional>
 
 #include "app/display/gl_api.h"
+#include "app/display/inspector_panel.h"
+#include "tracer/base/error.h"
+#include "tracer/geometry/camera.h"
+#include "tracer/render/renderer.h"
 
 namespace tracelab::display {
 namespace {
@@ -18,6 +24,40 @@ uint32_t largest(const std::vector<uint32_t>& values) {
 }  // namespace
 
 ViewerDisplay::ViewerDisplay() = default;
+
+bool ViewerDisplay::inspect_at(ViewerSession& session, double x, double y) {
+  const tracer::RenderSettings& frame = session.request();
+  const auto pixel = image_pixel_at(image_rect_, frame.width, frame.height, x, y);
+  if (!pixel || !session.scene()) return false;
+  see_why.inspector.inspect(session.shared_scene(), frame, pixel->first, pixel->second);
+  return true;
+}
+
+void ViewerDisplay::inspect_pixel(ViewerSession& session, int x, int y) {
+  tracer::validate_pixel(session.request(), x, y, "--inspect");
+  see_why.inspector.inspect(session.shared_scene(), session.request(), x, y);
+}
+
+namespace {
+
+// The frame's camera as world_to_clip, or nullopt when it cannot be made (a
+// camera the tracer refuses, no frame yet).
+std::optional<glm::mat4> frame_world_to_clip(const ViewerSession& session) {
+  const tracer::RenderSettings& frame = session.request();
+  if (!session.scene() || frame.width <= 0 || frame.height <= 0) return std::nullopt;
+  try {
+    const tracer::CameraSettings settings = session.shown_camera();
+    const tracer::Camera camera(settings, frame.width, frame.height);
+    // Near enough for any box in front of the eye to show, far enough for
+    // float depth: a thousandth of the distance to the target.
+    const float near = 1e-3f * std::max(glm::length(settings.target - settings.eye), 1e-6f);
+    return camera.world_to_clip(near);
+  } catch (const tracer::InputError&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
 
 double ViewerDisplay::upload(const ViewerSession& session, const ViewerSession::Update& update) {
   const auto start = std::chrono::steady_clock::now();
@@ -49,10 +89,16 @@ PanelActions ViewerDisplay::draw(ViewerSession& session, int width, int height,
   const tracer::Image& image = session.shown_image();
   image_rect_ = fit_image(layout_.image_area, image.width, image.height);
 
+  see_why.inspector.update();
+  if (see_why.overlay.boxes) see_why.tree.update(session.shared_scene(), session.request());
+  const std::optional<glm::mat4> world_to_clip = frame_world_to_clip(session);
+
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   const PanelActions actions =
-      draw_viewer_panel(session, settings, layout_.panel, status, scene_field);
+      draw_viewer_panel(session, settings, layout_.panel, status, scene_field, see_why);
+  draw_inspector_window(see_why, session, layout_.image_area);
+  draw_inspection_marks(see_why, image_rect_, world_to_clip);
   ImGui::Render();
 
   glViewport(0, 0, width, height);
@@ -60,6 +106,9 @@ PanelActions ViewerDisplay::draw(ViewerSession& session, int width, int height,
   glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   pass_.draw(texture_, image_rect_, height, settings, max_cost_);
+  if (world_to_clip)
+    box_overlay_.draw(image_rect_, height, *world_to_clip, see_why.tree, see_why.inspector,
+                      see_why.overlay);
   glViewport(0, 0, width, height);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   return actions;

@@ -7,10 +7,12 @@
 #include <optional>
 #include <string>
 
+#include "app/display/box_overlay.h"
 #include "app/display/display_settings.h"
 #include "app/display/frame_texture.h"
 #include "app/display/image_pass.h"
 #include "app/display/screen_rect.h"
+#include "app/display/see_why.h"
 #include "app/display/viewer_panel.h"
 #include "app/viewer/viewer_session.h"
 
@@ -25,16 +27,25 @@ class ViewerDisplay {
   // Draws the whole window (width x height pixels) and returns the panel's actions.
   PanelActions draw(ViewerSession& session, int width, int height, const PanelStatus& status);
 
+  // Inspects the pixel of the frame on screen under the window point (x, y),
+  // as a left click does; false when the point is not on the image.
+  bool inspect_at(ViewerSession& session, double x, double y);
+  // Inspects pixel (x, y) of the frame on screen (the scripted --inspect).
+  // Throws InputError naming --inspect when it lies outside that frame.
+  void inspect_pixel(ViewerSession& session, int x, int y);
+
   // Where the last draw put the image and the panel.
   const ScreenRect& image_rect() const { return image_rect_; }
   const WindowLayout& layout() const { return layout_; }
 
   DisplaySettings settings;
   std::string scene_field;  // the panel's file field
+  SeeWhy see_why;           // the inspector and the BVH overlay
 
  private:
   FrameTexture texture_;
   ImagePass pass_;
+  BoxOverlay box_overlay_;
   WindowLayout layout_;
   ScreenRect image_rect_;
   bool uploaded_heat_ = false;  // the cost texture holds the channel settings ask for

@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 
+#include "app/display/inspector_panel.h"
 #include "tracer/accel/octree_bvh.h"
 #include "tracer/base/name_table.h"
 #include "tracer/render/render_settings.h"
@@ -472,7 +473,7 @@ void style_viewer_panel() {
 
 PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
                                const ScreenRect& rect, const PanelStatus& status,
-                               std::string& scene_field) {
+                               std::string& scene_field, SeeWhy& see_why) {
   PanelActions actions;
   ImGui::SetNextWindowPos(ImVec2(float(rect.x), float(rect.y)));
   ImGui::SetNextWindowSize(ImVec2(float(rect.width), float(rect.height)));
@@ -506,6 +507,8 @@ PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
       camera_section(session, actions);
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen))
       display_section(display, session);
+    if (ImGui::CollapsingHeader("See why", ImGuiTreeNodeFlags_DefaultOpen))
+      see_why_section(see_why, session);
     ImGui::PopItemWidth();
   }
   ImGui::End();

@@ -8,6 +8,7 @@
 
 #include "app/display/display_settings.h"
 #include "app/display/screen_rect.h"
+#include "app/display/see_why.h"
 #include "app/viewer/viewer_session.h"
 
 namespace tracelab::display {
@@ -33,6 +34,6 @@ void style_viewer_panel();
 
 PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
                                const ScreenRect& rect, const PanelStatus& status,
-                               std::string& scene_field);
+                               std::string& scene_field, SeeWhy& see_why);
 
 }  // namespace tracelab::display

@@ -45,6 +45,7 @@ class ViewerSession {
   void open_scene(const std::string& path);
   bool loading_scene() const { return loading_.valid(); }
   const tracer::Scene* scene() const { return scene_.get(); }
+  std::shared_ptr<const tracer::Scene> shared_scene() const { return scene_; }
   const std::string& scene_path() const { return scene_path_; }
   // The last load's error (the scene in place is unchanged) or its warnings.
   const std::string& scene_message() const { return scene_message_; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <glm/geometric.hpp>
@@ -130,6 +131,35 @@ class CameraControls {
   double last_x_ = 0.0, last_y_ = 0.0;
 };
 
+// A left click on the image (pressed and released within a few pixels,
+// pressed outside ImGui) inspects the pixel under it.
+class ClickInspector {
+ public:
+  bool apply(GLFWwindow* window, ViewerSession& session, display::ViewerDisplay& viewer) {
+    const bool down = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(window, &x, &y);
+    bool inspected = false;
+    if (down && !was_down_) {
+      pressed_outside_imgui_ = !ImGui::GetIO().WantCaptureMouse;
+      press_x_ = x;
+      press_y_ = y;
+    } else if (!down && was_down_ && pressed_outside_imgui_) {
+      const bool still =
+          std::abs(x - press_x_) <= kClickSlop && std::abs(y - press_y_) <= kClickSlop;
+      if (still) inspected = viewer.inspect_at(session, x, y);
+    }
+    was_down_ = down;
+    return inspected;
+  }
+
+ private:
+  static constexpr double kClickSlop = 3.0;  // pixels the cursor may move in a click
+  bool was_down_ = false;
+  bool pressed_outside_imgui_ = false;
+  double press_x_ = 0.0, press_y_ = 0.0;
+};
+
 // Draws per second over the last second, measured by the loop itself (ImGui's
 // own average assumes a steady stream of frames).
 class DrawRate {
@@ -212,7 +242,15 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     throw display::DisplayError("ImGui's GLFW/OpenGL3 backends did not start");
 
   display::ViewerDisplay viewer;
+  if (options.overlay_depth) {
+    viewer.see_why.overlay.boxes = true;
+    viewer.see_why.overlay.min_depth = options.overlay_depth->first;
+    viewer.see_why.overlay.max_depth = options.overlay_depth->second;
+  }
+  bool inspect_pending = options.inspect.has_value();
+  int see_why_frames = 0;  // drawn since the inspection and the overlay's boxes came in
   CameraControls camera;
+  ClickInspector click;
   DrawRate draw_rate;
   display::PanelStatus status;
   bool screenshot_pending = false;
@@ -227,7 +265,8 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
   const bool scripted = options.frames > 0;
 
   while (!glfwWindowShouldClose(window)) {
-    const bool busy = session.progress().busy || session.loading_scene() || scripted;
+    const bool busy = session.progress().busy || session.loading_scene() || scripted ||
+                      viewer.see_why.inspector.busy() || viewer.see_why.tree.listing();
     if (redraw_frames > 0 || camera.dragging())
       glfwPollEvents();
     else if (busy)
@@ -248,6 +287,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
       session.camera_moved(now);
       input.event_seen = true;
     }
+    if (!scripted && click.apply(window, session, viewer)) input.event_seen = true;
     const ViewerSession::Update update =
         session.update(layout.image_area.width, layout.image_area.height, now);
     session.record_upload_ms(viewer.upload(session, update));
@@ -277,7 +317,19 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     const bool reference_ready = !options.accumulate ||
                                  session.reference().samples_per_pixel() > 0 ||
                                  !session.reference().error().empty();
-    const bool scripted_done = scripted && frames_done >= options.frames && reference_ready;
+    // --inspect: the pixel of the first complete frame, whose inspection and
+    // the boxes of --overlay-depth must be in before the shots.
+    if (scripted && inspect_pending && session.current_frame_complete()) {
+      inspect_pending = false;
+      viewer.inspect_pixel(session, options.inspect->first, options.inspect->second);
+    }
+    const bool see_why_ready = !inspect_pending && !viewer.see_why.inspector.busy() &&
+                               !viewer.see_why.tree.listing() &&
+                               !(options.overlay_depth && viewer.see_why.tree.version() == 0);
+    if (!see_why_ready) see_why_frames = 0;
+    const bool see_why_asked = options.inspect || options.overlay_depth;
+    const bool scripted_done = scripted && frames_done >= options.frames && reference_ready &&
+                               see_why_ready && (!see_why_asked || see_why_frames >= kSettleFrames);
 
     const bool changed = input.event_seen || update.rows || update.frame_finished ||
                          update.accuracy_changed || update.scene_changed || window_shot_pending ||
@@ -294,6 +346,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     const display::PanelActions actions = viewer.draw(session, width, height, status);
     draw_rate.drew(now);
     ++draws;
+    ++see_why_frames;
     last_draw = now;
     --redraw_frames;
     if (actions.reset_camera) session.reset_camera();

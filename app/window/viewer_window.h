@@ -2,7 +2,9 @@
 // The viewer's GLFW window: GL 3.3 core context, ImGui's GLFW and OpenGL3
 // backends, mouse and keyboard camera, drag and drop, screenshots, and a loop
 // that draws only when something changed.
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "app/viewer/viewer_session.h"
 
@@ -17,6 +19,11 @@ struct WindowOptions {
   bool accumulate = false;
   std::string screenshot;   // scripted: traced image path
   std::string window_shot;  // scripted: whole-window path
+  // Scripted: inspect this pixel of the first complete frame (--inspect) and
+  // wait for the inspection before saving.
+  std::optional<std::pair<int, int>> inspect;
+  // The BVH overlay on from the start, with this depth range (--overlay-depth).
+  std::optional<std::pair<int, int>> overlay_depth;
 };
 
 // Why a window could not open ("" when it can): no display, no GL 3.3.

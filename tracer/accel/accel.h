@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "tracer/accel/tree_boxes.h"
 #include "tracer/geometry/ray.h"
 #include "tracer/geometry/ray_packet.h"
 
@@ -38,6 +39,20 @@ class Accel {
   }
   // True when gathering rays into packets pays (closest_hit_packet is a real kernel).
   virtual bool traces_packets() const { return false; }
+
+  // For the inspector and the viewer's overlay, never in a frame: the
+  // structure's boxes (tree_boxes.h), empty when it has no tree (flat,
+  // nested, Embree); and closest_hit and occluded, bit for bit, that also
+  // list the boxes the traversal visited, in order.
+  virtual TreeBoxes tree_boxes() const { return {}; }
+  virtual Hit closest_hit_visiting(const Ray& ray, TraversalCounters& counters,
+                                   VisitedBoxes& /*visited*/) const {
+    return closest_hit(ray, counters);
+  }
+  virtual bool occluded_visiting(const Ray& ray, TraversalCounters& counters,
+                                 VisitedBoxes& /*visited*/) const {
+    return occluded(ray, counters);
+  }
 };
 
 }  // namespace tracer

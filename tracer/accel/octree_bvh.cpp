@@ -274,7 +274,10 @@ inline uint32_t child_rank(uint32_t occupied, int lane) {
 }
 }  // namespace
 
-Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+template <class Visit>
+[[gnu::always_inline]] inline Hit OctreeBvh::closest_hit_with(const Ray& ray,
+                                                              TraversalCounters& counters,
+                                                              Visit&& visit) const {
   if (!is_traceable(ray)) return {};
 
   Hit best;
@@ -293,6 +296,7 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
     // Prune only boxes that start beyond the best hit: a box entered exactly
     // at best.t may still hold a lower-id triangle at the same distance.
     if (entry.t_entry > best.t) continue;
+    visit(entry.node);
     const Node& node = nodes_[entry.node];
     if (node.is_leaf) {
       counters.triangles_tested += node.count;
@@ -320,7 +324,10 @@ Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   return best;
 }
 
-bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
+template <class Visit>
+[[gnu::always_inline]] inline bool OctreeBvh::occluded_with(const Ray& ray,
+                                                            TraversalCounters& counters,
+                                                            Visit&& visit) const {
   if (!is_traceable(ray)) return false;
 
   if (nodes_.empty()) return false;
@@ -333,7 +340,9 @@ bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
+    const uint32_t index = stack[--top];
+    visit(index);
+    const Node& node = nodes_[index];
     if (node.is_leaf) {
       counters.triangles_tested += node.count;
       if (leaf_test_.any(leaf_ray, node.first, node.count)) return true;
@@ -350,6 +359,55 @@ bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
       stack[top++] = node.first + child_rank(occupied, __builtin_ctz(mask));
   }
   return false;
+}
+
+Hit OctreeBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+  return closest_hit_with(ray, counters, [](uint32_t) {});
+}
+
+bool OctreeBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
+  return occluded_with(ray, counters, [](uint32_t) {});
+}
+
+Hit OctreeBvh::closest_hit_visiting(const Ray& ray, TraversalCounters& counters,
+                                    VisitedBoxes& visited) const {
+  return closest_hit_with(ray, counters, [&](uint32_t node) { visited.push_back(node); });
+}
+
+bool OctreeBvh::occluded_visiting(const Ray& ray, TraversalCounters& counters,
+                                  VisitedBoxes& visited) const {
+  return occluded_with(ray, counters, [&](uint32_t node) { visited.push_back(node); });
+}
+
+TreeBoxes OctreeBvh::tree_boxes() const {
+  TreeBoxes out;
+  if (nodes_.empty()) return out;
+  out.boxes.resize(nodes_.size());
+  out.leaf_triangles = leaf_triangles();
+  out.boxes[0].box = root_bounds_;
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    const Node& node = nodes_[i];
+    TreeBox& box = out.boxes[i];
+    box.depth = int(node.depth);
+    if (node.is_leaf) {
+      box.first_triangle = node.first;
+      box.triangle_count = node.count;
+      continue;
+    }
+    // Child k is the k-th occupied lane of the node's child boxes.
+    const ChildBoxes& lanes = child_boxes_[node.block];
+    uint32_t child = node.first;
+    for (int lane = 0; lane < ChildBoxes::kWidth; ++lane) {
+      if (!(lanes.occupied & (1u << lane))) continue;
+      TreeBox& c = out.boxes[child++];
+      c.parent = uint32_t(i);
+      for (int axis = 0; axis < 3; ++axis) {
+        c.box.lo[axis] = lanes.lanes.lo[axis][lane];
+        c.box.hi[axis] = lanes.lanes.hi[axis][lane];
+      }
+    }
+  }
+  return out;
 }
 
 AccelStats OctreeBvh::stats() const {

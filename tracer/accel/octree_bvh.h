@@ -58,6 +58,13 @@ class OctreeBvh final : public Accel {
   Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
   bool occluded(const Ray& ray, TraversalCounters& counters) const override;
   AccelStats stats() const override;
+  // Node i of nodes() is box i; each box is what the traversal tests for it
+  // (the cell clipped to its triangles' bounds, padded), not the cell.
+  TreeBoxes tree_boxes() const override;
+  Hit closest_hit_visiting(const Ray& ray, TraversalCounters& counters,
+                           VisitedBoxes& visited) const override;
+  bool occluded_visiting(const Ray& ray, TraversalCounters& counters,
+                         VisitedBoxes& visited) const override;
 
   // Breadth-first: a node's children are contiguous; the root is node 0.
   const std::vector<Node>& nodes() const { return nodes_; }
@@ -67,6 +74,13 @@ class OctreeBvh final : public Accel {
   }
 
  private:
+  // The traversals, calling visit(node index) for each node they take up: a
+  // no-op in closest_hit and occluded, so a frame's code is what it was.
+  template <class Visit>
+  Hit closest_hit_with(const Ray& ray, TraversalCounters& counters, Visit&& visit) const;
+  template <class Visit>
+  bool occluded_with(const Ray& ray, TraversalCounters& counters, Visit&& visit) const;
+
   std::vector<Node> nodes_;
   // What traversal tests: each inner node's children as cells clipped to the
   // bounds of their triangles, padded; and the same for the root.

@@ -29,7 +29,10 @@ struct StackEntry {
 };
 }  // namespace
 
-Hit SahBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+template <class Visit>
+[[gnu::always_inline]] inline Hit SahBvh::closest_hit_with(const Ray& ray,
+                                                           TraversalCounters& counters,
+                                                           Visit&& visit) const {
   if (!is_traceable(ray)) return {};
 
   Hit best;
@@ -43,6 +46,7 @@ Hit SahBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   StackEntry stack[kMaxBinaryBvhDepth + 1];
   int top = 0;
   for (;;) {
+    visit(node);
     if (node->is_leaf()) {
       counters.triangles_tested += node->count;
       leaf_test_.closest(leaf_ray, node->first, node->count, best);
@@ -74,7 +78,10 @@ Hit SahBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
   }
 }
 
-bool SahBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
+template <class Visit>
+[[gnu::always_inline]] inline bool SahBvh::occluded_with(const Ray& ray,
+                                                         TraversalCounters& counters,
+                                                         Visit&& visit) const {
   if (!is_traceable(ray)) return false;
 
   if (tree_.pairs.empty()) return false;
@@ -87,6 +94,7 @@ bool SahBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
   const BvhNode* stack[kMaxBinaryBvhDepth + 1];
   int top = 0;
   for (;;) {
+    visit(node);
     if (node->is_leaf()) {
       counters.triangles_tested += node->count;
       if (leaf_test_.any(leaf_ray, node->first, node->count)) return true;
@@ -113,6 +121,59 @@ bool SahBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
     if (top == 0) return false;
     node = stack[--top];
   }
+}
+
+Hit SahBvh::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+  return closest_hit_with(ray, counters, [](const BvhNode*) {});
+}
+
+bool SahBvh::occluded(const Ray& ray, TraversalCounters& counters) const {
+  return occluded_with(ray, counters, [](const BvhNode*) {});
+}
+
+Hit SahBvh::closest_hit_visiting(const Ray& ray, TraversalCounters& counters,
+                                 VisitedBoxes& visited) const {
+  return closest_hit_with(ray, counters,
+                          [&](const BvhNode* node) { visited.push_back(box_index(node)); });
+}
+
+bool SahBvh::occluded_visiting(const Ray& ray, TraversalCounters& counters,
+                               VisitedBoxes& visited) const {
+  return occluded_with(ray, counters,
+                       [&](const BvhNode* node) { visited.push_back(box_index(node)); });
+}
+
+uint32_t SahBvh::box_index(const BvhNode* node) const {
+  const auto slot = uint32_t(node - &tree_.pairs[0].child[0]);  // 2 * pair + side
+  return slot == 0 ? 0 : slot - 1;
+}
+
+TreeBoxes SahBvh::tree_boxes() const {
+  TreeBoxes out;
+  if (tree_.pairs.empty()) return out;
+  out.boxes.resize(2 * tree_.pairs.size() - 1);
+  out.leaf_triangles = tree_.triangle_order;
+  // Parents before children: the root, then each inner node's pair.
+  std::vector<const BvhNode*> pending{&tree_.root()};
+  while (!pending.empty()) {
+    const BvhNode* node = pending.back();
+    pending.pop_back();
+    const uint32_t index = box_index(node);
+    TreeBox& box = out.boxes[index];
+    box.box = node->box;
+    if (node->is_leaf()) {
+      box.first_triangle = node->first;
+      box.triangle_count = node->count;
+      continue;
+    }
+    for (const BvhNode& child : tree_.pairs[node->first].child) {
+      TreeBox& c = out.boxes[box_index(&child)];
+      c.parent = index;
+      c.depth = box.depth + 1;
+      pending.push_back(&child);
+    }
+  }
+  return out;
 }
 
 AccelStats SahBvh::stats() const {

@@ -26,11 +26,25 @@ class SahBvh final : public Accel {
   Hit closest_hit(const Ray& ray, TraversalCounters& counters) const override;
   bool occluded(const Ray& ray, TraversalCounters& counters) const override;
   AccelStats stats() const override;
+  TreeBoxes tree_boxes() const override;
+  Hit closest_hit_visiting(const Ray& ray, TraversalCounters& counters,
+                           VisitedBoxes& visited) const override;
+  bool occluded_visiting(const Ray& ray, TraversalCounters& counters,
+                         VisitedBoxes& visited) const override;
 
   const BinaryBvh& tree() const { return tree_; }
   bool same_tree(const SahBvh& other) const { return tree_ == other.tree_; }
 
  private:
+  // The traversals, calling visit(node) for each node they take up: a no-op
+  // in closest_hit and occluded, so a frame's code is what it was.
+  template <class Visit>
+  Hit closest_hit_with(const Ray& ray, TraversalCounters& counters, Visit&& visit) const;
+  template <class Visit>
+  bool occluded_with(const Ray& ray, TraversalCounters& counters, Visit&& visit) const;
+  // A node's index in tree_boxes(): the root 0, then pair p's children 2p - 1 and 2p.
+  uint32_t box_index(const BvhNode* node) const;
+
   BinaryBvh tree_;
   LeafTest<LeafTriangles> leaf_test_;  // leaf ranges index the tree's triangle order
   int depth_limit_ = 0;

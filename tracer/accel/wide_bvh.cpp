@@ -1,6 +1,7 @@
 #include "tracer/accel/wide_bvh.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 #include "tracer/geometry/avx2.h"
 #include "tracer/geometry/box_lanes.h"
@@ -34,7 +35,10 @@ constexpr int kStackSize = kMaxBinaryBvhDepth*(Width - 1) + Width + 1;
 }  // namespace
 
 template <int Width>
-Hit WideBvh<Width>::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+template <class Visit>
+[[gnu::always_inline]] inline Hit WideBvh<Width>::closest_hit_with(const Ray& ray,
+                                                                   TraversalCounters& counters,
+                                                                   Visit&& visit) const {
   if (!is_traceable(ray)) return {};
 
   Hit best;
@@ -49,6 +53,7 @@ Hit WideBvh<Width>::closest_hit(const Ray& ray, TraversalCounters& counters) con
     // Early exit: a box that starts beyond the best hit holds nothing nearer.
     // One entered exactly at best.t may still hold a lower id at that t.
     if (entry.t_entry > best.t) continue;
+    visit(entry.child, entry.count);
     if (entry.count > 0) {
       counters.triangles_tested += entry.count;
       leaf_test_.closest(leaf_ray, entry.child, entry.count, best);
@@ -82,7 +87,10 @@ Hit WideBvh<Width>::closest_hit(const Ray& ray, TraversalCounters& counters) con
 }
 
 template <int Width>
-bool WideBvh<Width>::occluded(const Ray& ray, TraversalCounters& counters) const {
+template <class Visit>
+[[gnu::always_inline]] inline bool WideBvh<Width>::occluded_with(const Ray& ray,
+                                                                 TraversalCounters& counters,
+                                                                 Visit&& visit) const {
   if (!is_traceable(ray)) return false;
 
   if (tree_.nodes.empty()) return false;
@@ -93,6 +101,7 @@ bool WideBvh<Width>::occluded(const Ray& ray, TraversalCounters& counters) const
   stack[top++] = {0, 0, ray.t_min};
   while (top > 0) {
     const StackEntry entry = stack[--top];
+    visit(entry.child, entry.count);
     if (entry.count > 0) {
       counters.triangles_tested += entry.count;
       if (leaf_test_.any(leaf_ray, entry.child, entry.count)) return true;
@@ -109,6 +118,106 @@ bool WideBvh<Width>::occluded(const Ray& ray, TraversalCounters& counters) const
     }
   }
   return false;
+}
+
+template <int Width>
+Hit WideBvh<Width>::closest_hit(const Ray& ray, TraversalCounters& counters) const {
+  return closest_hit_with(ray, counters, [](uint32_t, uint32_t) {});
+}
+
+template <int Width>
+bool WideBvh<Width>::occluded(const Ray& ray, TraversalCounters& counters) const {
+  return occluded_with(ray, counters, [](uint32_t, uint32_t) {});
+}
+
+template <int Width>
+Hit WideBvh<Width>::closest_hit_visiting(const Ray& ray, TraversalCounters& counters,
+                                         VisitedBoxes& visited) const {
+  std::vector<std::pair<uint32_t, uint32_t>> entries;
+  const Hit hit = closest_hit_with(
+      ray, counters, [&](uint32_t child, uint32_t count) { entries.emplace_back(child, count); });
+  const VisitedBoxes boxes = box_indices(entries);
+  visited.insert(visited.end(), boxes.begin(), boxes.end());
+  return hit;
+}
+
+template <int Width>
+bool WideBvh<Width>::occluded_visiting(const Ray& ray, TraversalCounters& counters,
+                                       VisitedBoxes& visited) const {
+  std::vector<std::pair<uint32_t, uint32_t>> entries;
+  const bool occluded = occluded_with(
+      ray, counters, [&](uint32_t child, uint32_t count) { entries.emplace_back(child, count); });
+  const VisitedBoxes boxes = box_indices(entries);
+  visited.insert(visited.end(), boxes.begin(), boxes.end());
+  return occluded;
+}
+
+namespace {
+
+// tree_boxes() in the order it lists them, and where each stack entry
+// (a node's index with count 0, or a leaf's first triangle) landed there.
+template <int Width>
+struct WideBoxWalk {
+  TreeBoxes boxes;
+  std::unordered_map<uint64_t, uint32_t> index_of;  // (child << 32 | count) -> box
+
+  static uint64_t key(uint32_t child, uint32_t count) { return uint64_t(child) << 32 | count; }
+
+  explicit WideBoxWalk(const WideTree<Width>& tree) {
+    if (tree.nodes.empty()) return;
+    TreeBox root;
+    for (int lane = 0; lane < Width; ++lane) root.box.extend(lane_box(tree.nodes[0], lane));
+    boxes.boxes.push_back(root);
+    index_of[key(0, 0)] = 0;
+    // Parents before children: breadth first over (node, its box).
+    std::vector<std::pair<uint32_t, uint32_t>> pending{{0, 0}};
+    for (size_t next = 0; next < pending.size(); ++next) {
+      const auto [node_index, box_index] = pending[next];
+      const WideNode<Width>& node = tree.nodes[node_index];
+      for (int lane = 0; lane < Width; ++lane) {
+        const Aabb box = lane_box(node, lane);
+        if (box.empty()) continue;  // an unused lane
+        TreeBox child;
+        child.box = box;
+        child.parent = box_index;
+        child.depth = boxes.boxes[box_index].depth + 1;
+        child.first_triangle = node.count[lane] > 0 ? node.child[lane] : 0;
+        child.triangle_count = node.count[lane];
+        const auto index = uint32_t(boxes.boxes.size());
+        boxes.boxes.push_back(child);
+        index_of[key(node.child[lane], node.count[lane])] = index;
+        if (node.count[lane] == 0) pending.emplace_back(node.child[lane], index);
+      }
+    }
+  }
+
+  static Aabb lane_box(const WideNode<Width>& node, int lane) {
+    Aabb box;
+    for (int axis = 0; axis < 3; ++axis) {
+      box.lo[axis] = node.boxes.lo[axis][lane];
+      box.hi[axis] = node.boxes.hi[axis][lane];
+    }
+    return box;
+  }
+};
+
+}  // namespace
+
+template <int Width>
+TreeBoxes WideBvh<Width>::tree_boxes() const {
+  TreeBoxes out = WideBoxWalk<Width>(tree_).boxes;
+  if (!out.boxes.empty()) out.leaf_triangles = leaf_test_.triangles().order();
+  return out;
+}
+
+template <int Width>
+VisitedBoxes WideBvh<Width>::box_indices(
+    const std::vector<std::pair<uint32_t, uint32_t>>& entries) const {
+  const WideBoxWalk<Width> walk(tree_);
+  VisitedBoxes out;
+  for (const auto& [child, count] : entries)
+    out.push_back(walk.index_of.at(walk.key(child, count)));
+  return out;
 }
 
 namespace {

@@ -14,6 +14,7 @@
 // cores) it traced CornellBox-Water's Whitted frame faster than width 4
 // (README, "wide: 4 or 8").
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "tracer/accel/accel.h"
@@ -41,6 +42,13 @@ class WideBvh final : public Accel {
   void closest_hit_packet(const RayPacket& packet, Hit* hits,
                           TraversalCounters& counters) const override;
   bool traces_packets() const override;
+  // The root (the union of its children) is box 0; every child lane of every
+  // node is a box, parents before children.
+  TreeBoxes tree_boxes() const override;
+  Hit closest_hit_visiting(const Ray& ray, TraversalCounters& counters,
+                           VisitedBoxes& visited) const override;
+  bool occluded_visiting(const Ray& ray, TraversalCounters& counters,
+                         VisitedBoxes& visited) const override;
 
   const WideTree<Width>& tree() const { return tree_; }
   const LeafTriangles& triangles() const { return leaf_test_.triangles(); }
@@ -49,6 +57,16 @@ class WideBvh final : public Accel {
   }
 
  private:
+  // The traversals, calling visit(child, count) for each entry they take up
+  // (a node: its index and count 0; a leaf: its first triangle and count): a
+  // no-op in closest_hit and occluded, so a frame's code is what it was.
+  template <class Visit>
+  Hit closest_hit_with(const Ray& ray, TraversalCounters& counters, Visit&& visit) const;
+  template <class Visit>
+  bool occluded_with(const Ray& ray, TraversalCounters& counters, Visit&& visit) const;
+  // Those entries as indices into tree_boxes().
+  VisitedBoxes box_indices(const std::vector<std::pair<uint32_t, uint32_t>>& entries) const;
+
   WideTree<Width> tree_;
   LeafTest<LeafTriangles> leaf_test_;  // leaf ranges index the binary tree's triangle order
   int depth_limit_ = 0;

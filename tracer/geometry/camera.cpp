@@ -79,3 +79,27 @@ Ray Camera::primary_ray_through(float px, float py) const {
 }
 
 }  // namespace tracer
+
+namespace tracer {
+
+glm::mat4 Camera::world_to_clip(float near_distance) const {
+  // right_ and up_ carry the half extents of the image plane at distance 1:
+  // sx = dot(p - eye, right_) / (|right_|^2 w), sy likewise with up_.
+  const glm::vec3 x_row = right_ / glm::dot(right_, right_);
+  const glm::vec3 y_row = up_ / glm::dot(up_, up_);
+  const glm::vec3 w_row = forward_;
+  glm::mat4 m(0.0f);  // m[column][row]
+  for (int c = 0; c < 3; ++c) {
+    m[c][0] = x_row[c];
+    m[c][1] = y_row[c];
+    m[c][2] = w_row[c];
+    m[c][3] = w_row[c];
+  }
+  m[3][0] = -glm::dot(x_row, eye_);
+  m[3][1] = -glm::dot(y_row, eye_);
+  m[3][2] = -glm::dot(w_row, eye_) - 2.0f * near_distance;  // z = w - 2 near
+  m[3][3] = -glm::dot(w_row, eye_);
+  return m;
+}
+
+}  // namespace tracer

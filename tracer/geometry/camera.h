@@ -1,5 +1,6 @@
 #pragma once
 // A pinhole camera: one ray through the centre of each pixel.
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "tracer/geometry/aabb.h"
@@ -33,6 +34,13 @@ class Camera {
   // Through the point (px, py) of the image, in pixels from its top-left
   // corner: primary_ray(x, y) is primary_ray_through(x + 0.5, y + 0.5).
   Ray primary_ray_through(float px, float py) const;
+  // The inverse of primary_ray_through as a matrix, for drawing over the
+  // image: clip = M * (p, 1) has clip.xy / clip.w = (2 px / width - 1,
+  // 1 - 2 py / height) for the image point (px, py) a world point p lies on,
+  // and clip.w = p's distance along the view direction. clip.z / clip.w runs
+  // from -1 at near_distance to 1 at infinity, so clipping to -w <= z cuts
+  // what lies behind the eye (OpenGL's clip volume).
+  glm::mat4 world_to_clip(float near_distance) const;
 
  private:
   glm::vec3 eye_;

@@ -14,7 +14,7 @@ std::vector<StructureRetrace> retrace_ray_tree(const Scene& scene, const RenderS
     const std::unique_ptr<Accel> accel = kind.build(scene, settings);
     // The one structure that can name the triangle in a shadow ray's way.
     const auto* flat = dynamic_cast<const FlatTriangles*>(accel.get());
-    StructureRetrace column{&kind, {}};
+    StructureRetrace column{&kind, {}, accel->tree_boxes()};
     column.rays.reserve(tree.rays().size());
     for (const TracedRay& traced : tree.rays()) {
       RetracedRay r;
@@ -24,12 +24,12 @@ std::vector<StructureRetrace> retrace_ray_tree(const Scene& scene, const RenderS
         continue;
       }
       if (traced.kind != RayKind::shadow) {
-        r.hit = accel->closest_hit(traced.ray, r.counters);
+        r.hit = accel->closest_hit_visiting(traced.ray, r.counters, r.visited);
       } else if (flat) {
         r.occluder = flat->first_occluder(traced.ray, r.counters);
         r.occluded = r.occluder != kNoTriangle;
       } else {
-        r.occluded = accel->occluded(traced.ray, r.counters);
+        r.occluded = accel->occluded_visiting(traced.ray, r.counters, r.visited);
       }
       column.rays.push_back(r);
     }

@@ -24,11 +24,15 @@ struct RetracedRay {
   // Shadow rays, where the structure can say (flat): the lowest triangle id
   // in the way; kNoTriangle when nothing is or the structure cannot say.
   uint32_t occluder = kNoTriangle;
+  // The boxes the traversal visited, in order: indices into the structure's
+  // StructureRetrace::boxes (empty for a structure without a tree).
+  VisitedBoxes visited;
 };
 
 struct StructureRetrace {
   const AccelKind* kind;
   std::vector<RetracedRay> rays;  // one per ray of the tree, in its order
+  TreeBoxes boxes;                // the structure's boxes (Accel::tree_boxes)
 };
 
 // Every structure of accel_kinds(), in table order, built for the scene with

@@ -150,11 +150,12 @@ void validate_settings(const RenderSettings& s) {
             "--light must be x,y,z within +-4e12 with an intensity from 0 to 1e6");
 }
 
-void validate_pixel(const RenderSettings& s, int x, int y) {
+void validate_pixel(const RenderSettings& s, int x, int y, const char* flag) {
   require(x >= 0 && x < s.width && y >= 0 && y < s.height,
-          "--pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
-              std::to_string(s.width) + "x" + std::to_string(s.height) + " image (x from 0 to " +
-              std::to_string(s.width - 1) + ", y from 0 to " + std::to_string(s.height - 1) + ")");
+          std::string(flag) + " " + std::to_string(x) + "," + std::to_string(y) +
+              " is outside the " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+              " image (x from 0 to " + std::to_string(s.width - 1) + ", y from 0 to " +
+              std::to_string(s.height - 1) + ")");
 }
 
 uint8_t encode_channel(float linear) {

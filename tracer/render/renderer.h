@@ -93,8 +93,9 @@ class Renderer {
 
 // Checks every number and name; throws InputError naming the offending field.
 void validate_settings(const RenderSettings& settings);
-// Throws InputError naming --pixel when (x, y) lies outside the settings' image.
-void validate_pixel(const RenderSettings& settings, int x, int y);
+// Throws InputError naming the flag (--pixel, the viewer's --inspect) when
+// (x, y) lies outside the settings' image.
+void validate_pixel(const RenderSettings& settings, int x, int y, const char* flag = "--pixel");
 
 // Linear radiance to an 8-bit sRGB-like value (clamp, then gamma 1/2.2).
 uint8_t encode_channel(float linear);

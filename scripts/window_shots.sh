@@ -20,9 +20,10 @@ shot() {
     "$exe" view "$scene" --window 1152x720 --frames 1 --threads 2 --window-shot "$out/$name.png" "$@"
 }
 
-# The pixel inspector on the water's surface: the ray tree and, per
-# structure, the boxes and triangles each ray tested; its visited boxes on the image.
-shot see-why-inspector --stage wide --inspect 420,300
+# The pixel inspector on the glass sphere: the ray tree (reflection and
+# refraction children) and, per structure, the boxes and triangles each ray
+# tested; the primary ray's visited boxes on the image.
+shot see-why-inspector --stage sah-tiles --inspect 510,470
 # The SAH tree's top levels over the image, blue (root) to red (depth 4).
 shot see-why-overlay --stage sah-tiles --overlay-depth 0..4
 ls -l "$out"/see-why-*.png

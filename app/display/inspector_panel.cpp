@@ -134,9 +134,8 @@ void draw_inspector_window(SeeWhy& see_why, const ViewerSession& session,
   const PixelInspector& inspector = see_why.inspector;
   if (!inspector.requested()) return;
   const float width = std::min(float(image_area.width) - 16.0f, 900.0f);
-  ImGui::SetNextWindowPos(
-      ImVec2(float(image_area.x) + 8.0f, float(image_area.y + image_area.height) - 8.0f),
-      ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowPos(ImVec2(float(image_area.x) + 8.0f, float(image_area.y) + 8.0f),
+                          ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(std::max(width, 200.0f), 270.0f), ImGuiCond_FirstUseEver);
   bool open = true;
   if (ImGui::Begin("Inspector", &open, ImGuiWindowFlags_NoSavedSettings)) {

@@ -329,12 +329,18 @@ TEST(ViewerOnDisplay, InspectMarksThePixelAndOverlayDrawsTheBoxes) {
   EXPECT_GT(count_colour(shot, cx - 16, cy - 16, cx + 17, cy + 17, green), 20)
       << "no marker around (" << cx << ", " << cy << ")";
   EXPECT_EQ(count_colour(plain, area_x, 0, 1280, 800, green), 0);
-  const uint8_t root_blue[3] = {40, 110, 255};   // depth_colour(0, 0, 2)
-  const uint8_t deepest_red[3] = {255, 50, 40};  // depth_colour(2, 0, 2)
-  EXPECT_GT(count_colour(shot, area_x, 0, 1280, 800, root_blue), 100);
-  EXPECT_GT(count_colour(shot, area_x, 0, 1280, 800, deepest_red), 100);
-  EXPECT_EQ(count_colour(plain, area_x, 0, 1280, 800, root_blue), 0);
-  EXPECT_EQ(count_colour(plain, area_x, 0, 1280, 800, deepest_red), 0);
+  // depth_colour(d, 0, 2) for d = 0, 1, 2: blue, green-yellow, red. A child
+  // drawn over its parent's shared face hides the parent's colour there, so
+  // count them together.
+  const uint8_t depths[3][3] = {{40, 110, 255}, {148, 225, 70}, {255, 50, 40}};
+  long with_boxes = 0, without_boxes = 0;
+  for (const auto& colour : depths) {
+    with_boxes += count_colour(shot, area_x, 0, 1280, 800, colour);
+    without_boxes += count_colour(plain, area_x, 0, 1280, 800, colour);
+  }
+  EXPECT_GT(with_boxes, 300);
+  EXPECT_EQ(without_boxes, 0);
+  EXPECT_GT(count_colour(shot, area_x, 0, 1280, 800, depths[2]), 100) << "the deepest boxes";
 }
 
 TEST(ViewerOnDisplay, FixedResolutionScreenshotEqualsRender) {

@@ -2,6 +2,7 @@
 
 #include <charconv>
 
+#include "app/display/box_overlay.h"
 #include "tracer/base/error.h"
 
 namespace tracelab {
@@ -12,8 +13,8 @@ std::pair<int, int> parse_depth_range(const std::string& text, const char* flag)
     return tracer::InputError(std::string(flag) + " '" + shown + "': " + why);
   };
   const std::string form = "expected A..B, two depths from 0 (the root) to " +
-                           std::to_string(kMaxOverlayDepth) + " with A <= B (e.g. " + flag +
-                           " 0..3)";
+                           std::to_string(display::kMaxOverlayDepth) + " with A <= B (e.g. " +
+                           flag + " 0..3)";
   const size_t dots = text.find("..");
   if (dots == std::string::npos) throw bad(form);
   const std::string parts[2] = {text.substr(0, dots), text.substr(dots + 2)};
@@ -23,7 +24,7 @@ std::pair<int, int> parse_depth_range(const std::string& text, const char* flag)
     const char* last = first + parts[i].size();
     const auto [end, error] = std::from_chars(first, last, values[i]);
     if (parts[i].empty() || error != std::errc() || end != last) throw bad(form);
-    if (values[i] < 0 || values[i] > kMaxOverlayDepth) throw bad(form);
+    if (values[i] < 0 || values[i] > display::kMaxOverlayDepth) throw bad(form);
   }
   if (values[0] > values[1]) throw bad("the first depth is deeper than the second; " + form);
   return {values[0], values[1]};

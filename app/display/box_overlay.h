@@ -14,6 +14,8 @@
 
 namespace tracelab::display {
 
+inline constexpr int kMaxOverlayDepth = 64;  // deeper than any tree the builders make
+
 struct OverlaySettings {
   bool boxes = false;  // the panel's "BVH overlay": the structure's boxes
   int min_depth = 0;   // root = 0

@@ -18,7 +18,6 @@ const ImVec4 kDimColour{0.65f, 0.65f, 0.7f, 1.0f};
 const ImVec4 kErrorColour{1.0f, 0.45f, 0.4f, 1.0f};
 const ImVec4 kCurrentColour{1.0f, 0.72f, 0.3f, 1.0f};  // the structure on screen
 const ImU32 kCurrentCellColour = IM_COL32(255, 150, 30, 45);
-constexpr int kMaxOverlayDepth = 64;  // deeper than any tree the builders make
 
 ImU32 im_colour(const Colour& c, int alpha = 255) { return IM_COL32(c.r, c.g, c.b, alpha); }
 

@@ -39,6 +39,7 @@ add_executable(tracelab_tests
   stage_parity_test.cpp
   triangle_box_overlap_test.cpp
   triangle_intersect8_test.cpp
+  tree_boxes_test.cpp
   triangle_test.cpp
   wide_bvh_test.cpp
 )
@@ -76,6 +77,7 @@ if(TARGET tracelab_viewer)
   add_executable(tracelab_app_tests
     frame_comparison_test.cpp
     image_difference_test.cpp
+    pixel_inspector_test.cpp
     stability_test.cpp
     viewer_session_test.cpp)
   target_link_libraries(tracelab_app_tests PRIVATE

@@ -4,12 +4,15 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/depth_range_option.h"
+#include "app/cli/pixel_option.h"
 #include "app/cli/render_command.h"
 #include "app/display/display_error.h"
 #include "app/io/scene_files.h"
 #include "app/viewer/viewer_session.h"
 #include "app/window/viewer_window.h"
 #include "tracer/base/error.h"
+#include "tracer/render/renderer.h"
 
 namespace tracelab {
 namespace {
@@ -92,6 +95,12 @@ CLI::App* add_view_command(CLI::App& app, ViewCommand& command) {
   for (const CompareChoice& c : kCompareChoices) compare_names.emplace_back(c.name);
   sub->add_option("--compare", command.compare, compare_help())
       ->check(CLI::IsMember(compare_names));
+  sub->add_option("--inspect", command.inspect,
+                  "With --frames: inspect pixel X,Y (column, row from the top-left corner) of "
+                  "the first complete frame, as a left click does, and wait for it before saving");
+  sub->add_option("--overlay-depth", command.overlay_depth,
+                  "Draw the BVH's boxes of depths A..B (the root is 0) over the image (octree, "
+                  "sah, wide)");
   sub->add_option("--nice", command.render_nice,
                   "Nice increment of the render threads (0: equal to the UI thread)")
       ->check(CLI::Range(0, 19))
@@ -116,6 +125,8 @@ int run_view_command(ViewCommand& command) {
     throw tracer::InputError(
         "--compare needs --frames N (in the window, pick a mode at the bottom "
         "of the panel)");
+  if (command.frames == 0 && !command.inspect.empty())
+    throw tracer::InputError("--inspect needs --frames N (in the window, left-click the image)");
   WindowOptions window;
   parse_window_size(command.window_size, window);
   for (const CompareChoice& c : kCompareChoices)
@@ -123,11 +134,17 @@ int run_view_command(ViewCommand& command) {
       window.compare = c.mode;
       window.compare_showing_b = c.showing_b;
     }
+  if (!command.inspect.empty()) window.inspect = parse_pixel(command.inspect, "--inspect");
+  if (!command.overlay_depth.empty())
+    window.overlay_depth = parse_depth_range(command.overlay_depth, "--overlay-depth");
   window.frames = command.frames;
   window.accumulate = command.accumulate;
   window.screenshot = command.screenshot;
   window.window_shot = command.window_shot;
   const tracer::RenderSettings settings = resolve_settings(command.options);
+  // A fixed size is known now: a pixel outside it fails before any window.
+  if (window.inspect && command.fixed_resolution)
+    tracer::validate_pixel(settings, window.inspect->first, window.inspect->second, "--inspect");
 
   const std::string reason = display_unavailable_reason();
   if (!reason.empty()) return render_instead(command, reason);

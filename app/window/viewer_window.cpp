@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -131,6 +132,35 @@ class CameraControls {
   double last_x_ = 0.0, last_y_ = 0.0;
 };
 
+// A left click on the image (pressed and released within a few pixels,
+// pressed outside ImGui) inspects the pixel under it.
+class ClickInspector {
+ public:
+  bool apply(GLFWwindow* window, ViewerSession& session, display::ViewerDisplay& viewer) {
+    const bool down = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(window, &x, &y);
+    bool inspected = false;
+    if (down && !was_down_) {
+      pressed_outside_imgui_ = !ImGui::GetIO().WantCaptureMouse;
+      press_x_ = x;
+      press_y_ = y;
+    } else if (!down && was_down_ && pressed_outside_imgui_) {
+      const bool still =
+          std::abs(x - press_x_) <= kClickSlop && std::abs(y - press_y_) <= kClickSlop;
+      if (still) inspected = viewer.inspect_at(session, x, y);
+    }
+    was_down_ = down;
+    return inspected;
+  }
+
+ private:
+  static constexpr double kClickSlop = 3.0;  // pixels the cursor may move in a click
+  bool was_down_ = false;
+  bool pressed_outside_imgui_ = false;
+  double press_x_ = 0.0, press_y_ = 0.0;
+};
+
 void save_png(const tracer::Image& image, const std::string& path, std::string& message) {
   try {
     tracer::write_png(image, path);
@@ -204,7 +234,14 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
   display::ViewerDisplay viewer;
   viewer.comparison().mode = options.compare;
   viewer.comparison().showing_b = options.compare_showing_b;
+  if (options.overlay_depth) {
+    viewer.see_why.overlay.boxes = true;
+    viewer.see_why.overlay.min_depth = options.overlay_depth->first;
+    viewer.see_why.overlay.max_depth = options.overlay_depth->second;
+  }
+  bool inspect_pending = options.inspect.has_value();
   CameraControls camera;
+  ClickInspector click;
   DrawRate draw_rate;
   display::PanelStatus status;
   bool screenshot_pending = false;
@@ -220,7 +257,8 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
   const bool scripted = options.frames > 0;
 
   while (!glfwWindowShouldClose(window)) {
-    const bool busy = session.progress().busy || session.loading_scene() || scripted;
+    const bool busy = session.progress().busy || session.loading_scene() || scripted ||
+                      viewer.see_why.inspector.busy() || viewer.see_why.tree.listing();
     // While a frame renders every draw waits for the busy pace, settle
     // frames too: rows and finished frames each asked for kSettleFrames
     // unpaced draws, and scripted runs drew 50-67 times a second.
@@ -244,6 +282,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
       session.camera_moved(now);
       input.event_seen = true;
     }
+    if (!scripted && click.apply(window, session, viewer)) input.event_seen = true;
     const ViewerSession::Update update =
         session.update(layout.image_area.width, layout.image_area.height, now);
     session.record_upload_ms(viewer.upload(session, update));
@@ -278,10 +317,19 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     const bool reference_ready = (!options.accumulate && options.compare == CompareMode::off) ||
                                  session.reference().samples_per_pixel() > 0 ||
                                  !session.reference().error().empty();
-    const bool scripted_ready =
-        scripted && frames_done >= options.frames && reference_ready && compared;
-    // ImGui sizes a window that grew (the comparison's rows) on the next
-    // draws: the shots wait for them.
+    // --inspect: the pixel of the first complete frame, whose inspection and
+    // the boxes of --overlay-depth must be in before the shots.
+    if (scripted && inspect_pending && session.current_frame_complete()) {
+      inspect_pending = false;
+      viewer.inspect_pixel(session, options.inspect->first, options.inspect->second);
+    }
+    const bool see_why_ready = !inspect_pending && !viewer.see_why.inspector.busy() &&
+                               !viewer.see_why.tree.listing() &&
+                               !(options.overlay_depth && viewer.see_why.tree.version() == 0);
+    const bool scripted_ready = scripted && frames_done >= options.frames && reference_ready &&
+                                compared && see_why_ready;
+    // ImGui sizes a window that grew (the comparison's rows, the inspector)
+    // on the next draws: the shots wait for them.
     const bool scripted_done = scripted_ready && ready_draws >= kSettleFrames;
 
     const bool changed = input.event_seen || update.rows || update.frame_finished ||

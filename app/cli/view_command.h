@@ -12,15 +12,11 @@ namespace tracelab {
 
 struct ViewCommand {
   RenderOptions options;
-  int frames = 0;           // 0: interactive until the window closes
-  bool accumulate = false;  // with --frames: N accumulated passes, not N renders of pass 0
-  std::string screenshot;   // the traced image after the last frame (needs --frames)
-  std::string window_shot;  // the whole window, panel included (needs --frames)
-  std::string compare;      // with --frames: reference, split or diff against the reference
   int frames = 0;             // 0: interactive until the window closes
   bool accumulate = false;    // with --frames: N accumulated passes, not N renders of pass 0
   std::string screenshot;     // the traced image after the last frame (needs --frames)
   std::string window_shot;    // the whole window, panel included (needs --frames)
+  std::string compare;        // with --frames: reference, split or diff against the reference
   std::string inspect;        // "X,Y": inspect that pixel (needs --frames)
   std::string overlay_depth;  // "A..B": the BVH overlay on, those depths
   std::string window_size = "1280x800";

@@ -45,6 +45,7 @@ target_link_libraries(tracelab_bench PUBLIC tracelab_io)
 tracelab_layer(tracelab_viewer app/viewer
   viewer/accuracy_points.cpp
   viewer/orbit_camera.cpp
+  viewer/results_table.cpp
   viewer/view_reference.cpp
   viewer/viewer_session.cpp)
 target_link_libraries(tracelab_viewer PUBLIC tracelab_io)
@@ -68,6 +69,7 @@ add_custom_command(
 tracelab_layer(tracelab_display app/display
   display/frame_texture.cpp
   display/image_pass.cpp
+  display/results_panel.cpp
   display/shader_program.cpp
   display/viewer_display.cpp
   display/viewer_panel.cpp

@@ -51,6 +51,7 @@ gtest_discover_tests(tracelab_tests DISCOVERY_TIMEOUT 60)
 add_executable(tracelab_thread_tests
   background_renderer_test.cpp
   executor_test.cpp
+  frame_cpu_time_test.cpp
   parallel_build_test.cpp
   scheduler_test.cpp
   thread_pool_test.cpp
@@ -74,6 +75,8 @@ endif()
 # the bench's stability scenarios.
 if(TARGET tracelab_viewer)
   add_executable(tracelab_app_tests
+    accuracy_bench_test.cpp
+    results_table_test.cpp
     stability_test.cpp
     viewer_session_test.cpp)
   target_link_libraries(tracelab_app_tests PRIVATE

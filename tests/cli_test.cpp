@@ -81,9 +81,11 @@ TEST(Cli, RenderWritesPngAndStats) {
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   const std::string json = read_file(dir.file("s.json"));
   for (const char* key :
-       {"scene", "triangles", "width", "height", "stage", "threads", "bvh_depth", "bvh_nodes",
-        "bvh_leaves", "bvh_max_leaf_triangles", "bvh_bytes", "scene_bytes", "build_ms", "render_ms",
-        "rays_primary", "rays_shadow", "rays_secondary", "mrays_per_s"})
+       {"scene",      "triangles",       "width",        "height",      "stage",
+        "threads",    "bvh_depth",       "bvh_nodes",    "bvh_leaves",  "bvh_max_leaf_triangles",
+        "bvh_bytes",  "scene_bytes",     "build_ms",     "render_ms",   "cpu_ms",
+        "cores",      "cpu_utilisation", "rays_primary", "rays_shadow", "rays_secondary",
+        "mrays_per_s"})
     EXPECT_TRUE(contains(json, "\"" + std::string(key) + "\":")) << "no key " << key << " in\n"
                                                                  << json;
   EXPECT_TRUE(contains(json, "\"width\": 32,")) << json;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -260,6 +261,137 @@ TEST(ViewerSession, ReferenceCompletesAndEveryPointGetsAnError) {
            session.accuracy_points().points().size() <= 2u && passes_done(session, 2);
   });
   EXPECT_LT(session.reference().samples_per_pixel(), kReferenceSpp);
+}
+
+// A new scene drops the chart's points and the reference (README: "a new
+// scene ... starts a new reference and drops the old view's points"), even
+// when its view is the same as the old scene's: only the new scene's frames
+// are then measured, against the new scene's reference.
+TEST(ViewerSession, NewSceneDropsThePointsAndTheReference) {
+  const PrivateCache cache;
+  const std::string first = tests::scene_path("default.obj");
+  ViewerSession session(tiny_view(16, 12), true);
+  session.max_accumulated_spp = 2;
+  session.set_scene(tests::load_scene(first), first);
+  double now = 0.0;
+  const auto measured = [&](size_t count) {
+    const auto& points = session.accuracy_points().points();
+    return passes_done(session, 2) && points.size() == count &&
+           std::all_of(points.begin(), points.end(),
+                       [](const AccuracyPoint& p) { return p.error.has_value(); });
+  };
+  update_until(session, now, [&] { return measured(2); });
+
+  const std::string second = tests::scene_path("tests/sphere.obj");
+  session.open_scene(second);
+  update_until(session, now, [&] { return session.scene_path() == second; });
+  EXPECT_TRUE(session.accuracy_points().points().empty()) << "the old scene's points stayed";
+  EXPECT_EQ(session.reference().samples_per_pixel(), 0) << "the old scene's reference stayed";
+  update_until(session, now,
+               [&] { return measured(2) && session.reference().samples_per_pixel() > 0; });
+  for (int i = 0; i < 20; ++i) session.update(0, 0, now += 0.01);
+  ASSERT_EQ(session.accuracy_points().points().size(), 2u) << "points of the old scene stayed";
+  const tracer::ImageError pass0 = tracer::measure_error(
+      tracer::to_display(session.last_complete()->image), session.reference().display());
+  EXPECT_EQ(session.accuracy_points().points()[0].error->rmse, pass0.rmse);
+  EXPECT_EQ(session.accuracy_points().points()[0].render_ms,
+            session.last_complete()->stats.render_ms)
+      << "the old scene's time stayed";
+}
+
+// The reference progresses beside accumulation (docs/design/viewer.md,
+// "Priority"): never rendering while a pass does, and pass k of the image
+// waits for the reference's k-th pass, so after N passes on screen the
+// reference has at least N - 1.
+TEST(ViewerSession, ReferenceAlternatesWithAccumulationPasses) {
+  const PrivateCache cache;
+  const std::string file = tests::scene_path("default.obj");
+  ViewerSession session(tiny_view(24, 18), true);
+  session.max_accumulated_spp = 12;
+  session.set_scene(tests::load_scene(file), file);
+  double now = 0.0;
+  int most_passes = 0;
+  update_until(session, now, [&] {
+    EXPECT_FALSE(session.accumulating() && session.reference().rendering())
+        << "a pass and the reference rendered at the same time";
+    EXPECT_LE(session.passes(), session.reference().passes() + 1)
+        << "accumulation ran ahead of the reference";
+    most_passes = std::max(most_passes, session.passes());
+    return passes_done(session, 12);
+  });
+  EXPECT_EQ(most_passes, 12);
+  EXPECT_GE(session.reference().passes(), 11);
+  EXPECT_LT(session.reference().samples_per_pixel(), kReferenceSpp)
+      << "the reference completed first: nothing was tested";
+}
+
+// The reference renders the frame's own light model: point lights at
+// light_samples 0, area lights otherwise; a change of model is a new view
+// (a new reference), a change of light samples within one is not, and the
+// two models' references are cached apart.
+TEST(ReferenceImages, ReferenceUsesTheFramesLightModel) {
+  const std::string file = tests::scene_path("default.obj");
+  const auto scene = tests::load_scene(file);
+  tracer::RenderSettings point = tiny_view(8, 6), area = point, more = point;
+  area.light_samples = 4;
+  more.light_samples = 16;
+  EXPECT_EQ(reference_settings(point, *scene).light_samples, 0);
+  EXPECT_EQ(reference_settings(area, *scene).light_samples, kReferenceLightSamples);
+  EXPECT_NE(view_of(point), view_of(area));
+  EXPECT_EQ(view_of(area), view_of(more));
+  EXPECT_NE(reference_path(file, reference_settings(point, *scene)),
+            reference_path(file, reference_settings(area, *scene)));
+  EXPECT_STREQ(light_model_name(light_model(point)), "point lights");
+  EXPECT_STREQ(light_model_name(light_model(area)), "area lights");
+
+  // The viewer's reference follows the model, and says which it is.
+  const PrivateCache cache;
+  ViewerSession session(point, true);
+  session.accumulate = false;
+  session.set_scene(scene, file);
+  double now = 0.0;
+  update_until(session, now, [&] { return session.reference().samples_per_pixel() > 0; });
+  EXPECT_STREQ(session.reference().light_model(), "point lights");
+  session.settings.light_samples = 4;
+  update_until(session, now, [&] {
+    return session.reference().view().light_samples == 1 &&
+           session.reference().samples_per_pixel() > 0;
+  });
+  EXPECT_STREQ(session.reference().light_model(), "area lights");
+}
+
+// Every full-resolution frame's times go to the results table, per view:
+// a view left and come back to keeps its rows and counts on.
+TEST(ViewerSession, ResultsKeepEachViewAcrossCameraMoves) {
+  const auto scene = tests::load_scene(tests::scene_path("tests/cube.obj"));
+  ViewerSession session(tiny_view(16, 12), true);
+  session.accumulate = false;
+  session.set_scene(scene, "cube.obj");
+  double now = 0.0;
+  update_until(session, now, [&] { return session.current_frame_complete(); });
+  const tracer::CameraSettings start = session.editable_camera();  // explicit from here on
+  const auto at = [&](float eye_x) {
+    return session.current_frame_complete() && session.request().camera &&
+           session.request().camera->eye.x == eye_x;
+  };
+  update_until(session, now, [&] { return at(start.eye.x); });
+  const tracer::RenderSettings first = view_of(session.request());
+  session.editable_camera().eye.x += 0.5f;
+  update_until(session, now, [&] { return at(start.eye.x + 0.5f); });
+  const tracer::RenderSettings second = view_of(session.request());
+  session.editable_camera() = start;
+  update_until(session, now, [&] { return at(start.eye.x); });
+  const auto back = session.results().rows_of("cube.obj", first);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0]->configuration, session.configuration());
+  EXPECT_EQ(back[0]->frames, 2) << "the view came back and its row started again";
+  ASSERT_EQ(session.results().rows_of("cube.obj", second).size(), 1u);
+  EXPECT_EQ(session.results().rows_of("cube.obj", second)[0]->frames, 1);
+  EXPECT_TRUE(session.results().rows_of("other.obj", second).empty());
+  for (const ResultRow& row : session.results().rows()) {
+    EXPECT_GT(row.wall().best_ms, 0.0);
+    EXPECT_GT(row.cpu().best_ms, 0.0);
+  }
 }
 
 // A reference the CLI cached for exactly this view is read, not rendered.

@@ -18,7 +18,8 @@ include(${PROJECT_SOURCE_DIR}/cmake/tracelab_layer.cmake)
 
 tracelab_layer(tracer_base tracer/base
   base/atomic_file.cpp
-  base/read_file.cpp)
+  base/read_file.cpp
+  base/thread_cpu_time.cpp)
 
 tracelab_layer(tracer_geometry tracer/geometry
   geometry/camera.cpp

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "app/bench/bench_clock.h"
-#include "app/bench/k_best.h"
 #include "app/bench/same_tree.h"
+#include "app/io/k_best.h"
 #include "tracer/accel/build_mode.h"
 #include "tracer/render/stage_table.h"
 

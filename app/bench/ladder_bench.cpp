@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <string>
 
-#include "app/bench/k_best.h"
 #include "app/bench/timed_frames.h"
+#include "app/io/k_best.h"
 #include "tracer/image/image_error.h"
 #include "tracer/render/renderer.h"
 

@@ -20,10 +20,12 @@ CLI::App* add_render_command(CLI::App& app, RenderCommand& command) {
   sub->add_option("-o,--output", command.output, "PNG to write")->capture_default_str();
   sub->add_option("--stats", command.stats_path, "Write the frame's stats as JSON here");
   sub->add_flag("--reference", command.reference,
-                "Render this view's reference (256 spp, 16 light samples, depth 16, robust "
-                "offsets), cached as PFM; -o gets its PNG");
+                "Render this view's reference (256 spp, depth 16, robust offsets, in the "
+                "frame's light model: point lights, or 16 area-light samples with "
+                "--light-samples > 0), cached as PFM; -o gets its PNG");
   sub->add_flag("--error", command.measure_error,
-                "Measure the frame against its view's reference (rendered once, then cached)");
+                "Measure the frame against its view's reference in its light model (rendered "
+                "once, then cached)");
   return sub;
 }
 
@@ -78,8 +80,10 @@ int run_render_command(const RenderCommand& command) {
         a.depth_limit, settings.bvh_depth < 0 ? " (auto)" : "", a.depth, a.nodes, a.leaves,
         a.max_leaf_triangles, double(a.bytes) / n, tracer::build_mode_name(settings.build),
         build_ms);
-  std::printf("frame      %dx%d in %.1f ms, %.2f Mrays/s\n", settings.width, settings.height,
-              frame.render_ms, frame.mrays_per_second());
+  std::printf("frame      %dx%d in %.1f ms (CPU %.1f ms, %.0f%% of %d core%s), %.2f Mrays/s\n",
+              settings.width, settings.height, frame.render_ms, frame.cpu_ms,
+              100.0 * frame.cpu_utilisation(), frame.cores, frame.cores == 1 ? "" : "s",
+              frame.mrays_per_second());
   std::printf("rays       %llu primary, %llu shadow, %llu secondary\n",
               static_cast<unsigned long long>(frame.rays.primary),
               static_cast<unsigned long long>(frame.rays.shadow),

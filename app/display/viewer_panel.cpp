@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 
+#include "app/display/results_panel.h"
 #include "tracer/accel/octree_bvh.h"
 #include "tracer/base/name_table.h"
 #include "tracer/render/render_settings.h"
@@ -30,6 +31,9 @@ const ImU32 kFrontColour = IM_COL32(120, 220, 120, 200);
 const ImU32 kGridColour = IM_COL32(255, 255, 255, 40);
 constexpr float kChartHeight = 170.0f;  // pixels
 constexpr int kMaxPanelAccumulatedSpp = 4096;
+// Below this share of the cores' time the render threads did not have them:
+// another process took some, and the frame's wall time says so too.
+constexpr double kBusyCpuUtilisation = 0.75;
 
 // A combo over a table's names, each row's summary as its tooltip; returns
 // true when the user picked another one.
@@ -216,6 +220,8 @@ void frame_section(ViewerSession& session) {
     };
     row("render", "%.1f ms", last.render_ms);
     row("BVH build", "%.2f ms", last.build_ms);
+    row("CPU", "%.1f ms", last.cpu_ms);
+    row("CPU use", "%.0f%%", 100.0 * last.cpu_utilisation);
     row("frame", "%.1f ms", last.frame_ms);
     row("upload", "%.2f ms", last.upload_ms);
     row("Mrays/s", "%.2f", f.mrays_per_second());
@@ -228,6 +234,12 @@ void frame_section(ViewerSession& session) {
     row("triangles", "%llu", (unsigned long long)f.traversal.triangles_tested);
     ImGui::EndTable();
   }
+  // Always one line, empty when the cores were the tracer's: the panel must not jump.
+  if (known && last.cpu_utilisation < kBusyCpuUtilisation)
+    ImGui::TextColored(kWarningColour, "machine busy: the render threads got %.0f%% of the cores",
+                       100.0 * last.cpu_utilisation);
+  else
+    ImGui::NewLine();
   float times[ViewerSession::kHistoryFrames];
   const int count = int(std::min(history.size(), ViewerSession::kHistoryFrames));
   float slowest = 0.0f;
@@ -352,14 +364,15 @@ void reference_status(const ViewReference& reference) {
   } else if (!reference.has_view()) {
     ImGui::TextColored(kDimColour, "reference: when the camera rests");
   } else if (reference.cached()) {
-    ImGui::TextColored(kDimColour, "reference: %d spp, read from the cache",
-                       reference.samples_per_pixel());
+    ImGui::TextColored(kDimColour, "reference: %s, %d spp, read from the cache",
+                       reference.light_model(), reference.samples_per_pixel());
   } else if (reference.complete()) {
-    ImGui::TextColored(kDimColour, "reference: %d spp, complete", reference.samples_per_pixel());
+    ImGui::TextColored(kDimColour, "reference: %s, %d spp, complete", reference.light_model(),
+                       reference.samples_per_pixel());
   } else {
-    ImGui::TextColored(kDimColour, "reference: %d / %d spp%s", reference.samples_per_pixel(),
-                       reference.target_samples_per_pixel(),
-                       reference.rendering() ? ", rendering at nice 19" : ", paused (moving)");
+    ImGui::TextColored(kDimColour, "reference: %s, %d / %d spp%s", reference.light_model(),
+                       reference.samples_per_pixel(), reference.target_samples_per_pixel(),
+                       reference.rendering() ? ", rendering" : ", paused");
   }
 }
 
@@ -500,6 +513,7 @@ PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
     if (ImGui::CollapsingHeader("Frame", ImGuiTreeNodeFlags_DefaultOpen)) frame_section(session);
     if (ImGui::CollapsingHeader("Speed vs accuracy", ImGuiTreeNodeFlags_DefaultOpen))
       speed_accuracy_section(session);
+    if (ImGui::CollapsingHeader("Results")) results_section(session);
     if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))
       scene_section(session, actions, scene_field);
     if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen))

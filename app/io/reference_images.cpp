@@ -36,11 +36,22 @@ class KeyHash {
 
 }  // namespace
 
+LightModel light_model(const tracer::RenderSettings& settings) {
+  return settings.light_samples > 0 ? LightModel::area : LightModel::point;
+}
+
+const char* light_model_name(LightModel model) {
+  return model == LightModel::area ? "area lights" : "point lights";
+}
+
 tracer::RenderSettings reference_settings(const tracer::RenderSettings& view,
                                           const tracer::Scene& scene) {
   tracer::RenderSettings r = view;
   r.spp = kReferenceSpp;
-  r.light_samples = tracer::AreaLights(scene).empty() ? 0 : kReferenceLightSamples;
+  // Light samples need emissive triangles (the renderer refuses them
+  // otherwise): a scene without any has only the point-light reference.
+  const bool area = light_model(view) == LightModel::area && !tracer::AreaLights(scene).empty();
+  r.light_samples = area ? kReferenceLightSamples : 0;
   r.bounces = kReferenceBounces;
   r.offset = tracer::OffsetMethod::robust;
   r.intersector = tracer::Intersector::watertight;
@@ -126,10 +137,11 @@ Reference load_or_render_reference(const std::string& scene_file,
     }
   }
   std::fprintf(stderr,
-               "tracelab: rendering the reference (%dx%d, %d spp, %d light samples, "
+               "tracelab: rendering the reference (%dx%d, %d spp, %s, %d light samples, "
                "depth %d, robust offsets, watertight test) for %s\n",
-               settings.width, settings.height, settings.spp, settings.light_samples,
-               settings.bounces, reference.path.c_str());
+               settings.width, settings.height, settings.spp,
+               light_model_name(light_model(settings)), settings.light_samples, settings.bounces,
+               reference.path.c_str());
   tracer::Renderer renderer(std::move(scene));
   tracer::Image encoded;
   const auto start = std::chrono::steady_clock::now();

@@ -7,10 +7,15 @@
 // The reference settings (chosen so that a 256x192 reference of
 // CornellBox-Water takes about a minute on 2 cores, and its own noise sits
 // far below every configuration the accuracy bench sweeps):
-//   256 samples per pixel, 16 area-light samples per shading point where the
-//   scene has emissive triangles (4096 light paths per pixel), 16 bounces,
-//   robust ray offsets, the watertight triangle test (no ray slips through an
-//   edge).
+//   256 samples per pixel, 16 bounces, robust ray offsets, the watertight
+//   triangle test (no ray slips through an edge), and the frame's own light
+//   model: point lights for a frame with light_samples 0, else 16 area-light
+//   samples per shading point where the scene has emissive triangles (4096
+//   light paths per pixel). A point-lit frame measured against an area-lit
+//   reference would show the gap between the two models, the same at every
+//   stage and sample count, instead of what the configuration controls.
+// The cache key holds the light samples, so a reference of one light model
+// is never read for the other.
 #include <memory>
 #include <string>
 
@@ -24,7 +29,13 @@ inline constexpr int kReferenceSpp = 256;
 inline constexpr int kReferenceLightSamples = 16;
 inline constexpr int kReferenceBounces = 16;
 
-// The view of `view` (size, camera, lights, stage) at reference quality.
+// How a frame lights the scene: point lights (light_samples 0), or the
+// scene's emissive triangles sampled as area lights.
+enum class LightModel { point, area };
+LightModel light_model(const tracer::RenderSettings& settings);
+const char* light_model_name(LightModel model);  // "point lights", "area lights"
+
+// The view of `view` (size, camera, lights, light model) at reference quality.
 tracer::RenderSettings reference_settings(const tracer::RenderSettings& view,
                                           const tracer::Scene& scene);
 

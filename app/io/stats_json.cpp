@@ -62,6 +62,9 @@ std::string frame_stats_json(const tracer::Scene& scene, const tracer::RenderSet
   j << "  \"scene_bytes_per_triangle\": " << per_triangle(scene.memory_bytes()) << ",\n";
   j << "  \"build_ms\": " << build_ms << ",\n";
   j << "  \"render_ms\": " << f.render_ms << ",\n";
+  j << "  \"cpu_ms\": " << f.cpu_ms << ",\n";
+  j << "  \"cores\": " << f.cores << ",\n";
+  j << "  \"cpu_utilisation\": " << f.cpu_utilisation() << ",\n";
   j << "  \"rays_primary\": " << f.rays.primary << ",\n";
   j << "  \"rays_shadow\": " << f.rays.shadow << ",\n";
   j << "  \"rays_secondary\": " << f.rays.secondary << ",\n";

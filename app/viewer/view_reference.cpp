@@ -21,7 +21,7 @@ tracer::RenderSettings view_of(const tracer::RenderSettings& s) {
   v.build = defaults.build;
   v.bounces = defaults.bounces;
   v.spp = defaults.spp;
-  v.light_samples = defaults.light_samples;
+  v.light_samples = light_model(s) == LightModel::area ? 1 : 0;
   v.offset = defaults.offset;
   v.intersector = defaults.intersector;
   v.seed = defaults.seed;
@@ -30,7 +30,11 @@ tracer::RenderSettings view_of(const tracer::RenderSettings& s) {
   return v;
 }
 
-ViewReference::ViewReference() : renderer_(kRenderNice) {}
+ViewReference::ViewReference(int render_nice) : renderer_(render_nice) {}
+
+const char* ViewReference::light_model() const {
+  return light_model_name(tracelab::light_model(reference_));
+}
 
 int ViewReference::samples_per_pixel() const {
   return cached_ ? reference_.spp : accumulator_.passes() * kPassSpp;
@@ -76,14 +80,16 @@ bool ViewReference::update(std::shared_ptr<const tracer::Scene> scene,
   }
   take_cached();
   take_finished_pass();
-  if (!complete() && !in_flight_ && error_.empty()) {
-    tracer::RenderSettings pass = reference_;
-    pass.spp = kPassSpp;
-    pass.pass = accumulator_.passes();
-    generation_ = renderer_.request(pass);
-    in_flight_ = true;
-  }
   return new_view;
+}
+
+void ViewReference::render_next_pass() {
+  if (!scene_ || complete() || in_flight_ || !error_.empty()) return;
+  tracer::RenderSettings pass = reference_;
+  pass.spp = kPassSpp;
+  pass.pass = accumulator_.passes();
+  generation_ = renderer_.request(pass);
+  in_flight_ = true;
 }
 
 void ViewReference::pause() {
@@ -92,6 +98,21 @@ void ViewReference::pause() {
   take_finished_pass();
   if (in_flight_) renderer_.stop();
   in_flight_ = false;
+}
+
+void ViewReference::reset() {
+  renderer_.stop();
+  in_flight_ = false;
+  // A cache lookup in flight stays: the next update() replaces it before
+  // take_cached() could read it.
+  accumulator_.reset();
+  cached_ = false;
+  cached_image_.reset();
+  error_.clear();
+  scene_.reset();
+  view_ = {};
+  reference_ = {};
+  ++version_;
 }
 
 void ViewReference::take_cached() {

@@ -1,13 +1,19 @@
 #pragma once
 // The reference for the view on screen, against which the panel's speed vs
 // accuracy chart measures each frame. The CLI's reference quality
-// (reference_images.h: 256 spp, 16 light samples, depth 16, robust offsets),
-// but rendered progressively: passes of kPassSpp samples on a render thread
-// of its own at nice 19, only while the camera rests, so the chart gets a
+// (reference_images.h: 256 spp, depth 16, robust offsets, the frame's own
+// light model), but rendered progressively: passes of kPassSpp samples on a
+// render thread of its own, only while the camera rests, so the chart gets a
 // first error after one pass instead of after minutes. A reference the CLI
-// cached for exactly this view and size is read instead. Changing a setting
-// that does not change the picture's ground truth (stage, samples, depth,
-// offsets) keeps it; a new camera, size, light or scene starts again.
+// cached for exactly this view, light model and size is read instead.
+// Changing a setting that does not change the picture's ground truth (stage,
+// samples, depth, offsets, light samples within a light model) keeps it; a
+// new camera, size, light, light model or scene starts again.
+//
+// Progress under load: the reference renders at the frames' own nice, never
+// below (at nice 19 beside other work it sat at 0 spp for minutes), and the
+// session starts a pass only while no frame renders (ViewerSession: a pass
+// alternates with each accumulation pass while the reference is behind).
 #include <cstdint>
 #include <future>
 #include <memory>
@@ -22,8 +28,9 @@
 
 namespace tracelab {
 
-// What of the settings fixes the reference: the size, camera, lights and
-// shading constants. Everything a reference overrides is reset to defaults.
+// What of the settings fixes the reference: the size, camera, lights, light
+// model (light_samples 0 or 1: point or area lights) and shading constants.
+// Everything else a reference overrides is reset to defaults.
 tracer::RenderSettings view_of(const tracer::RenderSettings& settings);
 
 class ViewReference {
@@ -31,22 +38,31 @@ class ViewReference {
   // Samples per pixel in one pass: 2, stratified (1 would put pass 0's
   // sample at the pixel centre), so the first error comes soon.
   static constexpr int kPassSpp = 2;
-  static constexpr int kRenderNice = 19;  // below the viewer's own frames (nice 5)
 
-  ViewReference();
+  // render_nice: the render threads' nice increment, the frames' own.
+  explicit ViewReference(int render_nice = 0);
 
   // While the camera rests: the reference for this scene and view (the
-  // frame on screen's settings). Returns true when the view is new, i.e.
-  // everything measured against the old reference means nothing any more.
+  // frame on screen's settings), with the pass or cache read that finished
+  // taken in. Returns true when the view is new, i.e. everything measured
+  // against the old reference means nothing any more.
   bool update(std::shared_ptr<const tracer::Scene> scene, const std::string& scene_file,
               const tracer::RenderSettings& settings);
-  // While the camera moves: stops the pass in flight; the passes done stay
-  // for when the same view comes back.
+  // Starts the next pass unless one renders or the reference is complete
+  // (the session calls it only while no frame renders).
+  void render_next_pass();
+  // While the camera moves or a frame renders: stops the pass in flight; the
+  // passes done stay for when the same view comes back.
   void pause();
+  // A new scene: no view, nothing rendered, nothing to show.
+  void reset();
 
   const tracer::RenderSettings& view() const { return view_; }
   bool has_view() const { return scene_ != nullptr; }
   int samples_per_pixel() const;  // 0: no pass yet
+  int passes() const { return accumulator_.passes(); }
+  // "point lights" or "area lights": the light model it renders.
+  const char* light_model() const;
   int target_samples_per_pixel() const;
   bool complete() const;  // at the CLI's quality (rendered here or read from its cache)
   bool cached() const { return cached_; }

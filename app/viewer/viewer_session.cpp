@@ -20,6 +20,16 @@ int scaled_edge(int edge, float scale) {
                     tracer::RenderSettings::kImageEdgeRange.max);
 }
 
+// "YYYYmmdd-HHMMSS", local time: the screenshots' and exports' stamp.
+std::string local_time_stamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  return stamp;
+}
+
 }  // namespace
 
 ViewerSession::ViewerSession(const tracer::RenderSettings& initial, bool fixed_resolution,
@@ -28,7 +38,8 @@ ViewerSession::ViewerSession(const tracer::RenderSettings& initial, bool fixed_r
       follow_window(!fixed_resolution),
       camera(initial.camera),
       initial_camera_(initial.camera),
-      background_(render_nice) {
+      background_(render_nice),
+      reference_(render_nice) {
   settings.camera.reset();  // the session's camera is the one that moves
 }
 
@@ -41,6 +52,12 @@ void ViewerSession::set_scene(std::shared_ptr<const tracer::Scene> scene, const 
   last_complete_.reset();
   full_frame_ms_ = 0.0;
   accumulator_.reset();
+  // The old scene's points and reference mean nothing here (the results
+  // table keeps its rows: they name their scene).
+  points_.clear();
+  reference_.reset();
+  reference_version_ = reference_.version();
+  measured_reference_spp_ = 0;
   background_.set_scene(scene_);
   has_request_ = false;  // the next update sends pass 0 for the new scene
 }
@@ -118,6 +135,7 @@ void ViewerSession::send(const tracer::RenderSettings& request, double now) {
 
 void ViewerSession::restart(double now) {
   accumulator_.reset();
+  reference_.pause();  // pass 0 never shares the cores with the reference
   if (request_.pass != 0) {
     send(configuration_, now);
   } else {
@@ -142,6 +160,7 @@ ViewerSession::Update ViewerSession::update(int area_width, int area_height, dou
     configuration_label_ = configuration_label(configuration_);
     accumulator_.reset();
     accumulated_ms_ = 0.0;
+    reference_.pause();  // pass 0 never waits, nor shares the cores with the reference
     send(configuration_, now);
     configuration_generation_ = request_generation_;
   }
@@ -173,7 +192,8 @@ void ViewerSession::frame_finished(tracer::BackgroundRenderer::FinishedFrame fra
     return;
   }
   render_error_.clear();
-  history_.push_back({frame.stats.build_ms, frame.stats.render_ms, pending_upload_ms_,
+  history_.push_back({frame.stats.build_ms, frame.stats.render_ms, frame.stats.cpu_ms,
+                      frame.stats.cpu_utilisation(), pending_upload_ms_,
                       (now - request_time_) * 1e3});
   if (history_.size() > kHistoryFrames) history_.pop_front();
   pending_upload_ms_ = 0.0;
@@ -184,6 +204,8 @@ void ViewerSession::frame_finished(tracer::BackgroundRenderer::FinishedFrame fra
     u.rows = tracer::BackgroundRenderer::RowSpan{0, shown_.height, true};
     if (previewing_) return;
     full_frame_ms_ = frame.stats.render_ms;
+    results_.add(scene_path_, view_of(frame.settings), configuration_label_, frame.stats.render_ms,
+                 frame.stats.cpu_ms);
     accumulator_.reset();
     accumulator_.add(frame.linear);
     accumulated_ms_ = frame.stats.render_ms;
@@ -201,14 +223,24 @@ void ViewerSession::frame_finished(tracer::BackgroundRenderer::FinishedFrame fra
   if ((k & (k - 1)) == 0 || last) add_point(shown_, accumulated_ms_);
 }
 
-void ViewerSession::request_next_pass(double now) {
+bool ViewerSession::accumulation_pass_wanted() const {
   if (!accumulate || !current_frame_complete() || !pass_received() || !render_error_.empty())
-    return;
+    return false;
   const int next = accumulator_.passes();
-  if (next < 1 || (next + 1) * configuration_.spp > max_accumulated_spp) return;
-  if (accumulation_waits_for_reference()) return;
+  return next >= 1 && (next + 1) * configuration_.spp <= max_accumulated_spp;
+}
+
+bool ViewerSession::reference_behind() const {
+  const bool this_view = reference_.has_view() && reference_.view() == view_of(configuration_);
+  if (!this_view) return true;  // it starts when the camera rests
+  if (reference_.complete() || !reference_.error().empty()) return false;
+  return reference_.rendering() || reference_.passes() < accumulator_.passes();
+}
+
+void ViewerSession::request_next_pass(double now) {
+  if (!accumulation_pass_wanted() || reference_behind()) return;
   tracer::RenderSettings pass = configuration_;
-  pass.pass = next;
+  pass.pass = accumulator_.passes();
   send(pass, now);
 }
 
@@ -236,6 +268,10 @@ void ViewerSession::update_reference(double now, Update& u) {
     reference_version_ = reference_.version();
     measured_reference_spp_ = 0;
   }
+  // Its turn: no frame renders and no accumulation pass is due (see
+  // accumulation_waits_for_reference).
+  if (!frame_in_flight() && !(accumulation_pass_wanted() && !reference_behind()))
+    reference_.render_next_pass();
   if (reference_.version() == reference_version_) return;
   reference_version_ = reference_.version();
   u.accuracy_changed = true;
@@ -252,13 +288,14 @@ std::string ViewerSession::screenshot_name(const std::string& suffix) const {
   const tracer::StagePreset* stage = tracer::stage_of(configuration_);
   const std::string method =
       stage ? stage->name : configuration_.accel + "+" + configuration_.scheduler;
-  const std::time_t now = std::time(nullptr);
-  std::tm local{};
-  localtime_r(&now, &local);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
-  return "tracelab-" + (scene.empty() ? std::string("scene") : scene) + "-" + method + "-" + stamp +
-         suffix + ".png";
+  return "tracelab-" + (scene.empty() ? std::string("scene") : scene) + "-" + method + "-" +
+         local_time_stamp() + suffix + ".png";
+}
+
+std::string ViewerSession::results_csv_name() const {
+  const std::string scene = std::filesystem::path(scene_path_).stem().string();
+  return "tracelab-" + (scene.empty() ? std::string("scene") : scene) + "-results-" +
+         local_time_stamp() + ".csv";
 }
 
 }  // namespace tracelab

@@ -12,6 +12,7 @@
 
 #include "app/io/reference_images.h"
 #include "app/viewer/accuracy_points.h"
+#include "app/viewer/results_table.h"
 #include "app/viewer/view_reference.h"
 #include "tracer/image/image.h"
 #include "tracer/render/background_renderer.h"
@@ -26,8 +27,10 @@ namespace tracelab {
 struct FrameTimes {
   double build_ms = 0.0;
   double render_ms = 0.0;
-  double upload_ms = 0.0;  // texture uploads of its rows, on the UI thread
-  double frame_ms = 0.0;   // from the request to its last row on screen
+  double cpu_ms = 0.0;           // the render threads' CPU time (FrameStats::cpu_ms)
+  double cpu_utilisation = 0.0;  // FrameStats::cpu_utilisation
+  double upload_ms = 0.0;        // texture uploads of its rows, on the UI thread
+  double frame_ms = 0.0;         // from the request to its last row on screen
 };
 
 class ViewerSession {
@@ -36,7 +39,8 @@ class ViewerSession {
 
   // fixed_resolution: render at settings.width x height whatever the window
   // (the CLI gave a size); otherwise follow the window's image area.
-  // render_nice: the render threads' nice increment (BackgroundRenderer).
+  // render_nice: the render threads' nice increment (BackgroundRenderer),
+  // the frames' and the reference's.
   ViewerSession(const tracer::RenderSettings& settings, bool fixed_resolution, int render_nice = 0);
 
   // --- The scene -----------------------------------------------------------
@@ -117,11 +121,19 @@ class ViewerSession {
   int accumulated_spp() const { return passes() * configuration_.spp; }
   // A pass after the first is rendering.
   bool accumulating() const { return request_.pass > 0 && !pass_received(); }
-  // The reference's first pass goes first: at nice 19 it would get almost
-  // no CPU beside the passes (nice 5), and the chart no error for minutes.
-  // A new configuration's pass 0 never waits.
+  // How the reference progresses beside the frames (docs/design/viewer.md,
+  // "Priority"): both render at the same nice, never at the same time.
+  //  - A new configuration's pass 0 never waits: it is sent at once, and a
+  //    reference pass in flight is stopped (its finished passes stay).
+  //  - A reference pass starts only while no frame renders, and then only
+  //    when no accumulation pass is due.
+  //  - While the reference is behind (not complete), accumulation pass k
+  //    waits until the reference has at least k passes: the two alternate,
+  //    so the image on screen never has more than one pass more than the
+  //    reference, and the reference cannot starve.
+  // True when the next accumulation pass is wanted but waits for the reference.
   bool accumulation_waits_for_reference() const {
-    return reference_.rendering() && reference_.samples_per_pixel() == 0;
+    return accumulation_pass_wanted() && reference_behind();
   }
   // The mean of the passes on screen, in linear colour (tests compare it).
   tracer::FloatImage accumulated_linear() const { return accumulator_.mean(); }
@@ -129,11 +141,15 @@ class ViewerSession {
   const AccuracyPoints& accuracy_points() const { return points_; }
   // configuration_label() of the settings on screen now.
   const std::string& configuration() const { return configuration_label_; }
+  // Every full-resolution frame's times, per (scene, view, configuration).
+  const ResultsTable& results() const { return results_; }
 
   // --- Screenshots -------------------------------------------------------------
   // "tracelab-<scene>-<stage>-<YYYYmmdd-HHMMSS>.png": saved by the viewer once
   // the current frame is complete.
   std::string screenshot_name(const std::string& suffix) const;
+  // "tracelab-<scene>-results-<YYYYmmdd-HHMMSS>.csv": the results table's export.
+  std::string results_csv_name() const;
 
  private:
   static constexpr double kMovingGraceSeconds = 0.2;  // still "moving" this long after input
@@ -143,6 +159,12 @@ class ViewerSession {
   void accept_loaded_scene();
   void send(const tracer::RenderSettings& request, double now_seconds);
   bool pass_received() const { return received_generation_ == request_generation_; }
+  bool frame_in_flight() const { return has_request_ && !pass_received(); }
+  // The next accumulation pass would be sent now, but for the reference.
+  bool accumulation_pass_wanted() const;
+  // The reference of this view has fewer passes than the image on screen,
+  // or renders one now, or has not started (the camera has not rested yet).
+  bool reference_behind() const;
   void frame_finished(tracer::BackgroundRenderer::FinishedFrame frame, double now_seconds,
                       Update& update);
   void request_next_pass(double now_seconds);
@@ -187,6 +209,7 @@ class ViewerSession {
   uint64_t reference_version_ = 0;  // the last one the points were measured against
   int measured_reference_spp_ = 0;
   AccuracyPoints points_;
+  ResultsTable results_;
 };
 
 }  // namespace tracelab

@@ -13,6 +13,7 @@
 
 #include "tracer/accel/octree_bvh.h"
 #include "tracer/base/error.h"
+#include "tracer/base/thread_cpu_time.h"
 #include "tracer/geometry/camera.h"
 #include "tracer/geometry/coordinate_range.h"
 #include "tracer/render/pixel_samples.h"
@@ -263,6 +264,7 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
   std::mutex totals_mutex;
   const auto start = std::chrono::steady_clock::now();
   const RectJob job = [&](const PixelRect& rect) {
+    const double cpu_start = thread_cpu_ms();
     RayCounts rays;
     TraversalCounters traversal;
     const auto cancelled = [control] {
@@ -303,7 +305,9 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
         if (control->on_row_done) control->on_row_done({rect.x0, y, rect.x1, y + 1});
       }
     }
+    const double cpu_ms = thread_cpu_ms() - cpu_start;
     std::lock_guard lock(totals_mutex);
+    stats.cpu_ms += cpu_ms;
     stats.rays += rays;
     stats.traversal.boxes_tested += traversal.boxes_tested;
     stats.traversal.triangles_tested += traversal.triangles_tested;
@@ -313,6 +317,7 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
   stats.complete = !(control && control->cancel.load());
   stats.accel = accel_->stats();
   stats.threads = scheduler_->threads() > 0 ? scheduler_->threads() : s.height;
+  stats.cores = std::clamp(stats.threads, 1, hardware_threads());
   return stats;
 }
 

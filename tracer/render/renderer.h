@@ -32,16 +32,26 @@ struct RenderControl {
 };
 
 struct FrameStats {
-  double build_ms = 0.0;  // time to build the accel structure; 0 if it was reused
-  double render_ms = 0.0;
+  double build_ms = 0.0;   // time to build the accel structure; 0 if it was reused
+  double render_ms = 0.0;  // wall time
+  // CPU time of the threads that rendered, summed over them (their thread
+  // CPU clocks around each rectangle): at most render_ms x threads.
+  double cpu_ms = 0.0;
   bool complete = true;  // false when cancelled
   RayCounts rays;
   TraversalCounters traversal;
   AccelStats accel;
   int threads = 1;  // workers the scheduler used (row-threads: one per row)
+  int cores = 1;    // cores those workers could run on at once: threads, at most the machine's
 
   double mrays_per_second() const {
     return render_ms > 0.0 ? double(rays.total()) / (render_ms * 1e3) : 0.0;
+  }
+  // cpu_ms / (render_ms x cores): about 1 when the workers had those cores
+  // to themselves, well below when another process took some (or the work
+  // ran out before the frame's end).
+  double cpu_utilisation() const {
+    return render_ms > 0.0 ? cpu_ms / (render_ms * double(cores)) : 0.0;
   }
 };
 

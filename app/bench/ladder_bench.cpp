@@ -20,6 +20,7 @@ struct StageRow {
   long differing_pixels;
   bool exact = true;                 // the structure promises the sequential image
   tracer::ImageError image_error{};  // against the reference, for a structure that is not exact
+  double cpu_best_ms = 0.0;          // the render threads' CPU time, best of the timed runs
 };
 
 }  // namespace
@@ -73,7 +74,10 @@ bool run_ladder_table(std::shared_ptr<const tracer::Scene> scene,
     timed.push_back(std::move(t));
   }
   time_round_robin(timed, options.k, options.budget_seconds);
-  for (size_t i = 0; i < rows.size(); ++i) rows[i].timing = k_best(timed[i].render_ms);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    rows[i].timing = k_best(timed[i].render_ms);
+    rows[i].cpu_best_ms = k_best(timed[i].cpu_ms).best_ms;
+  }
   const StageRow* sequential = nullptr;
   for (const StageRow& row : rows)
     if (std::string(row.stage->name) == "sequential") sequential = &row;
@@ -86,11 +90,11 @@ bool run_ladder_table(std::shared_ptr<const tracer::Scene> scene,
   std::printf("## Table 3.1: stages (k-best of %d, %dx%d, timed round-robin)\n\n", options.k,
               base.width, base.height);
   std::printf(
-      "| stage | accel + scheduler | threads | runs | best ms | median ms | "
+      "| stage | accel + scheduler | threads | runs | best ms | median ms | CPU ms | "
       "speed-up | Mrays/s | bytes/triangle | vs embree | image vs %s | report ms | "
       "report speed-up |\n",
       reference_stage->name);
-  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|\n");
+  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|\n");
   const double triangles = double(std::max<size_t>(scene->triangle_count(), 1));
   for (const StageRow& row : rows) {
     const double speedup = sequential ? sequential->timing.best_ms / row.timing.best_ms : 0.0;
@@ -115,10 +119,11 @@ bool run_ladder_table(std::shared_ptr<const tracer::Scene> scene,
       std::snprintf(report_ms_text, sizeof report_ms_text, "%.0f", row.stage->report_ms);
       std::snprintf(report_speedup_text, sizeof report_speedup_text, "%.2fx", report_speedup);
     }
-    std::printf("| %s | %s + %s | %d | %d | %.1f | %.1f | %s | %.2f | %.1f | %s | %s | %s | %s |\n",
-                row.stage->name, row.stage->accel, row.stage->scheduler, row.threads,
-                row.timing.runs, row.timing.best_ms, row.timing.median_ms, speedup_text, mrays,
-                per_triangle, embree_text, check, report_ms_text, report_speedup_text);
+    std::printf(
+        "| %s | %s + %s | %d | %d | %.1f | %.1f | %.1f | %s | %.2f | %.1f | %s | %s | %s | %s |\n",
+        row.stage->name, row.stage->accel, row.stage->scheduler, row.threads, row.timing.runs,
+        row.timing.best_ms, row.timing.median_ms, row.cpu_best_ms, speedup_text, mrays,
+        per_triangle, embree_text, check, report_ms_text, report_speedup_text);
     csv << "stages," << row.stage->name << "," << row.stage->accel << "," << row.stage->scheduler
         << "," << row.threads << "," << base.width << "," << base.height << "," << row.timing.runs
         << "," << row.timing.best_ms << "," << row.timing.median_ms << ","

@@ -47,7 +47,8 @@ bool run_scheduler_table(std::shared_ptr<const tracer::Scene> scene,
   std::printf("## Schedulers on %s (k-best of %d, %dx%d, timed round-robin)\n\n",
               options.accel.c_str(), options.k, base.width, base.height);
   std::printf(
-      "| scheduler | threads | best ms | median ms | scaling |\n|---|---:|---:|---:|---:|\n");
+      "| scheduler | threads | best ms | median ms | CPU ms | scaling |\n"
+      "|---|---:|---:|---:|---:|---:|\n");
   for (const TimedFrame& t : timed) {
     const KBest timing = k_best(t.render_ms);
     const std::string& scheduler = t.settings.scheduler;
@@ -55,8 +56,9 @@ bool run_scheduler_table(std::shared_ptr<const tracer::Scene> scene,
     for (const TimedFrame& u : timed)
       if (u.settings.scheduler == scheduler && u.settings.threads == 1)
         one_thread_ms = k_best(u.render_ms).best_ms;
-    std::printf("| %s | %d | %.1f | %.1f | %.2fx |\n", scheduler.c_str(), t.settings.threads,
-                timing.best_ms, timing.median_ms, one_thread_ms / timing.best_ms);
+    std::printf("| %s | %d | %.1f | %.1f | %.1f | %.2fx |\n", scheduler.c_str(), t.settings.threads,
+                timing.best_ms, timing.median_ms, k_best(t.cpu_ms).best_ms,
+                one_thread_ms / timing.best_ms);
     csv << "schedulers," << scheduler << "," << options.accel << "," << scheduler << ","
         << t.settings.threads << "," << base.width << "," << base.height << "," << timing.runs
         << "," << timing.best_ms << "," << timing.median_ms << ",,,,,,,,\n";

@@ -14,7 +14,9 @@ void time_round_robin(std::vector<TimedFrame>& frames, int k, double budget_seco
       std::fflush(stderr);
       tracer::Image image;
       const double start = now_ms();
-      frame.render_ms.push_back(frame.renderer->render(frame.settings, image).render_ms);
+      const tracer::FrameStats stats = frame.renderer->render(frame.settings, image);
+      frame.render_ms.push_back(stats.render_ms);
+      frame.cpu_ms.push_back(stats.cpu_ms);
       frame.spent_ms += now_ms() - start;
     }
   std::fprintf(stderr, "\n");

@@ -18,6 +18,7 @@ struct TimedFrame {
   tracer::RenderSettings settings;
   std::unique_ptr<tracer::Renderer> renderer;
   std::vector<double> render_ms;  // one per timed run
+  std::vector<double> cpu_ms;     // the same runs' render threads' CPU time
   double spent_ms = 0.0;          // wall time of the timed runs
 };
 

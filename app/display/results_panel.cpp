@@ -45,8 +45,9 @@ void results_section(const ViewerSession& session) {
   if (ImGui::BeginTable("results", 4, flags)) {
     ImGui::TableSetupColumn("configuration", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableSetupColumn("frames", ImGuiTableColumnFlags_WidthFixed, 40.0f);
-    ImGui::TableSetupColumn("wall", ImGuiTableColumnFlags_WidthFixed, 80.0f);
-    ImGui::TableSetupColumn("CPU", ImGuiTableColumnFlags_WidthFixed, 80.0f);
+    // "1234.5/1234.5" fits: the times must not be cut.
+    ImGui::TableSetupColumn("wall", ImGuiTableColumnFlags_WidthFixed, 96.0f);
+    ImGui::TableSetupColumn("CPU", ImGuiTableColumnFlags_WidthFixed, 96.0f);
     ImGui::TableHeadersRow();
     for (const ResultRow* row : rows) {
       const KBest wall = row->wall(), cpu = row->cpu();
@@ -57,9 +58,9 @@ void results_section(const ViewerSession& session) {
       ImGui::TableNextColumn();
       ImGui::Text("%d", row->frames);
       ImGui::TableNextColumn();
-      ImGui::Text("%.1f / %.1f", wall.best_ms, wall.median_ms);
+      ImGui::Text("%.1f/%.1f", wall.best_ms, wall.median_ms);
       ImGui::TableNextColumn();
-      ImGui::Text("%.1f / %.1f", cpu.best_ms, cpu.median_ms);
+      ImGui::Text("%.1f/%.1f", cpu.best_ms, cpu.median_ms);
     }
     ImGui::EndTable();
   }
@@ -68,7 +69,8 @@ void results_section(const ViewerSession& session) {
   if (ImGui::Button("export CSV")) export_csv(session);
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::TextColored(kDimColour, "%zu rows, every view", session.results().rows().size());
+  const size_t all = session.results().rows().size();
+  ImGui::TextColored(kDimColour, "%zu row%s, every view", all, all == 1 ? "" : "s");
   if (!export_status.message.empty()) {
     ImGui::PushTextWrapPos(0.0f);
     if (export_status.failed)

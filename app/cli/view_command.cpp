@@ -46,14 +46,15 @@ CLI::App* add_view_command(CLI::App& app, ViewCommand& command) {
   sub->add_option("--frames", command.frames, "Render this many complete frames, save, and exit")
       ->check(CLI::Range(1, 100000));
   sub->add_flag("--accumulate", command.accumulate,
-                "With --frames: accumulate N passes of one frame (and wait for the reference's "
-                "first pass) instead of rendering pass 0 N times");
+                "With --frames: accumulate N passes of one frame (alternating with the "
+                "reference's passes while it is behind) instead of rendering pass 0 N times");
   sub->add_option("--screenshot", command.screenshot,
                   "With --frames: save the traced image here (full resolution PNG)");
   sub->add_option("--window-shot", command.window_shot,
                   "With --frames: save the whole window, panel included, here");
   sub->add_option("--nice", command.render_nice,
-                  "Nice increment of the render threads (0: equal to the UI thread)")
+                  "Nice increment of the render threads, the frames' and the reference's (0: "
+                  "equal to the UI thread)")
       ->check(CLI::Range(0, 19))
       ->capture_default_str();
   sub->add_option("--window", command.window_size, "Window size WIDTHxHEIGHT")

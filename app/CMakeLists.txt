@@ -52,6 +52,7 @@ tracelab_layer(tracelab_viewer app/viewer
   viewer/plot_scale.cpp
   viewer/pixel_inspector.cpp
   viewer/structure_boxes.cpp
+  viewer/results_table.cpp
   viewer/view_reference.cpp
   viewer/viewer_session.cpp)
 target_link_libraries(tracelab_viewer PUBLIC tracelab_io)
@@ -83,6 +84,7 @@ tracelab_layer(tracelab_display app/display
   display/image_pass.cpp
   display/inspector_panel.cpp
   display/line_pass.cpp
+  display/results_panel.cpp
   display/shader_program.cpp
   display/viewer_display.cpp
   display/viewer_panel.cpp

@@ -52,6 +52,7 @@ gtest_discover_tests(tracelab_tests DISCOVERY_TIMEOUT 60)
 add_executable(tracelab_thread_tests
   background_renderer_test.cpp
   executor_test.cpp
+  frame_cpu_time_test.cpp
   parallel_build_test.cpp
   scheduler_test.cpp
   thread_pool_test.cpp
@@ -78,6 +79,8 @@ if(TARGET tracelab_viewer)
     frame_comparison_test.cpp
     image_difference_test.cpp
     pixel_inspector_test.cpp
+    accuracy_bench_test.cpp
+    results_table_test.cpp
     stability_test.cpp
     viewer_session_test.cpp)
   target_link_libraries(tracelab_app_tests PRIVATE

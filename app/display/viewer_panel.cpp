@@ -13,6 +13,7 @@
 #include "app/display/elided_text.h"
 #include "app/viewer/plot_scale.h"
 #include "app/display/inspector_panel.h"
+#include "app/display/results_panel.h"
 #include "tracer/accel/octree_bvh.h"
 #include "tracer/base/name_table.h"
 #include "tracer/render/render_settings.h"
@@ -35,6 +36,9 @@ const ImU32 kGridColour = IM_COL32(255, 255, 255, 40);
 constexpr float kChartHeight = 170.0f;  // pixels
 constexpr int kMaxPanelAccumulatedSpp = 4096;
 constexpr int kScreenshotLines = 2;  // the image's and the window's "saved" lines
+// Below this share of the cores' time the render threads did not have them:
+// another process took some, and the frame's wall time says so too.
+constexpr double kBusyCpuUtilisation = 0.75;
 
 // A combo over a table's names, each row's summary as its tooltip; returns
 // true when the user picked another one.
@@ -269,9 +273,11 @@ void frame_section(ViewerSession& session) {
       else
         cell(name, "n/a");
     };
-    // Render, rays and Mrays/s: one set of passes, so Mrays/s = rays / render.
+    // Render, CPU, rays and Mrays/s: one set of passes, so Mrays/s = rays / render.
     row("render", "%.1f ms", f.render_ms);
     row("Mrays/s", "%.2f", f.mrays_per_second());
+    row("CPU", "%.1f ms", f.cpu_ms);
+    row("CPU use", "%.0f%%", 100.0 * f.cpu_utilisation());
     count("rays", f.rays.total());
     count("primary", f.rays.primary);
     count("shadow", f.rays.shadow);
@@ -293,7 +299,12 @@ void frame_section(ViewerSession& session) {
   ImGui::TextColored(kDimColour, "BVH build");
   ImGui::SameLine(76.0f);
   ImGui::TextColored(known ? value_colour : kDimColour, "%s", build);
-
+  // Always one line, empty when the cores were the tracer's: the panel must not jump.
+  if (known && !stale && f.cpu_utilisation() < kBusyCpuUtilisation)
+    ImGui::TextColored(kWarningColour, "machine busy: the render threads got %.0f%% of the cores",
+                       100.0 * f.cpu_utilisation());
+  else
+    ImGui::NewLine();
   float times[ViewerSession::kHistoryFrames];
   const int frames = int(std::min(history.size(), ViewerSession::kHistoryFrames));
   for (int i = 0; i < frames; ++i)
@@ -440,14 +451,15 @@ void reference_status(const ViewReference& reference) {
   } else if (!reference.has_view()) {
     ImGui::TextColored(kDimColour, "reference: when the camera rests");
   } else if (reference.cached()) {
-    ImGui::TextColored(kDimColour, "reference: %d spp, read from the cache",
-                       reference.samples_per_pixel());
+    ImGui::TextColored(kDimColour, "reference: %s, %d spp, read from the cache",
+                       reference.light_model(), reference.samples_per_pixel());
   } else if (reference.complete()) {
-    ImGui::TextColored(kDimColour, "reference: %d spp, complete", reference.samples_per_pixel());
+    ImGui::TextColored(kDimColour, "reference: %s, %d spp, complete", reference.light_model(),
+                       reference.samples_per_pixel());
   } else {
-    ImGui::TextColored(kDimColour, "reference: %d / %d spp%s", reference.samples_per_pixel(),
-                       reference.target_samples_per_pixel(),
-                       reference.rendering() ? ", rendering at nice 19" : ", paused (moving)");
+    ImGui::TextColored(kDimColour, "reference: %s, %d / %d spp%s", reference.light_model(),
+                       reference.samples_per_pixel(), reference.target_samples_per_pixel(),
+                       reference.rendering() ? ", rendering" : ", paused");
   }
 }
 
@@ -599,6 +611,7 @@ PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
     if (ImGui::CollapsingHeader("Frame", ImGuiTreeNodeFlags_DefaultOpen)) frame_section(session);
     if (ImGui::CollapsingHeader("Speed vs accuracy", ImGuiTreeNodeFlags_DefaultOpen))
       speed_accuracy_section(session);
+    if (ImGui::CollapsingHeader("Results")) results_section(session);
     if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))
       scene_section(session, actions, scene_field);
     if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen))

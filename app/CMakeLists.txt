@@ -23,7 +23,8 @@ tracelab_layer(tracelab_io app/io
   io/ray_tree_json.cpp
   io/reference_images.cpp
   io/scene_files.cpp
-  io/stats_json.cpp)
+  io/stats_json.cpp
+  io/view_file.cpp)
 target_link_libraries(tracelab_io PUBLIC tracer)
 target_compile_definitions(tracelab_io PRIVATE
   TRACELAB_SOURCE_SCENES="${PROJECT_SOURCE_DIR}/scenes"
@@ -45,6 +46,7 @@ target_link_libraries(tracelab_bench PUBLIC tracelab_io)
 tracelab_layer(tracelab_viewer app/viewer
   viewer/accuracy_points.cpp
   viewer/orbit_camera.cpp
+  viewer/view_bookmarks.cpp
   viewer/view_reference.cpp
   viewer/viewer_session.cpp)
 target_link_libraries(tracelab_viewer PUBLIC tracelab_io)
@@ -68,9 +70,11 @@ add_custom_command(
 tracelab_layer(tracelab_display app/display
   display/frame_texture.cpp
   display/image_pass.cpp
+  display/lights_panel.cpp
   display/shader_program.cpp
   display/viewer_display.cpp
   display/viewer_panel.cpp
+  display/views_panel.cpp
   display/window_capture.cpp
   ${shader_sources_cpp})
 target_link_libraries(tracelab_display PUBLIC tracelab_viewer PkgConfig::IMGUI)

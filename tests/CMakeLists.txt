@@ -23,6 +23,7 @@ target_compile_definitions(tracelab_test_scenes PUBLIC
 add_executable(tracelab_tests
   aabb_test.cpp
   atomic_file_test.cpp
+  automatic_view_test.cpp
   box_lanes_test.cpp
   distinct_triangles_test.cpp
   hostile_rays_test.cpp
@@ -75,6 +76,7 @@ endif()
 if(TARGET tracelab_viewer)
   add_executable(tracelab_app_tests
     stability_test.cpp
+    viewer_lights_test.cpp
     viewer_session_test.cpp)
   target_link_libraries(tracelab_app_tests PRIVATE
     tracelab_viewer tracelab_bench tracelab_test_scenes GTest::gtest_main)

@@ -790,5 +790,77 @@ TEST(HostileInput, FullDiskKeepsTheOldFile) {
   EXPECT_EQ(entries, 1u) << "a temporary file was left on the full disk";
 }
 
+// Named views: --view picks one from --view-file (or a built-in) as the
+// camera, exactly as the same --eye/--target/--up/--fov would.
+TEST(Cli, RenderViewFromTheViewFileIsThatCamera) {
+  const tests::TempDir dir;
+  dir.write("views.txt",
+            "# mine\neye=0.5,1.2,3 target=0,0.9,0 up=0,1,0 fov=50 name=left of centre\n");
+  const std::vector<std::string> size = {"--width", "48", "--height", "36"};
+  std::vector<std::string> by_name = {"render",    "-o",     "named.png",     "--view-file",
+                                      "views.txt", "--view", "left of centre"};
+  std::vector<std::string> by_flags = {"render",   "-o",      "flags.png", "--eye", "0.5,1.2,3",
+                                       "--target", "0,0.9,0", "--fov",     "50"};
+  by_name.insert(by_name.end(), size.begin(), size.end());
+  by_flags.insert(by_flags.end(), size.begin(), size.end());
+  ASSERT_EQ(run_tracelab(dir, by_name).exit_code, 0);
+  ASSERT_EQ(run_tracelab(dir, by_flags).exit_code, 0);
+  EXPECT_EQ(read_png(dir.file("named.png")), read_png(dir.file("flags.png")));
+  const CliResult builtin = run_tracelab(dir, {"render", "-o", "b.png", "--width", "16", "--height",
+                                               "12", "--view", "report: CornellBox-Water"});
+  EXPECT_EQ(builtin.exit_code, 0) << builtin.err;
+}
+
+TEST(Cli, BadViewFileIsOneErrorNamingFileAndLine) {
+  const tests::TempDir dir;
+  const std::string good = "eye=0,0,1 target=0,0,0 up=0,1,0 fov=45 name=ok\n";
+  dir.write("broken.txt", good + "eye=0,0,1 target=0,0,0\n");
+  dir.write("nan.txt", "eye=nan,0,1 target=0,0,0 up=0,1,0 fov=45 name=x\n");
+  dir.write("huge.txt", good + "eye=0,0,1 target=1e30,0,0 up=0,1,0 fov=45 name=x\n");
+  dir.write("binary.txt", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16));
+  std::filesystem::create_directory(dir.file("folder"));
+  const struct {
+    std::vector<std::string> args;
+    std::vector<std::string> says;
+  } cases[] = {
+      {{"--view-file", "missing.txt", "--view", "ok"}, {"missing.txt", "no such file"}},
+      {{"--view-file", "folder", "--view", "ok"}, {"folder", "directory"}},
+      {{"--view-file", "broken.txt", "--view", "ok"}, {"broken.txt:2", "up="}},
+      {{"--view-file", "nan.txt", "--view", "x"}, {"nan.txt:1", "not a finite"}},
+      {{"--view-file", "huge.txt", "--view", "ok"}, {"huge.txt:2", "beyond"}},
+      {{"--view-file", "binary.txt", "--view", "ok"}, {"binary.txt:1", "not a text line"}},
+      {{"--view-file", "broken.txt"}, {"broken.txt:2"}},
+      {{"--view", "nowhere"}, {"--view 'nowhere'", "report: CornellBox-Water"}},
+      {{"--view", "report: CornellBox-Water", "--eye", "0,0,3", "--target", "0,0,0"},
+       {"--view", "--eye"}},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> args = {"render", "-o", "x.png", "--width", "8", "--height", "8"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    SCOPED_TRACE(args.back());
+    expect_input_error(run_tracelab(dir, args), c.says);
+  }
+  expect_input_error(run_tracelab(dir, {"view", "--view-file", "nan.txt"}, kNoDisplay),
+                     {"nan.txt:1"});
+}
+
+// What a user sees first in the viewer: lit, shaded surfaces (not a grey
+// rectangle or a flat silhouette), for a bundled mesh without emitters and
+// the shared scenes of issue 13 when they are there.
+TEST(ViewerOnDisplay, FirstFrameShowsLitShadedSurfaces) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (CI runs this under xvfb-run)";
+  std::vector<std::string> scenes = {tests::scene_path("tests/sphere.obj")};
+  for (const char* name : {"CornellBox-Water.obj", "sponza.obj", "dragon.obj"})
+    if (tests::shared_scene_exists(name)) scenes.push_back(tests::shared_scene_path(name));
+  const tests::TempDir dir;
+  for (const std::string& scene : scenes) {
+    SCOPED_TRACE(scene);
+    const CliResult run = run_tracelab(dir, {"view", scene, "--frames", "1", "--screenshot",
+                                             "first.png", "--window", "640x400", "--threads", "2"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(tests::shading_problem(read_png(dir.file("first.png"))), "");
+  }
+}
+
 }  // namespace
 }  // namespace tracer

@@ -288,7 +288,8 @@ std::vector<Ray> rays_for(const Scene& scene, const Accel& reference, int width,
       rays.push_back({centre, direction, 0.0f, kInfinity});
     }
 
-  const glm::vec3 light = scene.default_light().position;
+  const glm::vec3 light =
+      default_light(automatic_view(scene), frame_bounds(bounds, 45.0f, 1.0f)).position;
   const size_t camera_rays = size_t(width * height);
   for (size_t i = 0; i < camera_rays; ++i) {
     TraversalCounters counters;

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <vector>
 
 #include "tracer/render/renderer.h"
 #include "tracer/scene/obj_loader.h"
@@ -71,6 +74,26 @@ long count_lit_pixels(const Image& image) {
   for (size_t i = 0; i < image.rgba.size(); i += 4)
     if (image.rgba[i] != 0 || image.rgba[i + 1] != 0 || image.rgba[i + 2] != 0) ++lit;
   return lit;
+}
+
+std::string shading_problem(const Image& image) {
+  std::vector<int> luminance;
+  for (size_t i = 0; i < image.rgba.size(); i += 4) {
+    const uint8_t* p = &image.rgba[i];
+    if (p[0] == 0 && p[1] == 0 && p[2] == 0) continue;
+    luminance.push_back(int(std::lround(0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2])));
+  }
+  const size_t pixels = size_t(image.width) * size_t(image.height);
+  if (luminance.size() * 4 < pixels)
+    return "only " + std::to_string(luminance.size()) + " of " + std::to_string(pixels) +
+           " pixels are surfaces";
+  std::sort(luminance.begin(), luminance.end());
+  const int p10 = luminance[luminance.size() / 10];
+  const int p90 = luminance[luminance.size() * 9 / 10];
+  if (p90 - p10 < 32)
+    return "the surfaces' luminance spreads from " + std::to_string(p10) + " to " +
+           std::to_string(p90) + " (10th to 90th percentile): flat, not shaded";
+  return "";
 }
 
 }  // namespace tracer::tests

@@ -75,4 +75,11 @@ Image render_image(std::shared_ptr<const Scene> scene, const RenderSettings& set
 // Pixels whose RGB is not 0 (alpha is always 255).
 long count_lit_pixels(const Image& image);
 
+// Whether a first frame shows lit, shaded surfaces: at least a quarter of
+// its pixels are surfaces (not the black background), and their luminance
+// spreads over at least 32 of 255 levels between its 10th and 90th
+// percentiles (a flat silhouette or a uniform wall spreads over almost
+// none). Empty when it does; otherwise what was measured.
+std::string shading_problem(const Image& image);
+
 }  // namespace tracer::tests

@@ -26,6 +26,7 @@ tracelab_layer(tracer_geometry tracer/geometry
 target_link_libraries(tracer_geometry PUBLIC tracer_base glm::glm)
 
 tracelab_layer(tracer_scene tracer/scene
+  scene/automatic_view.cpp
   scene/distinct_triangles.cpp
   scene/generated_sphere.cpp
   scene/obj_loader.cpp

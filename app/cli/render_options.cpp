@@ -1,9 +1,12 @@
 #include "app/cli/render_options.h"
 
 #include <cmath>
+#include <filesystem>
 #include <span>
 #include <sstream>
+#include <system_error>
 
+#include "app/io/view_file.h"
 #include "tracer/base/error.h"
 #include "tracer/base/name_table.h"
 #include "tracer/geometry/coordinate_range.h"
@@ -79,6 +82,13 @@ void resolve_choice(const std::string& name, std::span<const tracer::NamedValue<
   value = row->value;
 }
 
+// Anything there, even what cannot be read: read_view_file says what is wrong.
+bool exists(const std::string& path) {
+  std::error_code error;
+  return std::filesystem::symlink_status(path, error).type() !=
+         std::filesystem::file_type::not_found;
+}
+
 }  // namespace
 
 void add_render_options(CLI::App& command, RenderOptions& o, OptionSet set) {
@@ -106,6 +116,14 @@ void add_render_options(CLI::App& command, RenderOptions& o, OptionSet set) {
   fov << s.vertical_fov_degrees;
   command.add_option("--fov", o.fov, "Vertical field of view, degrees")->default_str(fov.str());
   command.add_option("--light", o.lights, "Point light x,y,z[,intensity] (repeatable)");
+  if (set == OptionSet::render) {
+    command.add_option("--view-file", o.view_file,
+                       "Named camera views, one a line (docs/view-file.md); the viewer saves "
+                       "views there");
+    command.add_option("--view", o.view,
+                       "Camera: the view of this name in --view-file, or built-in ('" +
+                           builtin_views()[0].name + "')");
+  }
   command
       .add_option("--bounces,--max-depth", s.bounces, "Mirror/glass bounces after the primary hit")
       ->check(in_range(R::kBouncesRange))
@@ -149,7 +167,27 @@ tracer::RenderSettings resolve_settings(const RenderOptions& o) {
   resolve_choice(o.intersector, tracer::intersectors(), "--intersector", "triangle test",
                  s.intersector);
   if (o.fov) s.vertical_fov_degrees = *o.fov;
-  if (!o.eye.empty() || !o.target.empty() || !o.up.empty()) {
+  // A view file that exists must be good, whether or not --view picks from it.
+  std::vector<NamedView> listed;
+  if (!o.view_file.empty() && (!o.view.empty() || exists(o.view_file)))
+    listed = read_view_file(o.view_file);
+  if (!o.view.empty()) {
+    if (!o.eye.empty() || !o.target.empty() || !o.up.empty() || o.fov)
+      throw tracer::InputError("--view and --eye/--target/--up/--fov: give one or the other");
+    const NamedView* view = find_view(listed, o.view);
+    if (!view) {
+      std::string known;
+      for (const NamedView& v : builtin_views())
+        known += (known.empty() ? "'" : ", '") + v.name + "'";
+      for (const NamedView& v : listed) known += ", '" + v.name + "'";
+      throw tracer::InputError("--view '" + o.view + "': no such view in " +
+                               (o.view_file.empty() ? std::string("the built-in views")
+                                                    : o.view_file + " or the built-in views") +
+                               " (known: " + known + ")");
+    }
+    s.camera = view->camera;
+    s.vertical_fov_degrees = view->camera.vertical_fov_degrees;
+  } else if (!o.eye.empty() || !o.target.empty() || !o.up.empty()) {
     if (o.eye.empty() || o.target.empty())
       throw tracer::InputError("--eye and --target must be given together");
     tracer::CameraSettings camera;

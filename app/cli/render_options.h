@@ -26,6 +26,8 @@ struct RenderOptions {
   std::vector<float> eye, target, up;
   std::optional<float> fov;
   std::vector<std::string> lights;  // "x,y,z[,intensity]"
+  std::string view_file;            // --view-file: named views (app/io/view_file.h)
+  std::string view;                 // --view: one of them, or a built-in, as the camera
   tracer::RenderSettings settings;
 };
 

@@ -86,6 +86,7 @@ int run_view_command(ViewCommand& command) {
   const std::string path =
       command.options.scene.empty() ? default_scene_path() : command.options.scene;
   ViewerSession session(settings, command.fixed_resolution, command.render_nice);
+  session.bookmarks.open(command.options.view_file);
   if (command.frames > 0) {
     // A scripted run renders exactly the passes it was asked for.
     session.accumulate = command.accumulate;

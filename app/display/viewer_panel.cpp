@@ -9,6 +9,8 @@
 #include <span>
 #include <string>
 
+#include "app/display/lights_panel.h"
+#include "app/display/views_panel.h"
 #include "tracer/accel/octree_bvh.h"
 #include "tracer/base/name_table.h"
 #include "tracer/render/render_settings.h"
@@ -294,7 +296,8 @@ void camera_section(ViewerSession& session, PanelActions& actions) {
   ImGui::Text("target %.3f, %.3f, %.3f", c.target.x, c.target.y, c.target.z);
   ImGui::Text("fov    %.1f degrees", c.vertical_fov_degrees);
   if (ImGui::Button("reset camera")) actions.reset_camera = true;
-  ImGui::TextColored(kDimColour, "right: orbit, middle: pan, wheel: zoom, WASDQE: fly");
+  ImGui::TextColored(kDimColour,
+                     "right: orbit, middle: pan, wheel: zoom, WASDQE: fly (Shift: faster)");
 }
 
 void display_section(DisplaySettings& display, const ViewerSession& session) {
@@ -504,6 +507,8 @@ PanelActions draw_viewer_panel(ViewerSession& session, DisplaySettings& display,
       scene_section(session, actions, scene_field);
     if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen))
       camera_section(session, actions);
+    if (ImGui::CollapsingHeader(lights_header(session).c_str())) lights_section(session);
+    if (ImGui::CollapsingHeader("Views")) views_section(session);
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen))
       display_section(display, session);
     ImGui::PopItemWidth();

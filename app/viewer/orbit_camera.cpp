@@ -58,4 +58,11 @@ void fly(tracer::CameraSettings& c, float forward, float right, float up) {
   c.target += shift;
 }
 
+float fly_speed(const tracer::CameraSettings& camera, float scene_size, bool fast) {
+  const float distance = glm::length(camera.target - camera.eye);
+  const float size = std::isfinite(scene_size) && scene_size > 0.0f ? scene_size : 1.0f;
+  const float speed = std::clamp(0.5f * distance, 1e-3f * size, 0.25f * size);
+  return fast ? 4.0f * speed : speed;
+}
+
 }  // namespace tracelab

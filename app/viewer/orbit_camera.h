@@ -18,4 +18,10 @@ void zoom(tracer::CameraSettings& camera, float steps);
 // scene units.
 void fly(tracer::CameraSettings& camera, float forward, float right, float up);
 
+// How fast flying moves, scene units per second: half the eye's distance to
+// its target (a close view moves finely, a far one quickly), at most a
+// quarter of the scene's size (the diagonal of its box), at least a
+// thousandth; fast (Shift held): four times that.
+float fly_speed(const tracer::CameraSettings& camera, float scene_size, bool fast);
+
 }  // namespace tracelab

@@ -27,16 +27,30 @@ ViewerSession::ViewerSession(const tracer::RenderSettings& initial, bool fixed_r
     : settings(initial),
       follow_window(!fixed_resolution),
       camera(initial.camera),
+      lights_(initial.lights),
+      fit_lights_(initial.lights.empty()),
       initial_camera_(initial.camera),
       background_(render_nice) {
-  settings.camera.reset();  // the session's camera is the one that moves
+  settings.camera.reset();  // the session's camera and lights are the ones that move
+  settings.lights.clear();
 }
 
 void ViewerSession::set_scene(std::shared_ptr<const tracer::Scene> scene, const std::string& path) {
+  tracer::AutomaticView view = tracer::automatic_view(*scene);
+  install_scene(std::move(scene), path, std::move(view));
+}
+
+void ViewerSession::install_scene(std::shared_ptr<const tracer::Scene> scene,
+                                  const std::string& path, tracer::AutomaticView automatic_view) {
   const bool first = scene_ == nullptr;
   scene_ = std::move(scene);
   scene_path_ = path;
-  if (!first) initial_camera_.reset();  // a camera given for the first scene means nothing here
+  automatic_view_ = std::move(automatic_view);
+  // A camera or lights given for the first scene (or placed in it) mean nothing here.
+  if (!first) {
+    initial_camera_.reset();
+    fit_lights_ = true;
+  }
   camera = initial_camera_;
   last_complete_.reset();
   full_frame_ms_ = 0.0;
@@ -53,6 +67,7 @@ void ViewerSession::open_scene(const std::string& path) {
     LoadedScene loaded;
     loaded.scene = std::make_shared<const tracer::Scene>(tracer::load_obj(
         file, [&](const std::string& warning) { loaded.warnings.push_back(warning); }));
+    loaded.automatic_view = tracer::automatic_view(*loaded.scene);
     return loaded;
   });
 }
@@ -65,7 +80,7 @@ void ViewerSession::accept_loaded_scene() {
     scene_message_.clear();
     for (const std::string& warning : loaded.warnings)
       scene_message_ += (scene_message_.empty() ? "warning: " : "\nwarning: ") + warning;
-    set_scene(std::move(loaded.scene), loading_path_);
+    install_scene(std::move(loaded.scene), loading_path_, std::move(loaded.automatic_view));
   } catch (const tracer::InputError& e) {
     scene_message_ = std::string("not loaded (the scene shown is unchanged): ") + e.what();
   } catch (const std::bad_alloc&) {
@@ -77,8 +92,41 @@ tracer::CameraSettings ViewerSession::shown_camera() const {
   if (camera) return *camera;
   // What Renderer::camera_for does for an unset camera, at the request's aspect.
   const float aspect = request_.height > 0 ? float(request_.width) / float(request_.height) : 1.0f;
-  return tracer::frame_bounds(scene_ ? scene_->bounds() : tracer::Aabb{},
-                              settings.vertical_fov_degrees, aspect);
+  return tracer::automatic_camera(automatic_view_, settings.vertical_fov_degrees, aspect);
+}
+
+bool ViewerSession::set_light(size_t index, const tracer::PointLight& light) {
+  if (index >= lights_.size() || !tracer::within_light_range(light)) return false;
+  if (lights_[index] != light) light_origin_ = LightOrigin::edited;
+  lights_[index] = light;
+  return true;
+}
+
+void ViewerSession::add_light() {
+  // The key light near the eye, even in a scene with emitters.
+  tracer::AutomaticView without_emitters = automatic_view_;
+  without_emitters.emitter_light.reset();
+  lights_.push_back(tracer::default_light(without_emitters, shown_camera()));
+  light_origin_ = LightOrigin::edited;
+}
+
+void ViewerSession::remove_light(size_t index) {
+  if (index >= lights_.size()) return;
+  lights_.erase(lights_.begin() + std::ptrdiff_t(index));
+  light_origin_ = LightOrigin::edited;
+}
+
+bool ViewerSession::set_headlight(bool on, float intensity) {
+  if (!(intensity >= 0.0f && intensity <= tracer::kMaxLightIntensity)) return false;
+  headlight_ = on;
+  headlight_intensity_ = intensity;
+  return true;
+}
+
+std::vector<tracer::PointLight> ViewerSession::lights_in_use() const {
+  std::vector<tracer::PointLight> in_use = lights_;
+  if (headlight_) in_use.push_back({shown_camera().eye, headlight_intensity_});
+  return in_use;
 }
 
 tracer::CameraSettings& ViewerSession::editable_camera() {
@@ -105,6 +153,29 @@ tracer::RenderSettings ViewerSession::make_request(int area_width, int area_heig
   r.width = scaled_edge(width, scale);
   r.height = scaled_edge(height, scale);
   r.camera = camera;
+  // The camera this frame sees through, and the light `tracelab render` gives it.
+  const tracer::CameraSettings seen =
+      camera ? *camera
+             : tracer::automatic_camera(automatic_view_, settings.vertical_fov_degrees,
+                                        float(r.width) / float(r.height));
+  const tracer::PointLight fitted = tracer::default_light(automatic_view_, seen);
+  // The default light follows the automatic camera (a new window shape);
+  // once the camera moves it stays where it is.
+  if (fit_lights_ || (light_origin_ == LightOrigin::fitted && !camera)) {
+    lights_ = {fitted};
+    light_origin_ = LightOrigin::fitted;
+    fit_lights_ = false;
+  }
+  r.lights = lights_;
+  if (headlight_) r.lights.push_back({seen.eye, headlight_intensity_});
+  if (r.lights.size() == 1 && r.lights[0] == fitted) {
+    // What the renderer does with none: the same image, and the same key for
+    // a reference `tracelab render` cached.
+    r.lights.clear();
+  } else if (r.lights.empty()) {
+    // The renderer reads no lights as the default light: none is one of no intensity.
+    r.lights.push_back({seen.eye, 0.0f});
+  }
   return r;
 }
 

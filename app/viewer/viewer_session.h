@@ -12,12 +12,14 @@
 
 #include "app/io/reference_images.h"
 #include "app/viewer/accuracy_points.h"
+#include "app/viewer/view_bookmarks.h"
 #include "app/viewer/view_reference.h"
 #include "tracer/image/image.h"
 #include "tracer/render/background_renderer.h"
 #include "tracer/render/progressive_accumulator.h"
 #include "tracer/render/render_settings.h"
 #include "tracer/render/traversal_image.h"
+#include "tracer/scene/automatic_view.h"
 #include "tracer/scene/scene.h"
 
 namespace tracelab {
@@ -67,8 +69,29 @@ class ViewerSession {
   tracer::CameraSettings& editable_camera();
   tracer::CameraSettings shown_camera() const;
   void reset_camera() { camera = initial_camera_; }
+  // Named views to go to (the panel's Views section; --view-file).
+  ViewBookmarks bookmarks;
   // The user moved the camera during this UI frame.
   void camera_moved(double now_seconds) { moving_until_ = now_seconds + kMovingGraceSeconds; }
+
+  // --- Lights (the panel's Lights section edits them) ----------------------
+  // Where the point lights in use came from: the command line's --light
+  // (the first scene only), the scene's default light fitted to its first
+  // frame's camera (tracer::default_light), or the panel.
+  enum class LightOrigin { command_line, fitted, edited };
+  LightOrigin light_origin() const { return light_origin_; }
+  const std::vector<tracer::PointLight>& lights() const { return lights_; }
+  // Each edit is checked as --light is (tracer::within_light_range); false
+  // and nothing changed when it is out of range. Any change restarts the frame.
+  bool set_light(size_t index, const tracer::PointLight& light);
+  void add_light();  // a key light near the eye, as the default one
+  void remove_light(size_t index);
+  // One more light at the eye, following the camera as it moves.
+  bool headlight() const { return headlight_; }
+  bool set_headlight(bool on, float intensity);
+  float headlight_intensity() const { return headlight_intensity_; }
+  // The lights the next frame uses: lights(), then the headlight.
+  std::vector<tracer::PointLight> lights_in_use() const;
 
   // --- Once per UI frame -----------------------------------------------------
   struct Update {
@@ -141,6 +164,8 @@ class ViewerSession {
 
   tracer::RenderSettings make_request(int area_width, int area_height, double now_seconds);
   void accept_loaded_scene();
+  void install_scene(std::shared_ptr<const tracer::Scene> scene, const std::string& path,
+                     tracer::AutomaticView automatic_view);
   void send(const tracer::RenderSettings& request, double now_seconds);
   bool pass_received() const { return received_generation_ == request_generation_; }
   void frame_finished(tracer::BackgroundRenderer::FinishedFrame frame, double now_seconds,
@@ -154,10 +179,18 @@ class ViewerSession {
   std::string scene_message_;
   struct LoadedScene {
     std::shared_ptr<const tracer::Scene> scene;
+    tracer::AutomaticView automatic_view;
     std::vector<std::string> warnings;
   };
   std::future<LoadedScene> loading_;
   std::string loading_path_;
+
+  tracer::AutomaticView automatic_view_;  // of scene_
+  std::vector<tracer::PointLight> lights_;
+  LightOrigin light_origin_ = LightOrigin::command_line;
+  bool fit_lights_ = true;  // the next request fits the default light to its camera
+  bool headlight_ = false;
+  float headlight_intensity_ = 1.0f;
 
   std::optional<tracer::CameraSettings> initial_camera_;
   double moving_until_ = -1.0;

@@ -115,9 +115,11 @@ class CameraControls {
       const float up = held(GLFW_KEY_E) - held(GLFW_KEY_Q);
       if (forward != 0.0f || right_axis != 0.0f || up != 0.0f) {
         const tracer::Scene* scene = session.scene();
-        const float size = scene ? std::max(glm::length(scene->bounds().extent()), 1e-3f) : 1.0f;
-        const float step = 0.5f * size * float(std::min(dt, 0.1));  // half the scene per second
-        fly(session.editable_camera(), forward * step, right_axis * step, up * step);
+        const float size = scene ? glm::length(scene->bounds().extent()) : 1.0f;
+        const bool fast = held(GLFW_KEY_LEFT_SHIFT) + held(GLFW_KEY_RIGHT_SHIFT) > 0.0f;
+        tracer::CameraSettings& camera = session.editable_camera();
+        const float step = fly_speed(camera, size, fast) * float(std::min(dt, 0.1));
+        fly(camera, forward * step, right_axis * step, up * step);
         moved = true;
       }
     }
@@ -129,6 +131,10 @@ class CameraControls {
   bool dragging_ = false;
   double last_x_ = 0.0, last_y_ = 0.0;
 };
+
+std::string window_title(const ViewerSession& session) {
+  return "tracelab - " + session.scene_path();
+}
 
 // Draws per second over the last second, measured by the loop itself (ImGui's
 // own average assumes a steady stream of frames).
@@ -189,8 +195,8 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
   GlfwWindow owner;
-  const std::string title = "tracelab - " + session.scene_path();
-  owner.window = glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
+  owner.window = glfwCreateWindow(options.width, options.height, window_title(session).c_str(),
+                                  nullptr, nullptr);
   if (!owner.window) throw display::DisplayError("no OpenGL 3.3 core window: " + glfw_error_text);
   GLFWwindow* window = owner.window;
   glfwMakeContextCurrent(window);
@@ -250,6 +256,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     }
     const ViewerSession::Update update =
         session.update(layout.image_area.width, layout.image_area.height, now);
+    if (update.scene_changed) glfwSetWindowTitle(window, window_title(session).c_str());
     session.record_upload_ms(viewer.upload(session, update));
 
     if (input.screenshot_key) {

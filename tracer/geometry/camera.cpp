@@ -38,8 +38,7 @@ std::string text(const glm::vec3& v) {
 
 }  // namespace
 
-Camera::Camera(const CameraSettings& s, int width, int height)
-    : eye_(s.eye), inv_width_(1.0f / float(width)), inv_height_(1.0f / float(height)) {
+void validate_camera(const CameraSettings& s) {
   if (!within_view_range(s.eye) || !within_view_range(s.target) || !within_view_range(s.up))
     throw InputError("camera: eye " + text(s.eye) + " and target " + text(s.target) + " (up " +
                      text(s.up) +
@@ -54,6 +53,11 @@ Camera::Camera(const CameraSettings& s, int width, int height)
   if (!(glm::length(glm::cross(glm::normalize(view_d), glm::dvec3(s.up))) >
         1e-6 * glm::length(glm::dvec3(s.up))))
     throw InputError("camera: up " + text(s.up) + " is parallel to the view direction");
+}
+
+Camera::Camera(const CameraSettings& s, int width, int height)
+    : eye_(s.eye), inv_width_(1.0f / float(width)), inv_height_(1.0f / float(height)) {
+  validate_camera(s);
   const glm::vec3 view = s.target - s.eye;
   const glm::vec3 side = glm::cross(view, s.up);
   forward_ = unit_vector(view, glm::vec3(0.0f, 0.0f, -1.0f));

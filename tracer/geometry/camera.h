@@ -25,6 +25,11 @@ struct CameraSettings {
 // that the whole box fits the vertical field of view.
 CameraSettings frame_bounds(const Aabb& bounds, float vertical_fov_degrees, float aspect);
 
+// Throws InputError unless a Camera can trace these settings: eye, target and
+// up within +-kMaxViewCoordinate, a field of view in range, the eye off the
+// target and up off the view direction.
+void validate_camera(const CameraSettings& settings);
+
 class Camera {
  public:
   Camera(const CameraSettings& settings, int width, int height);

@@ -84,7 +84,7 @@ struct RenderSettings {
   // (tracer/geometry/camera.h: 0.001 to 179.9); used when the camera is
   // framed automatically.
   float vertical_fov_degrees = 45.0f;
-  std::vector<PointLight> lights;  // empty: Scene::default_light()
+  std::vector<PointLight> lights;  // empty: default_light() (automatic_view.h)
   float ambient = 0.1f;            // constant term of the shading model
 
   // What trades accuracy for speed (1, 0 and epsilon: the report's tracer).

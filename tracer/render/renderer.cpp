@@ -145,8 +145,7 @@ void validate_settings(const RenderSettings& s) {
             fov_range(s.camera->vertical_fov_degrees));
   }
   for (const PointLight& light : s.lights)
-    require(within_view_range(light.position) && light.intensity >= 0.0f &&
-                light.intensity <= kMaxLightIntensity,
+    require(within_light_range(light),
             "--light must be x,y,z within +-4e12 with an intensity from 0 to 1e6");
 }
 
@@ -165,13 +164,11 @@ uint8_t encode_channel(float linear) {
 }
 
 Renderer::Renderer(std::shared_ptr<const Scene> scene)
-    : scene_(std::move(scene)),
-      bounds_(scene_->bounds()),
-      default_light_(scene_->default_light()),
-      area_lights_(*scene_) {
-  if (!bounds_.empty()) {
-    const glm::vec3 magnitude = glm::max(glm::abs(bounds_.lo), glm::abs(bounds_.hi));
-    ray_offset_ = 1e-4f * std::max(glm::length(bounds_.extent()),
+    : scene_(std::move(scene)), automatic_view_(automatic_view(*scene_)), area_lights_(*scene_) {
+  const Aabb& bounds = automatic_view_.bounds;
+  if (!bounds.empty()) {
+    const glm::vec3 magnitude = glm::max(glm::abs(bounds.lo), glm::abs(bounds.hi));
+    ray_offset_ = 1e-4f * std::max(glm::length(bounds.extent()),
                                    std::max({magnitude.x, magnitude.y, magnitude.z}));
   }
 }
@@ -228,12 +225,15 @@ RayTree Renderer::trace_pixel(const RenderSettings& s, int x, int y) {
 
 CameraSettings Renderer::camera_for(const RenderSettings& s) const {
   if (s.camera) return *s.camera;
-  return frame_bounds(bounds_, s.vertical_fov_degrees, float(s.width) / float(s.height));
+  return automatic_camera(automatic_view_, s.vertical_fov_degrees,
+                          float(s.width) / float(s.height));
 }
 
 ShadingSettings Renderer::shading_for(const RenderSettings& s) const {
   ShadingSettings shading;
-  shading.lights = s.lights.empty() ? std::vector<PointLight>{default_light_} : s.lights;
+  shading.lights = s.lights.empty()
+                       ? std::vector<PointLight>{default_light(automatic_view_, camera_for(s))}
+                       : s.lights;
   shading.ambient = s.ambient;
   shading.bounces = s.bounces;
   shading.ray_offset = ray_offset_;

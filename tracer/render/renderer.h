@@ -15,6 +15,7 @@
 #include "tracer/render/render_settings.h"
 #include "tracer/render/traversal_image.h"
 #include "tracer/render/whitted_shader.h"
+#include "tracer/scene/automatic_view.h"
 #include "tracer/scene/scene.h"
 #include "tracer/schedule/scheduler.h"
 
@@ -71,7 +72,8 @@ class Renderer {
 
   const Scene& scene() const { return *scene_; }
   const Accel& accelerator() const { return *accel_; }
-  // The camera and shading a frame with these settings uses.
+  // The camera and shading a frame with these settings uses: with no camera
+  // or no light, the automatic ones (automatic_view.h).
   CameraSettings camera_for(const RenderSettings& settings) const;
   ShadingSettings shading_for(const RenderSettings& settings) const;
 
@@ -85,8 +87,7 @@ class Renderer {
   std::string scheduler_key_;
   // What every frame derives from the scene, computed once: each is a pass
   // over all triangles.
-  Aabb bounds_;
-  PointLight default_light_;
+  AutomaticView automatic_view_;  // the camera and light when the settings give none
   float ray_offset_ = 1e-4f;
   AreaLights area_lights_;
 };

@@ -30,23 +30,6 @@ size_t Scene::memory_bytes() const {
   return bytes;
 }
 
-PointLight Scene::default_light() const {
-  const Aabb box = bounds();
-  if (box.empty()) return {glm::vec3(0.0f, 1.0f, 0.0f), 1.0f};
-  const float size = glm::length(box.extent());
-  glm::vec3 sum(0.0f);
-  size_t count = 0;
-  for (uint32_t id = 0; id < triangles.size(); ++id) {
-    if (!material_of(id).is_emissive()) continue;
-    sum += (vertex(id, 0) + vertex(id, 1) + vertex(id, 2)) / 3.0f;
-    ++count;
-  }
-  // Just below the emitter, so the emitter's own triangles do not shadow it.
-  if (count > 0) return {sum / float(count) - glm::vec3(0.0f, 0.01f * size, 0.0f), 1.0f};
-  const glm::vec3 c = box.center();
-  return {glm::vec3(c.x, box.hi.y + 0.5f * size, c.z), 1.0f};
-}
-
 void Scene::validate() const {
   if (materials.empty()) throw InputError(source + ": scene has no material");
   for (size_t id = 0; id < triangles.size(); ++id) {

@@ -41,6 +41,13 @@ struct PointLight {
   bool operator==(const PointLight&) const = default;
 };
 
+// What --light and the viewer's light editor accept: a position within
+// +-kMaxViewCoordinate, an intensity from 0 to kMaxLightIntensity (false for NaN).
+inline bool within_light_range(const PointLight& light) {
+  return within_view_range(light.position) && light.intensity >= 0.0f &&
+         light.intensity <= kMaxLightIntensity;
+}
+
 struct Scene {
   std::string source;  // the file it came from, or a description
   std::vector<glm::vec3> positions;
@@ -59,9 +66,6 @@ struct Scene {
   Aabb bounds() const;
   bool has_secondary_rays() const;  // any mirror or glass material in use
   size_t memory_bytes() const;      // what the arrays above hold
-  // The light used when the user gives none: just below the centroid of the
-  // emissive triangles, else above the scene's bounding box.
-  PointLight default_light() const;
   // Checks the invariants a hand-built scene (tests) must share with a loaded one.
   void validate() const;
 };

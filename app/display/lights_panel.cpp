@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tracer/geometry/coordinate_range.h"
 
@@ -95,8 +96,12 @@ void lights_section(ViewerSession& session) {
   }
   if (changed && !session.set_headlight(headlight, intensity))
     refused = "headlight: the intensity must be from 0 to 1e6";
-  if (session.lights().empty() && !session.headlight())
+  const std::vector<tracer::PointLight> in_use = session.lights_in_use();
+  if (in_use.empty())
     ImGui::TextColored(kDimColour, "no light: ambient only");
+  else if (session.headlight())
+    ImGui::TextColored(kDimColour, "headlight at %.3f, %.3f, %.3f", in_use.back().position.x,
+                       in_use.back().position.y, in_use.back().position.z);
   if (!refused.empty()) {
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(kErrorColour, "%s", refused.c_str());

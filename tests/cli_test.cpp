@@ -855,8 +855,9 @@ TEST(ViewerOnDisplay, FirstFrameShowsLitShadedSurfaces) {
   const tests::TempDir dir;
   for (const std::string& scene : scenes) {
     SCOPED_TRACE(scene);
-    const CliResult run = run_tracelab(dir, {"view", scene, "--frames", "1", "--screenshot",
-                                             "first.png", "--window", "640x400", "--threads", "2"});
+    const CliResult run =
+        run_tracelab(dir, {"view", scene, "--frames", "1", "--screenshot", "first.png", "--width",
+                           "320", "--height", "240", "--threads", "2"});
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_EQ(tests::shading_problem(read_png(dir.file("first.png"))), "");
   }

@@ -66,6 +66,9 @@ void lights_section(ViewerSession& session) {
   for (size_t i = 0; i < session.lights().size(); ++i) {
     ImGui::PushID(int(i));
     tracer::PointLight light = session.lights()[i];
+    ImGui::Text("light %zu", i + 1);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("remove")) remove = i;
     bool changed = ImGui::DragFloat3("position", &light.position.x, kPositionDragFraction * size,
                                      -limit, limit, "%.3f", ImGuiSliderFlags_AlwaysClamp);
     changed |= ImGui::DragFloat("intensity", &light.intensity, kIntensityDragSpeed, 0.0f,
@@ -76,8 +79,6 @@ void lights_section(ViewerSession& session) {
                     : "light " + std::to_string(i + 1) +
                           ": the position must lie within +-4e12 and the intensity from 0 to 1e6";
     }
-    ImGui::SameLine();
-    if (ImGui::SmallButton("remove")) remove = i;
     ImGui::PopID();
   }
   if (remove) session.remove_light(*remove);

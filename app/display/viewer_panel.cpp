@@ -296,8 +296,8 @@ void camera_section(ViewerSession& session, PanelActions& actions) {
   ImGui::Text("target %.3f, %.3f, %.3f", c.target.x, c.target.y, c.target.z);
   ImGui::Text("fov    %.1f degrees", c.vertical_fov_degrees);
   if (ImGui::Button("reset camera")) actions.reset_camera = true;
-  ImGui::TextColored(kDimColour,
-                     "right: orbit, middle: pan, wheel: zoom, WASDQE: fly (Shift: faster)");
+  ImGui::TextColored(kDimColour, "right: orbit, middle: pan, wheel: zoom, WASDQE: fly");
+  ImGui::TextColored(kDimColour, "Shift: fly faster");
 }
 
 void display_section(DisplaySettings& display, const ViewerSession& session) {

@@ -24,7 +24,8 @@ tracelab_layer(tracelab_io app/io
   io/ray_tree_text.cpp
   io/reference_images.cpp
   io/scene_files.cpp
-  io/stats_json.cpp)
+  io/stats_json.cpp
+  io/view_file.cpp)
 target_link_libraries(tracelab_io PUBLIC tracer)
 target_compile_definitions(tracelab_io PRIVATE
   TRACELAB_SOURCE_SCENES="${PROJECT_SOURCE_DIR}/scenes"
@@ -53,6 +54,7 @@ tracelab_layer(tracelab_viewer app/viewer
   viewer/pixel_inspector.cpp
   viewer/structure_boxes.cpp
   viewer/results_table.cpp
+  viewer/view_bookmarks.cpp
   viewer/view_reference.cpp
   viewer/viewer_session.cpp)
 target_link_libraries(tracelab_viewer PUBLIC tracelab_io)
@@ -85,9 +87,11 @@ tracelab_layer(tracelab_display app/display
   display/inspector_panel.cpp
   display/line_pass.cpp
   display/results_panel.cpp
+  display/lights_panel.cpp
   display/shader_program.cpp
   display/viewer_display.cpp
   display/viewer_panel.cpp
+  display/views_panel.cpp
   display/window_capture.cpp
   ${shader_sources_cpp})
 target_link_libraries(tracelab_display PUBLIC tracelab_viewer PkgConfig::IMGUI)

@@ -553,7 +553,8 @@ TEST_F(OsmesaDisplay, ClickInspectsThePixelDrawsTheTableAndMarksIt) {
 // configuration on screen's orange) is in the panel.
 TEST(ViewerPanel, SpeedVsAccuracyChartDrawsTheMeasuredPoint) {
   const PrivateCache cache;
-  HeadlessDisplay window(800, 800);
+  // Tall enough for the chart above the A/B controls without scrolling.
+  HeadlessDisplay window(800, 1100);
   if (!window.ready()) GTEST_SKIP() << "OSMesa gave no GL 3.3 core context";
   auto display = std::make_unique<display::ViewerDisplay>();
   const auto scene = tests::load_scene(tests::scene_path("default.obj"));

@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
+#include "app/display/box_overlay.h"
 #include "app/display/compare_display.h"
 #include "app/display/compare_panel.h"
-#include "app/display/box_overlay.h"
 #include "app/display/display_settings.h"
 #include "app/display/frame_texture.h"
 #include "app/display/image_pass.h"
@@ -44,7 +44,7 @@ class ViewerDisplay {
   std::string scene_field;  // the panel's file field
   // The A/B comparison (compare_panel.h): its mode, B, the divider, the scale.
   FrameComparison& comparison() { return compare_.comparison; }
-  SeeWhy see_why;           // the inspector and the BVH overlay
+  SeeWhy see_why;  // the inspector and the BVH overlay
 
  private:
   FrameTexture texture_;

@@ -11,11 +11,11 @@
 #include <string_view>
 
 #include "app/display/elided_text.h"
-#include "app/viewer/plot_scale.h"
 #include "app/display/inspector_panel.h"
-#include "app/display/results_panel.h"
 #include "app/display/lights_panel.h"
+#include "app/display/results_panel.h"
 #include "app/display/views_panel.h"
+#include "app/viewer/plot_scale.h"
 #include "tracer/accel/octree_bvh.h"
 #include "tracer/base/name_table.h"
 #include "tracer/render/render_settings.h"
@@ -41,6 +41,8 @@ constexpr int kScreenshotLines = 2;  // the image's and the window's "saved" lin
 // Below this share of the cores' time the render threads did not have them:
 // another process took some, and the frame's wall time says so too.
 constexpr double kBusyCpuUtilisation = 0.75;
+// Shorter frames are mostly the threads' start and end, not a share of the cores.
+constexpr double kBusyMinimumRenderMs = 100.0;
 
 // A combo over a table's names, each row's summary as its tooltip; returns
 // true when the user picked another one.
@@ -302,7 +304,8 @@ void frame_section(ViewerSession& session) {
   ImGui::SameLine(76.0f);
   ImGui::TextColored(known ? value_colour : kDimColour, "%s", build);
   // Always one line, empty when the cores were the tracer's: the panel must not jump.
-  if (known && !stale && f.cpu_utilisation() < kBusyCpuUtilisation)
+  if (known && !stale && f.render_ms >= kBusyMinimumRenderMs &&
+      f.cpu_utilisation() < kBusyCpuUtilisation)
     ImGui::TextColored(kWarningColour, "machine busy: the render threads got %.0f%% of the cores",
                        100.0 * f.cpu_utilisation());
   else

@@ -333,8 +333,8 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     const bool see_why_ready = !inspect_pending && !viewer.see_why.inspector.busy() &&
                                !viewer.see_why.tree.listing() &&
                                !(options.overlay_depth && viewer.see_why.tree.version() == 0);
-    const bool scripted_ready = scripted && frames_done >= options.frames && reference_ready &&
-                                compared && see_why_ready;
+    const bool scripted_ready =
+        scripted && frames_done >= options.frames && reference_ready && compared && see_why_ready;
     // ImGui sizes a window that grew (the comparison's rows, the inspector)
     // on the next draws: the shots wait for them.
     const bool scripted_done = scripted_ready && ready_draws >= kSettleFrames;

@@ -7,7 +7,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${1:-$root/build/app/tracelab}"
-scene="${TRACELAB_SHARED:-$root/../shared}/scenes/CornellBox-Water.obj"
+shared="${TRACELAB_SHARED:-$root/../shared}/scenes"
+scene="$shared/CornellBox-Water.obj"
 [ -f "$scene" ] || scene="$root/scenes/default.obj"
 out="$root/docs/images"
 mkdir -p "$out"
@@ -26,4 +27,9 @@ shot() {
 shot see-why-inspector --stage sah-tiles --inspect 510,470
 # The SAH tree's top levels over the image, blue (root) to red (depth 4).
 shot see-why-overlay --stage sah-tiles --overlay-depth 0..4
-ls -l "$out"/see-why-*.png
+# First frames of scenes without emitters, on the automatic view: Sponza's
+# atrium from inside, the dragon under the key light near the eye.
+for mesh in sponza dragon; do
+  if [ -f "$shared/$mesh.obj" ]; then scene="$shared/$mesh.obj" shot "first-frame-$mesh"; fi
+done
+ls -l "$out"/see-why-*.png "$out"/first-frame-*.png

@@ -185,6 +185,9 @@ TEST(Cli, ViewRejectsBadInspectAndOverlayDepth) {
                                         "64", "--height", "48"}),
                      {"--inspect 64,3 is outside the 64x48 image"});
   expect_input_error(run_tracelab(dir, {"view", "--inspect", "1,1"}), {"--inspect", "--frames"});
+  // Following the window, the size is not known yet; a negative pixel is in no image.
+  expect_input_error(run_tracelab(dir, {"view", "--frames", "1", "--inspect=-1,2"}),
+                     {"--inspect -1,2 is outside any image"});
   for (const char* depth :
        {"3", "1..", "..2", "a..b", "3..1", "=-1..2", "0..65", "0...2", "1.5..2", "0..2x"}) {
     SCOPED_TRACE(std::string("--overlay-depth '") + depth + "'");

@@ -135,7 +135,14 @@ int run_view_command(ViewCommand& command) {
       window.compare = c.mode;
       window.compare_showing_b = c.showing_b;
     }
-  if (!command.inspect.empty()) window.inspect = parse_pixel(command.inspect, "--inspect");
+  if (!command.inspect.empty()) {
+    window.inspect = parse_pixel(command.inspect, "--inspect");
+    // The size may follow the window, but no image has a pixel left of or above its corner.
+    if (window.inspect->first < 0 || window.inspect->second < 0)
+      throw tracer::InputError("--inspect " + command.inspect +
+                               " is outside any image (x and y count from 0 at the top-left "
+                               "corner)");
+  }
   if (!command.overlay_depth.empty())
     window.overlay_depth = parse_depth_range(command.overlay_depth, "--overlay-depth");
   window.frames = command.frames;

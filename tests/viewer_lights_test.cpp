@@ -211,7 +211,7 @@ TEST(ViewFile, EachFaultNamesTheFileAndLine) {
       {good + good, "v.txt:2: a second view named 'ok'"},
       {"eye=0,0,1 target=0,0,0 up=0,1,0 fov=45 name=report: CornellBox-Water\n",
        "v.txt:1: 'report: CornellBox-Water' is a built-in"},
-      {good + std::string("\x89PNG\r\n\x1a\n\0\0", 12), "v.txt:2: not a text line (byte 0x89"},
+      {good + std::string("\x89PNG\r\n\x1a\n\0\0", 10), "v.txt:2: not a text line (byte 0x89"},
       {"view 0 0 1\n", "v.txt:1: expected eye="},
   };
   for (const auto& c : cases) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/display/choice_radios.h"
 #include "app/display/compare_display.h"
 #include "app/viewer/image_difference.h"
 
@@ -18,18 +19,6 @@ const ImVec4 kWarningColour{1.0f, 0.8f, 0.35f, 1.0f};
 constexpr float kDividerGrabPixels = 6.0f;  // how near the divider a left press grabs it
 constexpr int kColourBarSteps = 64;
 constexpr float kColourBarHeight = 14.0f;
-
-template <class Value>
-void radios(const char* label, Value& value, std::span<const tracer::NamedValue<Value>> rows) {
-  ImGui::PushID(label);
-  ImGui::TextUnformatted(label);
-  for (const tracer::NamedValue<Value>& row : rows) {
-    ImGui::SameLine();
-    if (ImGui::RadioButton(row.name, value == row.value)) value = row.value;
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", row.summary);
-  }
-  ImGui::PopID();
-}
 
 ImU32 ramp_u32(float t) {
   const std::array<uint8_t, 3> c = ramp_colour(t);
@@ -86,8 +75,8 @@ int ComparePanel::draw(FrameComparison& comparison, const ViewerSession& session
                                  ImGuiWindowFlags_AlwaysAutoResize |
                                  ImGuiWindowFlags_NoBringToFrontOnFocus;
   if (ImGui::Begin("Compare A (on screen) with B", nullptr, flags)) {
-    radios("mode", comparison.mode, compare_modes());
-    radios("B is", comparison.source, compare_sources());
+    choice_radios("mode", comparison.mode, compare_modes());
+    choice_radios("B is", comparison.source, compare_sources());
     ImGui::SameLine();
     if (ImGui::Button("pin A as B")) {
       if (comparison.pin(session)) comparison.source = CompareSource::pinned;
@@ -118,7 +107,7 @@ int ComparePanel::draw(FrameComparison& comparison, const ViewerSession& session
       ImGui::Checkbox("show B (Tab)", &comparison.showing_b);
     }
     if (comparison.mode == CompareMode::difference) {
-      radios("scale", comparison.scale, difference_scales());
+      choice_radios("scale", comparison.scale, difference_scales());
       ImGui::BeginDisabled(comparison.scale != DifferenceScale::fixed);
       ImGui::SliderFloat("top of ramp", &comparison.fixed_scale, kSmallestDifferenceScale, 1.0f,
                          "%.4f", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);

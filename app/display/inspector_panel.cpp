@@ -68,7 +68,7 @@ void inspection_table(SeeWhy& see_why, const tracer::PixelInspection& inspection
     const tracer::TracedRay& r = rays[i];
     ImGui::TableNextRow();
     ImGui::TableSetColumnIndex(0);
-    char label[16];
+    char label[24];  // any size_t
     std::snprintf(label, sizeof label, "%zu", i);
     // Picking a row shows that ray's visited boxes on the image.
     if (ImGui::Selectable(

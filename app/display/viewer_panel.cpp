@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "app/display/choice_radios.h"
 #include "app/display/elided_text.h"
 #include "app/display/inspector_panel.h"
 #include "app/display/lights_panel.h"
@@ -64,20 +65,6 @@ bool name_combo(const char* label, std::string& value, std::span<const Row> rows
     ImGui::EndCombo();
   }
   return changed;
-}
-
-// "label  (o) a  (o) b": one radio button per row of a choice's table.
-template <class Value>
-void choice_radios(const char* label, Value& value,
-                   std::span<const tracer::NamedValue<Value>> rows) {
-  ImGui::PushID(label);
-  ImGui::TextUnformatted(label);
-  for (const tracer::NamedValue<Value>& row : rows) {
-    ImGui::SameLine();
-    if (ImGui::RadioButton(row.name, value == row.value)) value = row.value;
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", row.summary);
-  }
-  ImGui::PopID();
 }
 
 void stage_section(ViewerSession& session) {

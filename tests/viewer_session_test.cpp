@@ -293,8 +293,12 @@ TEST(ViewerSession, NewSceneDropsThePointsAndTheReference) {
   update_until(session, now, [&] { return session.scene_path() == second; });
   EXPECT_TRUE(session.accuracy_points().points().empty()) << "the old scene's points stayed";
   EXPECT_EQ(session.reference().samples_per_pixel(), 0) << "the old scene's reference stayed";
-  update_until(session, now,
-               [&] { return measured(2) && session.reference().samples_per_pixel() > 0; });
+  // Wait for the complete reference: while it renders, the points are
+  // re-scored against each of its passes and would race the measure below.
+  update_until(session, now, [&] {
+    return measured(2) && session.reference().complete() &&
+           session.accuracy_points().reference_spp() == kReferenceSpp;
+  });
   for (int i = 0; i < 20; ++i) session.update(0, 0, now += 0.01);
   ASSERT_EQ(session.accuracy_points().points().size(), 2u) << "points of the old scene stayed";
   const tracer::ImageError pass0 = tracer::measure_error(

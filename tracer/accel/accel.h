@@ -40,6 +40,18 @@ class Accel {
   // True when gathering rays into packets pays (closest_hit_packet is a real kernel).
   virtual bool traces_packets() const { return false; }
 
+  // Bit i set when occluded(packet.rays[i]) for i < packet.count, bit for
+  // bit: the shadow rays of a packet's hits to one light. This default tests
+  // them one by one; a structure with an any-hit packet kernel overrides it
+  // and says so in traces_shadow_packets().
+  virtual uint32_t occluded_packet(const RayPacket& packet, TraversalCounters& counters) const {
+    uint32_t mask = 0;
+    for (int i = 0; i < packet.count; ++i)
+      if (occluded(packet.rays[i], counters)) mask |= 1u << i;
+    return mask;
+  }
+  virtual bool traces_shadow_packets() const { return false; }
+
   // For the inspector and the viewer's overlay, never in a frame: the
   // structure's boxes (tree_boxes.h), empty when it has no tree (flat,
   // nested, Embree); and closest_hit and occluded, bit for bit, that also

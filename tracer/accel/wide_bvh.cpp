@@ -230,6 +230,51 @@ struct PacketEntry {
   uint32_t rays;  // bit per ray
 };
 
+// The packet's rays in lanes and their slab-test constants.
+struct PacketBoxQuery {
+  const __m256* inv;        // 1 / direction per axis
+  __m256 origin_scaled[3];  // origin * inv per axis
+
+  explicit PacketBoxQuery(const PacketLanes8& lanes) : inv(lanes.inv_direction) {
+    for (int axis = 0; axis < 3; ++axis)
+      origin_scaled[axis] = _mm256_mul_ps(lanes.rays.origin[axis], inv[axis]);
+  }
+};
+
+// One child box of a node against every ray of the packet: the slab test of
+// intersect_box, its near plane picked per ray by the sign of that ray's
+// inverse direction. Bit i is set when ray i enters within [t_min, t_max];
+// lo is then its entry.
+[[gnu::always_inline]] inline uint32_t enter_child(const WideNode<8>& node, int lane,
+                                                   const PacketBoxQuery& query, __m256 t_min,
+                                                   __m256 t_max, __m256& lo) {
+  lo = t_min;
+  __m256 hi = t_max;
+  for (int axis = 0; axis < 3; ++axis) {
+    const __m256 box_lo = _mm256_broadcast_ss(&node.boxes.lo[axis][lane]);
+    const __m256 box_hi = _mm256_broadcast_ss(&node.boxes.hi[axis][lane]);
+    // blendv picks by the sign bit: hi is the near plane where inv < 0 (-0.0 too).
+    const __m256 near_plane = _mm256_blendv_ps(box_lo, box_hi, query.inv[axis]);
+    const __m256 far_plane = _mm256_blendv_ps(box_hi, box_lo, query.inv[axis]);
+    // plane * inv - origin * inv in one fused step (as Embree does):
+    // other rounding than intersect_box(), but boxes only cull, and
+    // the padding of every box (binned_sah_builder.cpp) is far wider
+    // than either rounding. Where inv is infinite both forms give NaN
+    // or the right infinity, and NaN never narrows the interval.
+    const __m256 t_near = _mm256_fmsub_ps(near_plane, query.inv[axis], query.origin_scaled[axis]);
+    const __m256 t_far = _mm256_fmsub_ps(far_plane, query.inv[axis], query.origin_scaled[axis]);
+    lo = _mm256_max_ps(t_near, lo);
+    hi = _mm256_min_ps(t_far, hi);
+  }
+  return uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(lo, hi, _CMP_LE_OQ)));
+}
+
+// The node's lanes that hold a child (unused lanes hold lo = +inf).
+[[gnu::always_inline]] inline uint32_t used_lanes(const WideNode<8>& node) {
+  return uint32_t(_mm256_movemask_ps(
+      _mm256_cmp_ps(_mm256_load_ps(node.boxes.lo[0]), _mm256_set1_ps(kInfinity), _CMP_NEQ_OQ)));
+}
+
 }  // namespace
 
 // Packet traversal of 8 rays, one per lane: each node's child boxes are tested
@@ -260,10 +305,7 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
     }
     const PacketLanes8 lanes = load_packet_lanes(packet);
     const RayLanes8& rays = lanes.rays;
-    const __m256* inv = lanes.inv_direction;
-    __m256 origin_scaled[3];
-    for (int axis = 0; axis < 3; ++axis)
-      origin_scaled[axis] = _mm256_mul_ps(rays.origin[axis], inv[axis]);
+    const PacketBoxQuery query(lanes);
     // Each ray's best hit so far, one lane per ray (Hit's fields in columns),
     // updated by blends: written out to hits[] at the end (and around a leaf
     // that its few rays test one by one).
@@ -292,31 +334,11 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
       float order_key[Width];
       int sorted[Width];
       int hit_children = 0;
-      // Unused lanes hold lo = +inf.
-      const uint32_t used = uint32_t(_mm256_movemask_ps(
-          _mm256_cmp_ps(_mm256_load_ps(node.boxes.lo[0]), _mm256_set1_ps(kInfinity), _CMP_NEQ_OQ)));
-      for (uint32_t lanes_left = used; lanes_left != 0; lanes_left &= lanes_left - 1) {
+      for (uint32_t lanes_left = used_lanes(node); lanes_left != 0;
+           lanes_left &= lanes_left - 1) {
         const int lane = __builtin_ctz(lanes_left);
-        __m256 lo = rays.t_min;
-        __m256 hi = best.t;
-        for (int axis = 0; axis < 3; ++axis) {
-          const __m256 box_lo = _mm256_broadcast_ss(&node.boxes.lo[axis][lane]);
-          const __m256 box_hi = _mm256_broadcast_ss(&node.boxes.hi[axis][lane]);
-          // blendv picks by the sign bit: hi is the near plane where inv < 0 (-0.0 too).
-          const __m256 near_plane = _mm256_blendv_ps(box_lo, box_hi, inv[axis]);
-          const __m256 far_plane = _mm256_blendv_ps(box_hi, box_lo, inv[axis]);
-          // plane * inv - origin * inv in one fused step (as Embree does):
-          // other rounding than intersect_box(), but boxes only cull, and
-          // the padding of every box (binned_sah_builder.cpp) is far wider
-          // than either rounding. Where inv is infinite both forms give NaN
-          // or the right infinity, and NaN never narrows the interval.
-          const __m256 t_near = _mm256_fmsub_ps(near_plane, inv[axis], origin_scaled[axis]);
-          const __m256 t_far = _mm256_fmsub_ps(far_plane, inv[axis], origin_scaled[axis]);
-          lo = _mm256_max_ps(t_near, lo);
-          hi = _mm256_min_ps(t_far, hi);
-        }
-        const uint32_t entered =
-            active & uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(lo, hi, _CMP_LE_OQ)));
+        __m256 lo;
+        const uint32_t entered = active & enter_child(node, lane, query, rays.t_min, best.t, lo);
         if (entered == 0) continue;
         _mm256_store_ps(t[lane], lo);
         child_rays[lane] = entered;

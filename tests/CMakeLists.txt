@@ -25,7 +25,6 @@ add_executable(tracelab_tests
   atomic_file_test.cpp
   automatic_view_test.cpp
   box_lanes_test.cpp
-  quantised_box_lanes_test.cpp
   distinct_triangles_test.cpp
   hostile_rays_test.cpp
   image_error_test.cpp

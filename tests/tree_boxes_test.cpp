@@ -72,10 +72,7 @@ TEST(TreeBoxes, EveryLeafsBoxHoldsItsTrianglesAndDepthsFollowTheParents) {
       if (i > 0) {
         ASSERT_LT(b.parent, i) << name << ": a parent is listed before its children";
         EXPECT_EQ(b.depth, tree.boxes[b.parent].depth + 1) << name << ", box " << i;
-        // wide's boxes are quantised (quantised_box_lanes.h): each holds its
-        // own float box, which nest, but need not sit inside its parent's.
-        if (std::string(name) != "wide")
-          EXPECT_TRUE(tree.boxes[b.parent].box.contains(b.box)) << name << ", box " << i;
+        EXPECT_TRUE(tree.boxes[b.parent].box.contains(b.box)) << name << ", box " << i;
         EXPECT_FALSE(tree.boxes[b.parent].is_leaf()) << name << ", box " << i;
       }
       if (!b.is_leaf()) continue;
@@ -92,10 +89,7 @@ TEST(TreeBoxes, EveryLeafsBoxHoldsItsTrianglesAndDepthsFollowTheParents) {
         } else {
           Aabb bounds;
           for (const glm::vec3& v : {v0, v1, v2}) bounds.extend(v);
-          for (uint32_t above = uint32_t(i); above != kNoParentBox;
-               above = tree.boxes[above].parent)
-            EXPECT_TRUE(tree.boxes[above].box.contains(bounds))
-                << name << ", leaf " << i << " or its ancestor " << above << ", triangle " << id;
+          EXPECT_TRUE(b.box.contains(bounds)) << name << ", leaf " << i << ", triangle " << id;
         }
       }
     }

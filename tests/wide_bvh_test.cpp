@@ -1,8 +1,8 @@
-// The wide BVH's invariants (wide_bvh.h, wide_bvh_collapse.h): nodes of 96
-// and 128 bytes, every triangle in exactly one leaf, every child box (as
-// dequantised) around the triangles of its subtree, used lanes first and
-// unused lanes empty, a pre-order layout, at most the binary tree's depth,
-// the binary tree's triangle order, and the flat list's hits ray for ray.
+// The wide BVH's invariants (wide_bvh.h, wide_bvh_collapse.h): nodes of 128
+// and 256 bytes, every triangle in exactly one leaf, every child box inside
+// its parent's lane and around its triangles, used lanes first and unused
+// lanes inverted, a pre-order layout, at most the binary tree's depth, the
+// binary tree's triangle order, and the flat list's hits ray for ray.
 #include "tracer/accel/wide_bvh.h"
 
 #include <gtest/gtest.h>
@@ -11,7 +11,6 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "tests/test_scenes.h"
@@ -49,7 +48,8 @@ std::vector<TreeCase> tree_cases() {
 
 template <int Width>
 Aabb lane_box(const WideNode<Width>& node, int lane) {
-  return node.boxes.lane_box(lane);
+  return {{node.boxes.lo[0][lane], node.boxes.lo[1][lane], node.boxes.lo[2][lane]},
+          {node.boxes.hi[0][lane], node.boxes.hi[1][lane], node.boxes.hi[2][lane]}};
 }
 
 template <int Width>
@@ -70,16 +70,14 @@ void expect_invariants(const TreeCase& test_case) {
   struct Visit {
     uint32_t node;
     int depth;
-    std::vector<Aabb> ancestors;  // the lane boxes on the way down
   };
-  std::vector<Visit> stack{{0, 0, {}}};
+  std::vector<Visit> stack{{0, 0}};
   while (!stack.empty()) {
     const Visit visit = stack.back();
     stack.pop_back();
     const WideNode<Width>& node = tree.nodes[visit.node];
     int used = 0;
-    while (used < Width && !lane_box(node, used).empty()) ++used;
-    EXPECT_EQ(node.boxes.used, (1u << used) - 1u) << "node " << visit.node;
+    while (used < Width && lane_box(node, used).lo.x != kInfinity) ++used;
     EXPECT_GE(used, visit.node == 0 ? 1 : 2) << "node " << visit.node;
     for (int lane = used; lane < Width; ++lane) {
       EXPECT_TRUE(lane_box(node, lane).empty()) << "unused lanes come last, inverted";
@@ -101,8 +99,6 @@ void expect_invariants(const TreeCase& test_case) {
             Aabb point;
             point.extend(scene.vertex(id, corner));
             EXPECT_TRUE(box.contains(point)) << "triangle " << id << " outside its leaf box";
-            for (const Aabb& above : visit.ancestors)
-              EXPECT_TRUE(above.contains(point)) << "triangle " << id << " outside an ancestor";
           }
         }
       } else {
@@ -110,11 +106,12 @@ void expect_invariants(const TreeCase& test_case) {
         ASSERT_LT(child, tree.nodes.size());
         EXPECT_GT(child, visit.node) << "pre-order: children after their parent";
         ++parents[child];
-        // Quantised boxes need not nest (each holds its own float box, which
-        // do), so the check is the triangles against every ancestor above.
-        std::vector<Aabb> ancestors = visit.ancestors;
-        ancestors.push_back(box);
-        stack.push_back({child, visit.depth + 1, std::move(ancestors)});
+        const WideNode<Width>& below = tree.nodes[child];
+        for (int l = 0; l < Width; ++l)
+          if (lane_box(below, l).lo.x != kInfinity) {
+            EXPECT_TRUE(box.contains(lane_box(below, l))) << "child box outside its parent lane";
+          }
+        stack.push_back({child, visit.depth + 1});
       }
     }
   }
@@ -131,9 +128,8 @@ void expect_invariants(const TreeCase& test_case) {
 }
 
 TEST(WideBvh, NodeSizes) {
-  EXPECT_EQ(sizeof(WideNode<4>), 96u);
-  EXPECT_EQ(sizeof(WideNode<8>), 128u);
-  EXPECT_EQ(alignof(WideNode<8>), 64u) << "two whole cache lines";
+  EXPECT_EQ(sizeof(WideNode<4>), 128u);
+  EXPECT_EQ(sizeof(WideNode<8>), 256u);
 }
 
 TEST(WideBvh, TreeInvariants) {

@@ -23,7 +23,6 @@ tracelab_layer(tracer_base tracer/base
 
 tracelab_layer(tracer_geometry tracer/geometry
   geometry/camera.cpp
-  geometry/quantised_box_lanes.cpp
   geometry/triangle_box_overlap.cpp)
 target_link_libraries(tracer_geometry PUBLIC tracer_base glm::glm)
 

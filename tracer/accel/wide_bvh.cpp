@@ -5,7 +5,6 @@
 
 #include "tracer/geometry/avx2.h"
 #include "tracer/geometry/box_lanes.h"
-#include "tracer/geometry/quantised_box_lanes.h"
 #include "tracer/geometry/ray_packet_lanes.h"
 
 namespace tracer {
@@ -192,9 +191,14 @@ struct WideBoxWalk {
     }
   }
 
-  // The dequantised box, the one the traversal tests (it holds the binary
-  // tree's float box, which the wide tree does not keep).
-  static Aabb lane_box(const WideNode<Width>& node, int lane) { return node.boxes.lane_box(lane); }
+  static Aabb lane_box(const WideNode<Width>& node, int lane) {
+    Aabb box;
+    for (int axis = 0; axis < 3; ++axis) {
+      box.lo[axis] = node.boxes.lo[axis][lane];
+      box.hi[axis] = node.boxes.hi[axis][lane];
+    }
+    return box;
+  }
 };
 
 }  // namespace
@@ -237,28 +241,18 @@ struct PacketBoxQuery {
   }
 };
 
-// A node's child boxes as the packet kernels read them: dequantised once per
-// node (quantised_box_lanes.h), then broadcast child by child.
-struct PacketChildBoxes {
-  BoxLanes<8> boxes;
-  uint32_t used;  // the lanes that hold a child
-
-  explicit PacketChildBoxes(const WideNode<8>& node)
-      : boxes(node.boxes.dequantised()), used(node.boxes.used) {}
-};
-
 // One child box of a node against every ray of the packet: the slab test of
 // intersect_box, its near plane picked per ray by the sign of that ray's
 // inverse direction. Bit i is set when ray i enters within [t_min, t_max];
 // lo is then its entry.
-[[gnu::always_inline]] inline uint32_t enter_child(const PacketChildBoxes& children, int lane,
+[[gnu::always_inline]] inline uint32_t enter_child(const WideNode<8>& node, int lane,
                                                    const PacketBoxQuery& query, __m256 t_min,
                                                    __m256 t_max, __m256& lo) {
   lo = t_min;
   __m256 hi = t_max;
   for (int axis = 0; axis < 3; ++axis) {
-    const __m256 box_lo = _mm256_broadcast_ss(&children.boxes.lo[axis][lane]);
-    const __m256 box_hi = _mm256_broadcast_ss(&children.boxes.hi[axis][lane]);
+    const __m256 box_lo = _mm256_broadcast_ss(&node.boxes.lo[axis][lane]);
+    const __m256 box_hi = _mm256_broadcast_ss(&node.boxes.hi[axis][lane]);
     // blendv picks by the sign bit: hi is the near plane where inv < 0 (-0.0 too).
     const __m256 near_plane = _mm256_blendv_ps(box_lo, box_hi, query.inv[axis]);
     const __m256 far_plane = _mm256_blendv_ps(box_hi, box_lo, query.inv[axis]);
@@ -275,9 +269,10 @@ struct PacketChildBoxes {
   return uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(lo, hi, _CMP_LE_OQ)));
 }
 
-// The node's lanes that hold a child.
-[[gnu::always_inline]] inline uint32_t used_lanes(const PacketChildBoxes& children) {
-  return children.used;
+// The node's lanes that hold a child (unused lanes hold lo = +inf).
+[[gnu::always_inline]] inline uint32_t used_lanes(const WideNode<8>& node) {
+  return uint32_t(_mm256_movemask_ps(
+      _mm256_cmp_ps(_mm256_load_ps(node.boxes.lo[0]), _mm256_set1_ps(kInfinity), _CMP_NEQ_OQ)));
 }
 
 }  // namespace
@@ -339,13 +334,11 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
       float order_key[Width];
       int sorted[Width];
       int hit_children = 0;
-      const PacketChildBoxes children(node);
-      for (uint32_t lanes_left = used_lanes(children); lanes_left != 0;
+      for (uint32_t lanes_left = used_lanes(node); lanes_left != 0;
            lanes_left &= lanes_left - 1) {
         const int lane = __builtin_ctz(lanes_left);
         __m256 lo;
-        const uint32_t entered =
-            active & enter_child(children, lane, query, rays.t_min, best.t, lo);
+        const uint32_t entered = active & enter_child(node, lane, query, rays.t_min, best.t, lo);
         if (entered == 0) continue;
         _mm256_store_ps(t[lane], lo);
         child_rays[lane] = entered;

@@ -51,11 +51,9 @@ class Collapse {
     }
     const uint32_t index = uint32_t(out_.nodes.size());
     out_.nodes.emplace_back();
-    Aabb boxes[Width];
-    for (int lane = 0; lane < used; ++lane) boxes[lane] = lanes[lane].box;
-    out_.nodes[index].boxes.set(boxes, used);
     for (int lane = 0; lane < used; ++lane) {
       const BvhNode& child = lanes[lane];
+      out_.nodes[index].boxes.set(lane, child.box);
       if (child.is_leaf()) {
         out_.nodes[index].child[lane] = child.first;
         out_.nodes[index].count[lane] = child.count;

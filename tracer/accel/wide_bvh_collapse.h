@@ -14,30 +14,24 @@
 
 #include "tracer/accel/bvh_node.h"
 #include "tracer/base/huge_page_vector.h"
-#include "tracer/geometry/quantised_box_lanes.h"
+#include "tracer/geometry/box_lanes.h"
 
 namespace tracer {
 
-// The child boxes of one node quantised to a byte a plane, one lane per
-// child, so one pass of W-wide arithmetic dequantises and tests all of them
-// (quantised_box_lanes.h); each dequantised box holds the binary tree's float
-// box. The boxes fill the node's first 64-byte line (Width 8) and the
-// children the second, so a node is two aligned lines: 128 bytes, where the
-// float boxes made it 256. Unused lanes are clear in boxes.used, which every
-// ray misses.
+// The child boxes of one node in structure of arrays, one lane per child, so
+// one pass of W-wide arithmetic tests all of them (box_lanes.h). Unused lanes
+// hold an inverted box (lo = +inf, hi = -inf), which every ray misses.
 template <int Width>
-struct alignas(Width * 8) WideNode {
+struct alignas(32) WideNode {
   static constexpr int kWidth = Width;
-  QuantisedBoxLanes<Width> boxes;
+  BoxLanes<Width> boxes;
   uint32_t child[Width];  // inner child: its node index; leaf: its first leaf triangle
-  // leaf: its triangles (at least 1; a depth limit may leave many); inner
-  // child or unused lane: 0
-  uint32_t count[Width];
+  uint32_t count[Width];  // leaf: its triangles (at least 1); inner child or unused lane: 0
 
   WideNode();
   bool operator==(const WideNode&) const = default;
 };
-static_assert(sizeof(WideNode<8>) == 128 && sizeof(WideNode<4>) == 96);
+static_assert(sizeof(WideNode<8>) == 256 && sizeof(WideNode<4>) == 128);
 
 template <int Width>
 struct WideTree {

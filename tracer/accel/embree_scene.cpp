@@ -169,6 +169,39 @@ void EmbreeScene::closest_hit_packet(const RayPacket& packet, Hit* hits,
                            query.hit.u[lane], query.hit.v[lane]};
 }
 
+uint32_t EmbreeScene::occluded_packet(const RayPacket& packet,
+                                      TraversalCounters& counters) const {
+  for (int i = 0; i < packet.count; ++i)
+    if (!embree_accepts(packet.rays[i], packet.rays[i].t_max))
+      return Accel::occluded_packet(packet, counters);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // one block's shadow rays to one light
+  alignas(32) int valid[8];
+  RTCRay8 query;
+  for (int lane = 0; lane < 8; ++lane) {
+    const Ray& ray = packet.rays[lane < packet.count ? lane : 0];
+    valid[lane] = lane < packet.count ? -1 : 0;
+    query.org_x[lane] = ray.origin.x;
+    query.org_y[lane] = ray.origin.y;
+    query.org_z[lane] = ray.origin.z;
+    query.tnear[lane] = ray.t_min;
+    query.dir_x[lane] = ray.direction.x;
+    query.dir_y[lane] = ray.direction.y;
+    query.dir_z[lane] = ray.direction.z;
+    query.time[lane] = 0.0f;
+    query.tfar[lane] = ray.t_max;
+    query.mask[lane] = ~0u;
+    query.id[lane] = uint32_t(lane);
+    query.flags[lane] = 0;
+  }
+  rtcOccluded8(valid, handles_->scene, &context, &query);
+  uint32_t occluded = 0;
+  for (int lane = 0; lane < packet.count; ++lane)
+    if (query.tfar[lane] == -kInfinity) occluded |= 1u << lane;  // Embree's mark for a hit
+  return occluded;
+}
+
 AccelStats EmbreeScene::stats() const {
   AccelStats s;
   s.triangle_references = triangle_ids_.size();

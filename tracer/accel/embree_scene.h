@@ -34,6 +34,9 @@ class EmbreeScene final : public Accel {
   void closest_hit_packet(const RayPacket& packet, Hit* hits,
                           TraversalCounters& counters) const override;
   bool traces_packets() const override { return true; }
+  // rtcOccluded8, as the wide kernel groups a block's shadow rays.
+  uint32_t occluded_packet(const RayPacket& packet, TraversalCounters& counters) const override;
+  bool traces_shadow_packets() const override { return true; }
   // nodes and depth are Embree's own business: only bytes (what Embree
   // allocated, from its memory monitor) is reported.
   AccelStats stats() const override;

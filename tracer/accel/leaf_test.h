@@ -49,8 +49,12 @@ concept LeafLayout = requires(const T& layout, const Ray& ray, uint32_t i, Hit& 
 // A layout that also tests 8 rays of a packet at once (one ray per lane).
 template <typename T>
 concept PacketLeafLayout = LeafLayout<T> &&
-    requires(const T& layout, const RayPacket& packet, const RayLanes8& rays, PacketHits& best) {
+    requires(const T& layout, const RayPacket& packet, const RayLanes8& rays, PacketHits& best,
+             __m256 t_max) {
   layout.closest_in_range(packet, rays, uint32_t(0), uint32_t(0), uint32_t(0), best);
+  {
+    layout.occluded_in_range(packet, rays, t_max, uint32_t(0), uint32_t(0), uint32_t(0))
+    } -> std::convertible_to<uint32_t>;
 };
 
 // A layout that keeps the scene's corners itself and runs the watertight
@@ -121,6 +125,13 @@ class LeafTest {
   void closest(const RayPacket& packet, const RayLanes8& rays, uint32_t active, uint32_t first,
                uint32_t count, PacketHits& best) const requires PacketLeafLayout<Triangles> {
     triangles_.closest_in_range(packet, rays, active, first, count, best);
+  }
+  // The rays of `active` that one of them occludes (t_min < t < t_max, each
+  // ray's t_max in its lane), as a bit mask: bit for bit each ray's any().
+  // Only when tests_packets().
+  uint32_t occluded(const RayPacket& packet, const RayLanes8& rays, __m256 t_max, uint32_t active,
+                    uint32_t first, uint32_t count) const requires PacketLeafLayout<Triangles> {
+    return triangles_.occluded_in_range(packet, rays, t_max, active, first, count);
   }
 
  private:

@@ -40,6 +40,11 @@ class LeafTriangles {
   // for bit as if each ray were alone: the wide BVH's packet kernel.
   inline void closest_in_range(const RayPacket& packet, const RayLanes8& rays, uint32_t active,
                                uint32_t first, uint32_t count, PacketHits& best) const;
+  // The rays of `active` that some of the same triangles occlude (hit with
+  // t_min < t < t_max, each ray's own t_max in its lane), as a bit mask: bit
+  // for bit each ray's first_occluder_in_range() < first + count.
+  inline uint32_t occluded_in_range(const RayPacket& packet, const RayLanes8& rays, __m256 t_max,
+                                    uint32_t active, uint32_t first, uint32_t count) const;
 
   // The 9 coordinates of leaf-ordered triangle i: rows_[row * stride_ + i],
   // rows v0.x, v0.y, v0.z, e1.x, ..., e2.z.
@@ -127,6 +132,37 @@ inline void LeafTriangles::closest_in_range(const RayPacket& packet, const RayLa
     const __m256 hit = _mm256_and_ps(h.hit, active_lanes);
     if (!_mm256_testz_ps(hit, hit)) best.keep_closer(h, order_[i], hit);
   }
+}
+
+inline uint32_t LeafTriangles::occluded_in_range(const RayPacket& packet, const RayLanes8& rays,
+                                                 __m256 t_max, uint32_t active, uint32_t first,
+                                                 uint32_t count) const {
+  uint32_t occluded = 0;
+  // Fewer rays than triangles: each ray alone, 8 triangles at a time.
+  if (uint32_t(__builtin_popcount(active)) < count) {
+    for (uint32_t mask = active; mask != 0; mask &= mask - 1) {
+      const int lane = __builtin_ctz(mask);
+      if (first_occluder_in_range(packet.rays[lane], first, count) < first + count)
+        occluded |= 1u << lane;
+    }
+    return occluded;
+  }
+  // Otherwise each triangle once against the rays not yet occluded.
+  for (uint32_t i = first; i < first + count && active != 0; ++i) {
+    TriangleLanes8 triangle;
+    for (int axis = 0; axis < 3; ++axis) {
+      triangle.v0[axis] = _mm256_broadcast_ss(row(0 + axis) + i);
+      triangle.e1[axis] = _mm256_broadcast_ss(row(3 + axis) + i);
+      triangle.e2[axis] = _mm256_broadcast_ss(row(6 + axis) + i);
+    }
+    const LaneHits8 h = intersect_lanes</*kEarlyOut=*/true>(rays, triangle);
+    const __m256 before_end = _mm256_cmp_ps(h.t, t_max, _CMP_LT_OQ);
+    const uint32_t hit =
+        active & uint32_t(_mm256_movemask_ps(_mm256_and_ps(h.hit, before_end)));
+    occluded |= hit;
+    active &= ~hit;
+  }
+  return occluded;
 }
 
 }  // namespace tracer

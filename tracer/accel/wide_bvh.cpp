@@ -360,6 +360,66 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
   }
 }
 
+// Any-hit packet traversal of 8 shadow rays, one per lane: the box test of
+// closest_hit_packet against each ray's own [t_min, t_max], the children in
+// lane order (any hit will do), and a ray leaves the packet once occluded.
+// Each ray's answer is its occluded(): the leaf test is the scalar one's
+// arithmetic lane for lane, and boxes only cull.
+template <int Width>
+uint32_t WideBvh<Width>::occluded_packet(const RayPacket& packet,
+                                         TraversalCounters& counters) const {
+  if constexpr (Width != 8) {
+    return Accel::occluded_packet(packet, counters);
+  } else {
+    bool traceable = true;
+    for (int i = 0; i < packet.count; ++i) traceable = traceable && is_traceable(packet.rays[i]);
+    if (!leaf_test_.tests_packets() || !traceable)
+      return Accel::occluded_packet(packet, counters);
+    if (tree_.nodes.empty() || packet.count <= 0) return 0;
+    const PacketLanes8 lanes = load_packet_lanes(packet);
+    const RayLanes8& rays = lanes.rays;
+    const PacketBoxQuery query(lanes);
+
+    struct Entry {
+      uint32_t child;
+      uint32_t count;
+      uint32_t rays;  // bit per ray that entered it
+    };
+    Entry stack[kStackSize<Width>];
+    int top = 0;
+    stack[top++] = {0, 0, lanes.valid};
+    uint32_t occluded = 0;
+    while (top > 0) {
+      const Entry entry = stack[--top];
+      const uint32_t active = entry.rays & ~occluded;
+      if (active == 0) continue;
+      if (entry.count > 0) {
+        counters.triangles_tested += uint64_t(entry.count) * uint64_t(__builtin_popcount(active));
+        occluded |=
+            leaf_test_.occluded(packet, rays, lanes.t_max, active, entry.child, entry.count);
+        if (occluded == lanes.valid) break;
+        continue;
+      }
+      const WideNode<Width>& node = tree_.nodes[entry.child];
+      counters.boxes_tested += uint64_t(Width) * uint64_t(__builtin_popcount(active));
+      for (uint32_t lanes_left = used_lanes(node); lanes_left != 0;
+           lanes_left &= lanes_left - 1) {
+        const int lane = __builtin_ctz(lanes_left);
+        __m256 lo;
+        const uint32_t entered =
+            active & enter_child(node, lane, query, rays.t_min, lanes.t_max, lo);
+        if (entered != 0) stack[top++] = {node.child[lane], node.count[lane], entered};
+      }
+    }
+    return occluded;
+  }
+}
+
+template <int Width>
+bool WideBvh<Width>::traces_shadow_packets() const {
+  return traces_packets();
+}
+
 template <int Width>
 bool WideBvh<Width>::traces_packets() const {
   return Width == 8 && leaf_test_.tests_packets();

@@ -42,6 +42,9 @@ class WideBvh final : public Accel {
   void closest_hit_packet(const RayPacket& packet, Hit* hits,
                           TraversalCounters& counters) const override;
   bool traces_packets() const override;
+  // Width 8 with Moller-Trumbore: an any-hit packet kernel for shadow rays.
+  uint32_t occluded_packet(const RayPacket& packet, TraversalCounters& counters) const override;
+  bool traces_shadow_packets() const override;
   // The root (the union of its children) is box 0; every child lane of every
   // node is a box, parents before children.
   TreeBoxes tree_boxes() const override;

@@ -16,6 +16,7 @@ namespace tracer {
 
 struct PacketLanes8 {
   RayLanes8 rays;           // origin, direction, t_min
+  __m256 t_max;             // for occlusion: the far end of each shadow ray
   __m256 inv_direction[3];  // 1 / direction, correctly rounded as in RayBoxQuery
   uint32_t valid = 0;       // bit per ray in use
 };
@@ -55,6 +56,7 @@ inline PacketLanes8 load_packet_lanes(const RayPacket& packet) {
     lanes.inv_direction[axis] = _mm256_div_ps(one, column[3 + axis]);
   }
   lanes.rays.t_min = column[6];
+  lanes.t_max = column[7];
   lanes.valid = n <= 0 ? 0u : n >= 8 ? 0xffu : (1u << n) - 1u;
   return lanes;
 }

@@ -38,10 +38,12 @@ bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-// The primary hits of rows y and y + 1 (if inside rect) in 4x2 packets, row
-// by row into band (width rect.x1 - rect.x0).
-void trace_primary_band(const Accel& accel, const Camera& camera, const PixelRect& rect, int y,
-                        std::vector<Hit>& band, TraversalCounters& traversal) {
+// The radiance of rows y and y + 1 (if inside rect) in 4x2 packets, row by
+// row into band (width rect.x1 - rect.x0): each packet's primary rays traced
+// together, then shaded together (WhittedShader::shade_primary_packet).
+void shade_primary_band(const WhittedShader& shader, const Accel& accel, const Camera& camera,
+                        const PixelRect& rect, int y, std::vector<glm::vec3>& band,
+                        RayCounts& rays, TraversalCounters& traversal) {
   const int width = rect.x1 - rect.x0;
   const int rows = std::min(2, rect.y1 - y);
   band.resize(size_t(width) * 2);
@@ -53,9 +55,11 @@ void trace_primary_band(const Accel& accel, const Camera& camera, const PixelRec
         packet.rays[packet.count++] = camera.primary_ray(x0 + column, y + row);
     Hit hits[RayPacket::kSize];
     accel.closest_hit_packet(packet, hits, traversal);
+    glm::vec3 colours[RayPacket::kSize];
+    shader.shade_primary_packet(packet, hits, colours, rays, traversal);
     for (int row = 0, lane = 0; row < rows; ++row)
       for (int column = 0; column < columns; ++column)
-        band[size_t(row) * size_t(width) + size_t(x0 - rect.x0 + column)] = hits[lane++];
+        band[size_t(row) * size_t(width) + size_t(x0 - rect.x0 + column)] = colours[lane++];
   }
 }
 
@@ -262,8 +266,9 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
     *linear = FloatImage(s.width, s.height);
   const bool sampled = sampled_pixels(s);
   // Primary rays in 4x2 packets when the structure has a packet kernel: the
-  // same hits (ray_packet.h), traced a band of two rows ahead of shading.
-  // Not with the cost image, which needs each pixel's own traversal work.
+  // same hits (ray_packet.h), traced and shaded a band of two rows ahead of
+  // the pixels' output, with the packet's shadow rays to each light grouped
+  // too. Not with the cost image, which needs each pixel's own traversal work.
   const bool packets = !sampled && !costs && s.packets && accel_->traces_packets();
 
   std::mutex totals_mutex;
@@ -275,24 +280,19 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
     const auto cancelled = [control] {
       return control && control->cancel.load(std::memory_order_relaxed);
     };
-    std::vector<Hit> band;  // packets: the primary hits of rows band_y, band_y + 1
+    std::vector<glm::vec3> band;  // packets: the radiance of rows band_y, band_y + 1
     int band_y = rect.y0;
     for (int y = rect.y0; y < rect.y1 && !cancelled(); ++y) {
       if (packets && (y - rect.y0) % 2 == 0) {
         band_y = y;
-        trace_primary_band(*accel_, camera, rect, y, band, traversal);
+        shade_primary_band(shader, *accel_, camera, rect, y, band, rays, traversal);
       }
       int x = rect.x0;
       for (; x < rect.x1 && !cancelled(); ++x) {
         const TraversalCounters before = traversal;
-        glm::vec3 colour(0.0f);
-        if (packets) {
-          const Hit& hit =
-              band[size_t(y - band_y) * size_t(rect.x1 - rect.x0) + size_t(x - rect.x0)];
-          colour = shader.shade_primary_hit(camera.primary_ray(x, y), hit, rays, traversal);
-        } else {
-          colour = pixel_radiance(shader, camera, s, sampled, x, y, rays, traversal);
-        }
+        const glm::vec3 colour =
+            packets ? band[size_t(y - band_y) * size_t(rect.x1 - rect.x0) + size_t(x - rect.x0)]
+                    : pixel_radiance(shader, camera, s, sampled, x, y, rays, traversal);
         if (linear) linear->at(x, y) = colour;
         uint8_t* out = image.pixel(x, y);
         out[0] = encode_channel(colour.r);

@@ -52,11 +52,62 @@ glm::vec3 WhittedShader::trace_primary(const Ray& ray, RayCounts& rays,
   return hit.found() ? bounded_radiance(shade(ray, hit, 0, path)) : glm::vec3(0.0f);
 }
 
-glm::vec3 WhittedShader::shade_primary_hit(const Ray& ray, const Hit& hit, RayCounts& rays,
-                                           TraversalCounters& traversal) const {
-  ++rays.primary;
+void WhittedShader::shade_primary_packet(const RayPacket& packet, const Hit* hits,
+                                         glm::vec3* colours, RayCounts& rays,
+                                         TraversalCounters& traversal) const {
   Path path{rays, traversal, nullptr, nullptr};
-  return hit.found() ? bounded_radiance(shade(ray, hit, 0, path)) : glm::vec3(0.0f);
+  Surface surfaces[RayPacket::kSize];
+  glm::vec3 direct[RayPacket::kSize];  // direct_light() of each lit lane
+  uint32_t lit = 0;                    // lanes with a hit on a diffuse surface
+  for (int i = 0; i < packet.count; ++i) {
+    ++rays.primary;
+    if (!hits[i].found()) continue;
+    surfaces[i] = surface(packet.rays[i], hits[i]);
+    if (surfaces[i].material->diffuse == glm::vec3(0.0f)) continue;
+    lit |= 1u << i;
+    direct[i] = glm::vec3(settings_.ambient);
+  }
+  // direct_light() lane by lane, its shadow rays to each light as a packet.
+  for (const PointLight& light : settings_.lights) {
+    if (lit == 0) break;
+    RayPacket shadows;
+    int lane_of[RayPacket::kSize];
+    float cosine_of[RayPacket::kSize];
+    for (uint32_t mask = lit; mask != 0; mask &= mask - 1) {
+      const int i = __builtin_ctz(mask);
+      const Surface& s = surfaces[i];
+      const glm::vec3 to_light = light.position - s.point;
+      const float distance = glm::length(to_light);
+      if (!(distance > 0.0f)) continue;
+      const glm::vec3 l = to_light / distance;
+      const float cosine = glm::dot(s.normal, l);
+      if (!(cosine > 0.0f)) continue;
+      Ray shadow;
+      shadow.origin = s.above;
+      shadow.direction = light.position - s.above;
+      shadow.t_min = 0.0f;
+      shadow.t_max = 1.0f;
+      ++rays.shadow;
+      if (!traceable(shadow)) continue;  // never reaches its light, as in reaches_light()
+      lane_of[shadows.count] = i;
+      cosine_of[shadows.count] = cosine;
+      shadows.rays[shadows.count++] = shadow;
+    }
+    if (shadows.count == 0) continue;
+    const uint32_t occluded = accel_.occluded_packet(shadows, traversal);
+    for (int j = 0; j < shadows.count; ++j)
+      if (!(occluded >> j & 1u)) direct[lane_of[j]] += light.intensity * cosine_of[j];
+  }
+  for (int i = 0; i < packet.count; ++i) {
+    if (!hits[i].found()) {
+      colours[i] = glm::vec3(0.0f);
+      continue;
+    }
+    const Surface& s = surfaces[i];
+    glm::vec3 colour = s.material->emission;
+    if (lit >> i & 1u) colour += s.material->diffuse * direct[i];
+    colours[i] = bounded_radiance(add_bounces(packet.rays[i], s, colour, 0, path));
+  }
 }
 
 glm::vec3 WhittedShader::trace(const Ray& ray, int depth, RayKind kind, Path& path) const {
@@ -138,20 +189,20 @@ glm::vec3 WhittedShader::direct_light(const glm::vec3& point, const glm::vec3& n
   return sum;
 }
 
-glm::vec3 WhittedShader::shade(const Ray& ray, const Hit& hit, int depth, Path& path) const {
-  const uint32_t id = hit.triangle;
-  const TriangleIndices& tri = scene_.triangles[id];
-  const Material& material = scene_.materials[tri.material];
+WhittedShader::Surface WhittedShader::surface(const Ray& ray, const Hit& hit) const {
+  const TriangleIndices& tri = scene_.triangles[hit.triangle];
+  Surface s;
+  s.material = &scene_.materials[tri.material];
   const glm::vec3 p0 = scene_.positions[tri.vertex[0]];
   const glm::vec3 e1 = scene_.positions[tri.vertex[1]] - p0;
   const glm::vec3 e2 = scene_.positions[tri.vertex[2]] - p0;
   // The hit point from barycentrics: more accurate than origin + t * direction.
-  const glm::vec3 point = p0 + hit.u * e1 + hit.v * e2;
+  s.point = p0 + hit.u * e1 + hit.v * e2;
 
-  glm::vec3 geometric = unit_vector(glm::cross(e1, e2), -ray.direction);
-  const bool front = glm::dot(geometric, ray.direction) < 0.0f;  // entering, for glass
-  if (!front) geometric = -geometric;                            // two-sided: face the viewer
-  glm::vec3 normal = geometric;
+  s.geometric = unit_vector(glm::cross(e1, e2), -ray.direction);
+  s.front = glm::dot(s.geometric, ray.direction) < 0.0f;  // entering, for glass
+  if (!s.front) s.geometric = -s.geometric;               // two-sided: face the viewer
+  s.normal = s.geometric;
   if (tri.normal[0] != kNoNormal) {
     const float w = 1.0f - hit.u - hit.v;
     const glm::vec3 smooth = w * scene_.normals[tri.normal[0]] +
@@ -159,33 +210,41 @@ glm::vec3 WhittedShader::shade(const Ray& ray, const Hit& hit, int depth, Path& 
                              hit.v * scene_.normals[tri.normal[2]];
     const float length = glm::length(smooth);
     if (length > 0.0f) {
-      normal = smooth / length;
-      if (glm::dot(normal, geometric) < 0.0f) normal = -normal;
+      s.normal = smooth / length;
+      if (glm::dot(s.normal, s.geometric) < 0.0f) s.normal = -s.normal;
     }
   }
   const float size = settings_.ray_offset * 1e4f;  // ray_offset is 1e-4 of the scene's size
-  const glm::vec3 above =
-      offset_origin(settings_.offset, point, geometric, settings_.ray_offset, size);
-  const glm::vec3 below =
-      offset_origin(settings_.offset, point, -geometric, settings_.ray_offset, size);
+  s.above = offset_origin(settings_.offset, s.point, s.geometric, settings_.ray_offset, size);
+  s.below = offset_origin(settings_.offset, s.point, -s.geometric, settings_.ray_offset, size);
+  return s;
+}
 
-  glm::vec3 colour = material.emission;
-  if (material.diffuse != glm::vec3(0.0f))
-    colour += material.diffuse * direct_light(point, normal, above, path);
+glm::vec3 WhittedShader::shade(const Ray& ray, const Hit& hit, int depth, Path& path) const {
+  const Surface s = surface(ray, hit);
+  glm::vec3 colour = s.material->emission;
+  if (s.material->diffuse != glm::vec3(0.0f))
+    colour += s.material->diffuse * direct_light(s.point, s.normal, s.above, path);
+  return add_bounces(ray, s, colour, depth, path);
+}
+
+glm::vec3 WhittedShader::add_bounces(const Ray& ray, const Surface& s, glm::vec3 colour, int depth,
+                                     Path& path) const {
+  const Material& material = *s.material;
   if (!secondary_rays_ || depth >= settings_.bounces || material.kind == MaterialKind::diffuse)
     return colour;
 
   const glm::vec3 d = glm::normalize(ray.direction);
-  const float cos_i = std::min(1.0f, -glm::dot(d, normal));
-  const glm::vec3 reflected_direction = d + 2.0f * cos_i * normal;
+  const float cos_i = std::min(1.0f, -glm::dot(d, s.normal));
+  const glm::vec3 reflected_direction = d + 2.0f * cos_i * s.normal;
   Ray reflected;
-  reflected.origin = above;
+  reflected.origin = s.above;
   reflected.direction = reflected_direction;
   if (material.kind == MaterialKind::mirror)
     return colour + material.specular * trace(reflected, depth + 1, RayKind::reflection, path);
 
   // Dielectric: exact Fresnel for unpolarised light, total internal reflection.
-  const float eta = front ? 1.0f / material.index_of_refraction : material.index_of_refraction;
+  const float eta = s.front ? 1.0f / material.index_of_refraction : material.index_of_refraction;
   const float sin2_t = eta * eta * std::max(0.0f, 1.0f - cos_i * cos_i);
   if (sin2_t >= 1.0f) return colour + trace(reflected, depth + 1, RayKind::reflection, path);
   const float cos_t = std::sqrt(1.0f - sin2_t);
@@ -193,8 +252,8 @@ glm::vec3 WhittedShader::shade(const Ray& ray, const Hit& hit, int depth, Path& 
   const float r_p = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
   const float fresnel = std::clamp(0.5f * (r_s * r_s + r_p * r_p), 0.0f, 1.0f);
   Ray refracted;
-  refracted.origin = below;
-  refracted.direction = eta * d + (eta * cos_i - cos_t) * normal;
+  refracted.origin = s.below;
+  refracted.direction = eta * d + (eta * cos_i - cos_t) * s.normal;
   return colour + fresnel * trace(reflected, depth + 1, RayKind::reflection, path) +
          (1.0f - fresnel) * trace(refracted, depth + 1, RayKind::refraction, path);
 }

@@ -58,10 +58,14 @@ class WhittedShader {
   // inspect`. A frame passes none, and pays one test of the pointer a ray.
   glm::vec3 trace_primary(const Ray& ray, RayCounts& rays, TraversalCounters& traversal,
                           SampleStream* samples = nullptr, RayTree* tree = nullptr) const;
-  // The same, for a primary ray whose closest hit was already traced (a ray
-  // packet): hit must be accel.closest_hit(ray).
-  glm::vec3 shade_primary_hit(const Ray& ray, const Hit& hit, RayCounts& rays,
-                              TraversalCounters& traversal) const;
+  // The same for a packet of primary rays whose closest hits were traced
+  // together (hits[i] = accel.closest_hit(packet.rays[i])), without samples:
+  // colours[i] is trace_primary(packet.rays[i]) bit for bit. The shadow rays
+  // of the packet's hits to each point light go to the structure as one
+  // packet (Accel::occluded_packet): rays from neighbouring surface points to
+  // one point are as coherent as the primary rays (Wald et al. 2001).
+  void shade_primary_packet(const RayPacket& packet, const Hit* hits, glm::vec3* colours,
+                            RayCounts& rays, TraversalCounters& traversal) const;
 
  private:
   struct Path {  // what every bounce of one primary ray shares
@@ -75,7 +79,22 @@ class WhittedShader {
   glm::vec3 trace_recorded(const Ray& ray, int depth, RayKind kind, Path& path) const;
   // True when the shadow ray reaches its light (recorded in path.tree if any).
   bool reaches_light(const Ray& shadow, Path& path) const;
+  // What shading needs of a hit point: its material, the normal facing the
+  // viewer, and the origins of the rays it casts on either side.
+  struct Surface {
+    const Material* material;
+    glm::vec3 point;
+    glm::vec3 geometric;  // facing the incoming ray
+    glm::vec3 normal;     // shading normal, on the geometric normal's side
+    glm::vec3 above;      // shadow and reflection rays start here
+    glm::vec3 below;      // refraction rays
+    bool front;           // the ray enters the surface (glass)
+  };
+  Surface surface(const Ray& ray, const Hit& hit) const;
   glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, Path& path) const;
+  // colour (emission and direct light) plus the mirror's or glass's bounces.
+  glm::vec3 add_bounces(const Ray& ray, const Surface& surface, glm::vec3 colour, int depth,
+                        Path& path) const;
   glm::vec3 direct_light(const glm::vec3& point, const glm::vec3& normal,
                          const glm::vec3& shadow_origin, Path& path) const;
   glm::vec3 area_light(const glm::vec3& normal, const glm::vec3& shadow_origin, Path& path) const;

@@ -12,7 +12,10 @@
 //
 // Width 8 is the one the stage table uses: on this machine (AVX2 Zen, 2
 // cores) it traced CornellBox-Water's Whitted frame faster than width 4
-// (README, "wide: 4 or 8").
+// (README, "wide: 4 or 8"). The child boxes are floats: quantised ones
+// (a byte a plane, 128-byte nodes, 45 instead of 50 bytes a triangle) cost
+// the single-ray loops 18-22% more instructions and measured slower
+// (wide_bvh_collapse.h; docs/design/wide-and-packets.md, 2026-12-16).
 #include <cstdint>
 #include <utility>
 #include <vector>

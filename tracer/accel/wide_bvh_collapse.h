@@ -21,6 +21,14 @@ namespace tracer {
 // The child boxes of one node in structure of arrays, one lane per child, so
 // one pass of W-wide arithmetic tests all of them (box_lanes.h). Unused lanes
 // hold an inverted box (lo = +inf, hi = -inf), which every ray misses.
+//
+// Float boxes, not quantised ones: boxes of a byte a plane (Ylitie, Karras &
+// Laine 2017; a 128-byte node) were built, checked to hold the float boxes,
+// and measured on 2026-12-16 (commit 973f2b8): 45.0 bytes a triangle on
+// CornellBox-Water instead of 50.0, the same images, but the single rays'
+// loops took 18-22% more instructions (the planes dequantised per ray) and the
+// frame measured slower, with no gain on the million-triangle sphere
+// (docs/design/wide-and-packets.md, "Compressed nodes").
 template <int Width>
 struct alignas(32) WideNode {
   static constexpr int kWidth = Width;

@@ -25,6 +25,7 @@ add_executable(tracelab_tests
   atomic_file_test.cpp
   automatic_view_test.cpp
   box_lanes_test.cpp
+  display_encoding_test.cpp
   distinct_triangles_test.cpp
   hostile_rays_test.cpp
   image_error_test.cpp

@@ -66,5 +66,40 @@ TEST(EmbreeScene, CornellBoxWaterPrimaryHitIdsAgreeWithFlat) {
   EXPECT_GE(double(same_packet) / double(rays), 0.9999);
 }
 
+// rtcOccluded8 answers a block's shadow rays as rtcOccluded1 does each.
+TEST(EmbreeScene, ShadowPacketsAnswerAsSingleRays) {
+  const auto scene = tests::load_scene(tests::scene_path("default.obj"));
+  const EmbreeScene embree(*scene);
+  const int width = 64, height = 48;
+  const Camera camera(
+      CameraSettings{{0.0f, 1.0f, 3.5f}, {0.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 45.0f}, width,
+      height);
+  const glm::vec3 light(0.3f, 1.9f, 0.4f);
+  long rays = 0, occluded_rays = 0;
+  TraversalCounters counters;
+  for (int y = 0; y < height; y += 2)
+    for (int x = 0; x < width; x += 4) {
+      RayPacket shadows;
+      for (int row = 0; row < 2; ++row)
+        for (int column = 0; column < 4; ++column) {
+          const Ray primary = camera.primary_ray(x + column, y + row);
+          const Hit hit = embree.closest_hit(primary, counters);
+          if (!hit.found()) continue;
+          const glm::vec3 point = primary.origin + 0.999f * hit.t * primary.direction;
+          shadows.rays[shadows.count++] = Ray{point, light - point, 0.0f, 1.0f};
+        }
+      const uint32_t occluded = embree.occluded_packet(shadows, counters);
+      for (int i = 0; i < shadows.count; ++i) {
+        EXPECT_EQ(bool(occluded >> i & 1u), embree.occluded(shadows.rays[i], counters))
+            << "pixel block " << x << "," << y << " lane " << i;
+        occluded_rays += occluded >> i & 1u;
+        ++rays;
+      }
+    }
+  EXPECT_GT(rays, width * height / 2);
+  EXPECT_GT(occluded_rays, 0) << "no shadow in the view: the test tests nothing";
+  EXPECT_LT(occluded_rays, rays);
+}
+
 }  // namespace
 }  // namespace tracer

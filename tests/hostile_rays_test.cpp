@@ -67,6 +67,11 @@ TEST(HostileRays, EveryStructureReturnsForNaNAndInfiniteRays) {
         if (hits[i].found()) {
           EXPECT_LT(hits[i].triangle, scene->triangle_count());
         }
+      // A shadow packet answers as its rays do alone.
+      const uint32_t occluded = accel->occluded_packet(packet, counters);
+      for (int i = 0; i < packet.count; ++i)
+        EXPECT_EQ(bool(occluded >> i & 1u), accel->occluded(packet.rays[i], counters))
+            << "lane " << i;
     }
   }
 }

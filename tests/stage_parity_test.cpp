@@ -394,6 +394,7 @@ void expect_occlusion_agrees(const std::string& path, int width = 40, int height
   const FlatTriangles flat(*scene);
   std::vector<NamedStructure> structures = structures_under_test(*scene);
   structures.push_back({"flat", std::make_unique<FlatTriangles>(*scene)});
+  std::vector<std::pair<Ray, bool>> answers;  // every ray tested, and whether it is occluded
   for (const Ray& base : rays_for(*scene, flat, width, height)) {
     TraversalCounters counters;
     const Hit hit =
@@ -404,9 +405,26 @@ void expect_occlusion_agrees(const std::string& path, int width = 40, int height
     for (float t_max : limits) {
       const Ray ray{base.origin, base.direction, base.t_min, t_max};
       const bool expected = hit.t < t_max;
+      answers.emplace_back(ray, expected);
       for (const NamedStructure& s : structures)
         ASSERT_EQ(s.structure->occluded(ray, counters), expected)
             << s.name << "; closest " << describe(hit) << "; " << describe(ray);
+    }
+  }
+  // occluded_packet, on packets of 8 consecutive rays (each with its own
+  // t_max, and a short last packet), lane for lane the same answers.
+  for (const NamedStructure& s : structures) {
+    for (size_t first = 0; first < answers.size(); first += RayPacket::kSize) {
+      RayPacket packet;
+      for (; packet.count < RayPacket::kSize && first + size_t(packet.count) < answers.size();
+           ++packet.count)
+        packet.rays[packet.count] = answers[first + size_t(packet.count)].first;
+      TraversalCounters counters;
+      const uint32_t occluded = s.structure->occluded_packet(packet, counters);
+      ASSERT_EQ(occluded >> packet.count, 0u) << s.name << ": bits past the packet's rays";
+      for (int i = 0; i < packet.count; ++i)
+        ASSERT_EQ(bool(occluded >> i & 1u), answers[first + size_t(i)].second)
+            << s.name << " packet lane " << i << "; " << describe(packet.rays[i]);
     }
   }
 }

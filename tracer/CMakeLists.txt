@@ -57,6 +57,7 @@ tracelab_layer(tracer_accel tracer/accel
 target_link_libraries(tracer_accel PUBLIC tracer_scene tracer_schedule)
 
 tracelab_layer(tracer_image tracer/image
+  image/display_encoding.cpp
   image/float_image.cpp
   image/image.cpp
   image/image_error.cpp)

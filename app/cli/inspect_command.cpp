@@ -14,6 +14,7 @@
 #include "app/io/scene_files.h"
 #include "app/io/stats_json.h"
 #include "tracer/base/error.h"
+#include "tracer/image/display_encoding.h"
 #include "tracer/render/pixel_inspection.h"
 #include "tracer/render/ray_tree.h"
 #include "tracer/render/ray_tree_retrace.h"

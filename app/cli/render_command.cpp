@@ -8,6 +8,7 @@
 #include "app/io/reference_images.h"
 #include "app/io/scene_files.h"
 #include "app/io/stats_json.h"
+#include "tracer/image/display_encoding.h"
 #include "tracer/image/image_error.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/io/ray_tree_text.h"
+#include "tracer/image/display_encoding.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
 

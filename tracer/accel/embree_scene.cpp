@@ -169,8 +169,7 @@ void EmbreeScene::closest_hit_packet(const RayPacket& packet, Hit* hits,
                            query.hit.u[lane], query.hit.v[lane]};
 }
 
-uint32_t EmbreeScene::occluded_packet(const RayPacket& packet,
-                                      TraversalCounters& counters) const {
+uint32_t EmbreeScene::occluded_packet(const RayPacket& packet, TraversalCounters& counters) const {
   for (int i = 0; i < packet.count; ++i)
     if (!embree_accepts(packet.rays[i], packet.rays[i].t_max))
       return Accel::occluded_packet(packet, counters);

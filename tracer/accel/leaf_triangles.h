@@ -157,8 +157,7 @@ inline uint32_t LeafTriangles::occluded_in_range(const RayPacket& packet, const 
     }
     const LaneHits8 h = intersect_lanes</*kEarlyOut=*/true>(rays, triangle);
     const __m256 before_end = _mm256_cmp_ps(h.t, t_max, _CMP_LT_OQ);
-    const uint32_t hit =
-        active & uint32_t(_mm256_movemask_ps(_mm256_and_ps(h.hit, before_end)));
+    const uint32_t hit = active & uint32_t(_mm256_movemask_ps(_mm256_and_ps(h.hit, before_end)));
     occluded |= hit;
     active &= ~hit;
   }

@@ -334,8 +334,7 @@ void WideBvh<Width>::closest_hit_packet(const RayPacket& packet, Hit* hits,
       float order_key[Width];
       int sorted[Width];
       int hit_children = 0;
-      for (uint32_t lanes_left = used_lanes(node); lanes_left != 0;
-           lanes_left &= lanes_left - 1) {
+      for (uint32_t lanes_left = used_lanes(node); lanes_left != 0; lanes_left &= lanes_left - 1) {
         const int lane = __builtin_ctz(lanes_left);
         __m256 lo;
         const uint32_t entered = active & enter_child(node, lane, query, rays.t_min, best.t, lo);
@@ -373,8 +372,7 @@ uint32_t WideBvh<Width>::occluded_packet(const RayPacket& packet,
   } else {
     bool traceable = true;
     for (int i = 0; i < packet.count; ++i) traceable = traceable && is_traceable(packet.rays[i]);
-    if (!leaf_test_.tests_packets() || !traceable)
-      return Accel::occluded_packet(packet, counters);
+    if (!leaf_test_.tests_packets() || !traceable) return Accel::occluded_packet(packet, counters);
     if (tree_.nodes.empty() || packet.count <= 0) return 0;
     const PacketLanes8 lanes = load_packet_lanes(packet);
     const RayLanes8& rays = lanes.rays;
@@ -402,8 +400,7 @@ uint32_t WideBvh<Width>::occluded_packet(const RayPacket& packet,
       }
       const WideNode<Width>& node = tree_.nodes[entry.child];
       counters.boxes_tested += uint64_t(Width) * uint64_t(__builtin_popcount(active));
-      for (uint32_t lanes_left = used_lanes(node); lanes_left != 0;
-           lanes_left &= lanes_left - 1) {
+      for (uint32_t lanes_left = used_lanes(node); lanes_left != 0; lanes_left &= lanes_left - 1) {
         const int lane = __builtin_ctz(lanes_left);
         __m256 lo;
         const uint32_t entered =

@@ -1,6 +1,6 @@
 #include "tracer/render/progressive_accumulator.h"
 
-#include "tracer/render/renderer.h"
+#include "tracer/image/display_encoding.h"
 
 namespace tracer {
 

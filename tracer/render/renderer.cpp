@@ -42,8 +42,8 @@ bool finite(const glm::vec3& v) {
 // row into band (width rect.x1 - rect.x0): each packet's primary rays traced
 // together, then shaded together (WhittedShader::shade_primary_packet).
 void shade_primary_band(const WhittedShader& shader, const Accel& accel, const Camera& camera,
-                        const PixelRect& rect, int y, std::vector<glm::vec3>& band,
-                        RayCounts& rays, TraversalCounters& traversal) {
+                        const PixelRect& rect, int y, std::vector<glm::vec3>& band, RayCounts& rays,
+                        TraversalCounters& traversal) {
   const int width = rect.x1 - rect.x0;
   const int rows = std::min(2, rect.y1 - y);
   band.resize(size_t(width) * 2);
@@ -160,13 +160,6 @@ void validate_pixel(const RenderSettings& s, int x, int y, const char* flag) {
               " is outside the " + std::to_string(s.width) + "x" + std::to_string(s.height) +
               " image (x from 0 to " + std::to_string(s.width - 1) + ", y from 0 to " +
               std::to_string(s.height - 1) + ")");
-}
-
-uint8_t encode_channel(float linear) {
-  // The shader bounds what it returns (whitted_shader.h); a NaN here would
-  // still be black, not undefined behaviour in the conversion below.
-  const float c = std::isnan(linear) ? 0.0f : std::clamp(linear, 0.0f, 1.0f);
-  return uint8_t(std::pow(c, 1.0f / 2.2f) * 255.0f + 0.5f);
 }
 
 Renderer::Renderer(std::shared_ptr<const Scene> scene)

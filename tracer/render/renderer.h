@@ -8,6 +8,7 @@
 #include <string>
 
 #include "tracer/accel/accel.h"
+#include "tracer/image/display_encoding.h"  // encode_channel: a frame's bytes
 #include "tracer/image/float_image.h"
 #include "tracer/image/image.h"
 #include "tracer/render/area_lights.h"
@@ -114,8 +115,5 @@ void validate_settings(const RenderSettings& settings);
 // Throws InputError naming the flag (--pixel, the viewer's --inspect) when
 // (x, y) lies outside the settings' image.
 void validate_pixel(const RenderSettings& settings, int x, int y, const char* flag = "--pixel");
-
-// Linear radiance to an 8-bit sRGB-like value (clamp, then gamma 1/2.2).
-uint8_t encode_channel(float linear);
 
 }  // namespace tracer

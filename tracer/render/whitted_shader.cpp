@@ -56,12 +56,20 @@ void WhittedShader::shade_primary_packet(const RayPacket& packet, const Hit* hit
                                          glm::vec3* colours, RayCounts& rays,
                                          TraversalCounters& traversal) const {
   Path path{rays, traversal, nullptr, nullptr};
+  rays.primary += uint64_t(packet.count);
+  shade_packet(packet, hits, 0, colours, path);
+  for (int i = 0; i < packet.count; ++i) colours[i] = bounded_radiance(colours[i]);
+}
+
+void WhittedShader::shade_packet(const RayPacket& packet, const Hit* hits, int depth,
+                                 glm::vec3* colours, Path& path) const {
   Surface surfaces[RayPacket::kSize];
   glm::vec3 direct[RayPacket::kSize];  // direct_light() of each lit lane
-  uint32_t lit = 0;                    // lanes with a hit on a diffuse surface
+  uint32_t found = 0;                  // lanes with a hit
+  uint32_t lit = 0;                    // of those, the diffuse ones
   for (int i = 0; i < packet.count; ++i) {
-    ++rays.primary;
     if (!hits[i].found()) continue;
+    found |= 1u << i;
     surfaces[i] = surface(packet.rays[i], hits[i]);
     if (surfaces[i].material->diffuse == glm::vec3(0.0f)) continue;
     lit |= 1u << i;
@@ -87,27 +95,109 @@ void WhittedShader::shade_primary_packet(const RayPacket& packet, const Hit* hit
       shadow.direction = light.position - s.above;
       shadow.t_min = 0.0f;
       shadow.t_max = 1.0f;
-      ++rays.shadow;
+      ++path.rays.shadow;
       if (!traceable(shadow)) continue;  // never reaches its light, as in reaches_light()
       lane_of[shadows.count] = i;
       cosine_of[shadows.count] = cosine;
       shadows.rays[shadows.count++] = shadow;
     }
     if (shadows.count == 0) continue;
-    const uint32_t occluded = accel_.occluded_packet(shadows, traversal);
+    const uint32_t occluded = accel_.occluded_packet(shadows, path.traversal);
     for (int j = 0; j < shadows.count; ++j)
       if (!(occluded >> j & 1u)) direct[lane_of[j]] += light.intensity * cosine_of[j];
   }
   for (int i = 0; i < packet.count; ++i) {
-    if (!hits[i].found()) {
-      colours[i] = glm::vec3(0.0f);
+    colours[i] = glm::vec3(0.0f);
+    if (!(found >> i & 1u)) continue;
+    colours[i] = surfaces[i].material->emission;
+    if (lit >> i & 1u) colours[i] += surfaces[i].material->diffuse * direct[i];
+  }
+  if (!secondary_rays_ || depth >= settings_.bounces) return;
+
+  // add_bounces() lane by lane: the lanes' reflected rays as one packet, their
+  // refracted rays as another, traced and shaded a bounce deeper together.
+  enum class Bounce : uint8_t { none, mirror, total_reflection, fresnel };
+  Bounce bounce[RayPacket::kSize];
+  float fresnel[RayPacket::kSize];
+  RayPacket reflected, refracted;
+  int reflected_index[RayPacket::kSize], refracted_index[RayPacket::kSize];
+  for (int i = 0; i < packet.count; ++i) {
+    bounce[i] = Bounce::none;
+    if (!(found >> i & 1u) || surfaces[i].material->kind == MaterialKind::diffuse) continue;
+    const Surface& s = surfaces[i];
+    const Material& material = *s.material;
+    const glm::vec3 d = glm::normalize(packet.rays[i].direction);
+    const float cos_i = std::min(1.0f, -glm::dot(d, s.normal));
+    Ray r;
+    r.origin = s.above;
+    r.direction = d + 2.0f * cos_i * s.normal;
+    reflected_index[i] = reflected.count;
+    reflected.rays[reflected.count++] = r;
+    if (material.kind == MaterialKind::mirror) {
+      bounce[i] = Bounce::mirror;
       continue;
     }
-    const Surface& s = surfaces[i];
-    glm::vec3 colour = s.material->emission;
-    if (lit >> i & 1u) colour += s.material->diffuse * direct[i];
-    colours[i] = bounded_radiance(add_bounces(packet.rays[i], s, colour, 0, path));
+    const float eta = s.front ? 1.0f / material.index_of_refraction : material.index_of_refraction;
+    const float sin2_t = eta * eta * std::max(0.0f, 1.0f - cos_i * cos_i);
+    if (sin2_t >= 1.0f) {
+      bounce[i] = Bounce::total_reflection;
+      continue;
+    }
+    const float cos_t = std::sqrt(1.0f - sin2_t);
+    const float r_s = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+    const float r_p = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
+    fresnel[i] = std::clamp(0.5f * (r_s * r_s + r_p * r_p), 0.0f, 1.0f);
+    bounce[i] = Bounce::fresnel;
+    Ray t;
+    t.origin = s.below;
+    t.direction = eta * d + (eta * cos_i - cos_t) * s.normal;
+    refracted_index[i] = refracted.count;
+    refracted.rays[refracted.count++] = t;
   }
+  glm::vec3 reflected_colour[RayPacket::kSize], refracted_colour[RayPacket::kSize];
+  if (reflected.count > 0) trace_packet(reflected, depth + 1, reflected_colour, path);
+  if (refracted.count > 0) trace_packet(refracted, depth + 1, refracted_colour, path);
+  for (int i = 0; i < packet.count; ++i) {
+    switch (bounce[i]) {
+      case Bounce::none:
+        break;
+      case Bounce::mirror:
+        colours[i] =
+            colours[i] + surfaces[i].material->specular * reflected_colour[reflected_index[i]];
+        break;
+      case Bounce::total_reflection:
+        colours[i] = colours[i] + reflected_colour[reflected_index[i]];
+        break;
+      case Bounce::fresnel:
+        colours[i] = colours[i] + fresnel[i] * reflected_colour[reflected_index[i]] +
+                     (1.0f - fresnel[i]) * refracted_colour[refracted_index[i]];
+        break;
+    }
+  }
+}
+
+void WhittedShader::trace_packet(const RayPacket& packet, int depth, glm::vec3* colours,
+                                 Path& path) const {
+  path.rays.secondary += uint64_t(packet.count);
+  RayPacket traced;  // the packet's traceable rays; the others are black, as in trace()
+  int lane_of[RayPacket::kSize];
+  for (int i = 0; i < packet.count; ++i) {
+    colours[i] = glm::vec3(0.0f);
+    if (!traceable(packet.rays[i])) continue;
+    lane_of[traced.count] = i;
+    traced.rays[traced.count++] = packet.rays[i];
+  }
+  if (traced.count == 0) return;
+  Hit hits[RayPacket::kSize];
+  if (traced.count >= kMinSecondaryPacket) {
+    accel_.closest_hit_packet(traced, hits, path.traversal);
+  } else {
+    for (int j = 0; j < traced.count; ++j)
+      hits[j] = accel_.closest_hit(traced.rays[j], path.traversal);
+  }
+  glm::vec3 shaded[RayPacket::kSize];
+  shade_packet(traced, hits, depth, shaded, path);
+  for (int j = 0; j < traced.count; ++j) colours[lane_of[j]] = shaded[j];
 }
 
 glm::vec3 WhittedShader::trace(const Ray& ray, int depth, RayKind kind, Path& path) const {

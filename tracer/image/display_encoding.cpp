@@ -1,0 +1,43 @@
+#include "tracer/image/display_encoding.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+namespace tracer {
+
+uint8_t encode_channel_by_pow(float linear) {
+  const float c = std::isnan(linear) ? 0.0f : std::clamp(linear, 0.0f, 1.0f);
+  return uint8_t(std::pow(c, 1.0f / 2.2f) * 255.0f + 0.5f);
+}
+
+namespace display_encoding {
+namespace {
+
+// The formula is monotonic on [0, 1], whose floats are ordered as their bit
+// patterns: each threshold is a binary search over those patterns.
+std::array<float, 256> thresholds() {
+  std::array<float, 256> t{};
+  t[0] = -std::numeric_limits<float>::infinity();
+  const uint32_t one = std::bit_cast<uint32_t>(1.0f);  // encodes to 255
+  for (unsigned k = 1; k < 256; ++k) {
+    uint32_t lo = 0, hi = one;  // the least pattern with a byte >= k is in [lo, hi]
+    while (lo < hi) {
+      const uint32_t mid = lo + (hi - lo) / 2;
+      if (encode_channel_by_pow(std::bit_cast<float>(mid)) >= k)
+        hi = mid;
+      else
+        lo = mid + 1;
+    }
+    t[k] = std::bit_cast<float>(lo);
+  }
+  return t;
+}
+
+}  // namespace
+
+const std::array<float, 256> kThresholds = thresholds();
+
+}  // namespace display_encoding
+}  // namespace tracer

@@ -33,8 +33,10 @@ struct SettingRange {
 // the stats read it the same way.
 inline std::span<const NamedValue<bool>> packet_modes() {
   static constexpr NamedValue<bool> kRows[] = {
-      {true, "on", "4x2 packets of primary rays, where the structure has a packet kernel: wide"},
-      {false, "off", "one primary ray at a time"},
+      {true, "on",
+       "4x2 packets of primary rays, and their shadow and secondary rays in packets, where the "
+       "structure has packet kernels: wide, embree"},
+      {false, "off", "one ray at a time"},
   };
   return kRows;
 }

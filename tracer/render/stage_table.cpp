@@ -54,10 +54,10 @@ constexpr AccelKind kAccels[] = {
      }},
     {"octree", "the report's BVH: octree of boxes, exact triangle-box overlap", true, build_octree},
     {"sah", "binary BVH, binned SAH (Wald 2007), nearer child first", true, build_sah},
-    {"wide", "8-wide BVH collapsed from the SAH tree, all child boxes in one AVX pass", true,
+    {"wide", "8-wide BVH collapsed from the SAH tree, AVX child tests, packet kernels", true,
      build_wide},
 #if defined(TRACELAB_HAS_EMBREE)
-    {"embree", "Intel Embree 3 (rtcIntersect1/8, rtcOccluded1): the reference, not bit-exact",
+    {"embree", "Intel Embree 3 (rtcIntersect1/8, rtcOccluded1/8): the reference, not bit-exact",
      false,
      [](const Scene& scene, const RenderSettings& s) -> std::unique_ptr<Accel> {
        return std::make_unique<EmbreeScene>(scene, s.intersector);

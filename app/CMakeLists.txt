@@ -34,9 +34,11 @@ target_compile_definitions(tracelab_io PRIVATE
 tracelab_layer(tracelab_bench app/bench
   bench/accuracy_bench.cpp
   bench/build_bench.cpp
+  bench/frame_breakdown_bench.cpp
   bench/growth_bench.cpp
   bench/ladder_bench.cpp
   bench/ray_kinds_bench.cpp
+  bench/recorded_rays.cpp
   bench/scheduler_bench.cpp
   bench/same_tree.cpp
   bench/stability_bench.cpp

@@ -81,6 +81,7 @@ if(TARGET tracelab_viewer)
     image_difference_test.cpp
     pixel_inspector_test.cpp
     accuracy_bench_test.cpp
+    frame_breakdown_bench_test.cpp
     results_table_test.cpp
     stability_test.cpp
     viewer_lights_test.cpp

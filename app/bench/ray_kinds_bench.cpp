@@ -6,63 +6,23 @@
 #include <vector>
 
 #include "app/bench/bench_clock.h"
-#include "tracer/geometry/camera.h"
+#include "app/bench/recorded_rays.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
-#include "tracer/render/whitted_shader.h"
 #include "tracer/schedule/executor.h"
 
 namespace tracelab {
 namespace {
 
-struct RecordedRays {
-  std::vector<tracer::Ray> primary, shadow, secondary;
-};
-
-// Forwards to a structure and keeps every ray it is asked about. Closest-hit
-// rays that start at the camera's eye are the primary ones (a pinhole camera:
-// every primary ray starts there; no secondary ray does). Single-threaded.
-class RecordingAccelerator final : public tracer::Accel {
- public:
-  RecordingAccelerator(const tracer::Accel& inner, glm::vec3 eye, RecordedRays& out)
-      : inner_(inner), eye_(eye), out_(out) {}
-  tracer::Hit closest_hit(const tracer::Ray& ray, tracer::TraversalCounters& c) const override {
-    (ray.origin == eye_ ? out_.primary : out_.secondary).push_back(ray);
-    return inner_.closest_hit(ray, c);
-  }
-  bool occluded(const tracer::Ray& ray, tracer::TraversalCounters& c) const override {
-    out_.shadow.push_back(ray);
-    return inner_.occluded(ray, c);
-  }
-  tracer::AccelStats stats() const override { return inner_.stats(); }
-
- private:
-  const tracer::Accel& inner_;
-  glm::vec3 eye_;
-  RecordedRays& out_;
-};
-
-RecordedRays record_frame(std::shared_ptr<const tracer::Scene> scene,
-                          const tracer::RenderSettings& settings) {
+// The frame's rays of each kind, recorded on sah (no packet kernel: every
+// call one ray), whose answers every exact structure must give.
+RecordedRays record_sah_frame(std::shared_ptr<const tracer::Scene> scene,
+                              const tracer::RenderSettings& settings) {
   tracer::Renderer renderer(scene);
   tracer::RenderSettings s = settings;
   s.accel = "sah";
-  renderer.prepare(s);
-  const tracer::CameraSettings view = renderer.camera_for(s);
-  const tracer::Camera camera(view, s.width, s.height);
-  RecordedRays rays;
-  const RecordingAccelerator recorder(renderer.accelerator(), view.eye, rays);
-  const tracer::WhittedShader shader(*scene, recorder, renderer.shading_for(s));
-  tracer::RayCounts counts;
-  tracer::TraversalCounters traversal;
-  for (int y = 0; y < s.height; ++y)
-    for (int x = 0; x < s.width; ++x)
-      shader.trace_primary(camera.primary_ray(x, y), counts, traversal);
-  return rays;
+  return record_frame(renderer, s);
 }
-
-enum class Kind { primary, shadow, secondary };
-constexpr const char* kKindNames[] = {"primary", "shadow", "secondary"};
 
 // The answers to one kind's rays: hits for closest-hit kinds, 0/1 for shadow.
 struct Answers {
@@ -72,17 +32,17 @@ struct Answers {
 
 // Traces rays on the executor in chunks of 1024; answers, when given, are
 // filled. Returns the wall-clock ms.
-double trace(const tracer::Accel& accel, const std::vector<tracer::Ray>& rays, Kind kind,
+double trace(const tracer::Accel& accel, const std::vector<tracer::Ray>& rays, RayUse kind,
              const tracer::Executor& executor, Answers* answers) {
   if (answers) {
-    answers->hits.assign(kind == Kind::shadow ? 0 : rays.size(), tracer::Hit{});
-    answers->occluded.assign(kind == Kind::shadow ? rays.size() : 0, 0);
+    answers->hits.assign(kind == RayUse::shadow ? 0 : rays.size(), tracer::Hit{});
+    answers->occluded.assign(kind == RayUse::shadow ? rays.size() : 0, 0);
   }
   const double start = now_ms();
   executor.for_each_range(0, rays.size(), 1024, [&](size_t first, size_t last) {
     tracer::TraversalCounters counters;
     for (size_t i = first; i < last; ++i) {
-      if (kind == Kind::shadow) {
+      if (kind == RayUse::shadow) {
         const bool blocked = accel.occluded(rays[i], counters);
         if (answers) answers->occluded[i] = blocked ? 1 : 0;
       } else {
@@ -113,8 +73,10 @@ bool run_ray_kinds_table(std::shared_ptr<const tracer::Scene> scene,
                          const tracer::RenderSettings& settings,
                          const RayKindsBenchOptions& options, std::ostream& csv) {
   std::fprintf(stderr, "bench rays: recording the Whitted frame's rays\n");
-  const RecordedRays rays = record_frame(scene, settings);
-  const std::vector<tracer::Ray>* by_kind[] = {&rays.primary, &rays.shadow, &rays.secondary};
+  const RecordedRays recorded = record_sah_frame(scene, settings);
+  const std::vector<tracer::Ray>* by_kind[] = {&recorded.of(RayUse::primary).rays,
+                                               &recorded.of(RayUse::shadow).rays,
+                                               &recorded.of(RayUse::secondary).rays};
   const int threads = settings.resolved_threads();
   const tracer::ParallelExecutor executor(threads);
 
@@ -126,14 +88,14 @@ bool run_ray_kinds_table(std::shared_ptr<const tracer::Scene> scene,
   Answers reference[3];
   {
     const auto sah = tracer::find_accel("sah")->build(*scene, settings);
-    for (int k = 0; k < 3; ++k) trace(*sah, *by_kind[k], Kind(k), executor, &reference[k]);
+    for (int k = 0; k < 3; ++k) trace(*sah, *by_kind[k], RayUse(k), executor, &reference[k]);
   }
 
   std::printf(
       "\n### Rays by kind (%dx%d Whitted frame: %zu primary, %zu shadow, %zu secondary rays; "
       "k-best of %d, %d threads, chunks of 1024 rays)\n\n",
-      settings.width, settings.height, rays.primary.size(), rays.shadow.size(),
-      rays.secondary.size(), options.k, threads);
+      settings.width, settings.height, by_kind[0]->size(), by_kind[1]->size(), by_kind[2]->size(),
+      options.k, threads);
   std::printf(
       "| structure | primary ms | Mrays/s | shadow ms | Mrays/s | secondary ms | Mrays/s | "
       "all ms | vs embree | answers vs sah |\n");
@@ -151,7 +113,7 @@ bool run_ray_kinds_table(std::shared_ptr<const tracer::Scene> scene,
     Timed row{kind, {0, 0, 0}, 0};
     for (int k = 0; k < 3; ++k) {
       Answers answers;
-      trace(*accel, *by_kind[k], Kind(k), executor, &answers);  // warm-up and check
+      trace(*accel, *by_kind[k], RayUse(k), executor, &answers);  // warm-up and check
       row.differing += differing(answers, reference[k], kind->exact);
     }
     if (kind->exact && row.differing != 0) all_match = false;
@@ -160,7 +122,7 @@ bool run_ray_kinds_table(std::shared_ptr<const tracer::Scene> scene,
     const double start = now_ms();
     for (int run = 0; run < options.k; ++run) {
       for (int k = 0; k < 3; ++k)
-        samples[k].push_back(trace(*accel, *by_kind[k], Kind(k), executor, nullptr));
+        samples[k].push_back(trace(*accel, *by_kind[k], RayUse(k), executor, nullptr));
       if (now_ms() - start > options.budget_seconds * 1e3) break;
     }
     for (int k = 0; k < 3; ++k) row.ms[k] = *std::min_element(samples[k].begin(), samples[k].end());
@@ -177,7 +139,7 @@ bool run_ray_kinds_table(std::shared_ptr<const tracer::Scene> scene,
                     row.ms[k] > 0 ? double(by_kind[k]->size()) / (row.ms[k] * 1e3) : 0.0);
     char vs[32] = "-";
     if (embree_all > 0) std::snprintf(vs, sizeof vs, "%.2fx", all / embree_all);
-    const size_t total = rays.primary.size() + rays.shadow.size() + rays.secondary.size();
+    const size_t total = by_kind[0]->size() + by_kind[1]->size() + by_kind[2]->size();
     char agreement[96];
     if (row.kind->exact)
       std::snprintf(agreement, sizeof agreement, "%s", row.differing == 0 ? "same bits" : "DIFFER");
@@ -187,7 +149,7 @@ bool run_ray_kinds_table(std::shared_ptr<const tracer::Scene> scene,
     std::printf("| %s | %.1f | %s | %.1f | %s | %.1f | %s | %.1f | %s | %s |\n", row.kind->name,
                 row.ms[0], mrays[0], row.ms[1], mrays[1], row.ms[2], mrays[2], all, vs, agreement);
     for (int k = 0; k < 3; ++k)
-      csv << "rays," << row.kind->name << "," << kKindNames[k] << "," << threads << ","
+      csv << "rays," << row.kind->name << "," << kRayUseNames[k] << "," << threads << ","
           << by_kind[k]->size() << "," << row.ms[k] << "," << mrays[k] << "," << row.differing
           << "\n";
   }

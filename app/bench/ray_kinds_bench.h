@@ -1,11 +1,11 @@
 #pragma once
 // `tracelab bench --tables rays`: Mrays/s per kind of ray. The Whitted frame's
-// rays are recorded once (a sequential render through a recording wrapper),
-// split into primary, shadow and secondary (reflection and refraction), and
-// each structure then traces each kind alone on the bench's threads: closest
-// hits for primary and secondary rays, occlusion for shadow rays. The exact
-// structures must give sah's answers bit for bit before a time is printed;
-// Embree's agreement is reported.
+// rays are recorded once (a sah frame through a recording wrapper,
+// recorded_rays.h), split into primary, shadow and secondary (reflection and
+// refraction), and each structure then traces each kind alone on the bench's
+// threads: closest hits for primary and secondary rays, occlusion for shadow
+// rays. The exact structures must give sah's answers bit for bit before a
+// time is printed; Embree's agreement is reported.
 #include <memory>
 #include <ostream>
 

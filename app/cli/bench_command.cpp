@@ -7,6 +7,7 @@
 
 #include "app/bench/accuracy_bench.h"
 #include "app/bench/build_bench.h"
+#include "app/bench/frame_breakdown_bench.h"
 #include "app/bench/growth_bench.h"
 #include "app/bench/ladder_bench.h"
 #include "app/bench/ray_kinds_bench.h"
@@ -35,13 +36,16 @@ CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   sub->add_option("--stages", command.stages, "Stages to time (default: all)")->delimiter(',');
-  sub->add_option("--tables", command.tables,
-                  "Tables to print: ladder, schedulers, build, rays (Mrays/s per kind of ray, "
-                  "each kind traced alone), growth (the scene alone and with a generated sphere "
-                  "of --growth-triangles inside its box, 1024x768 unless --width/--height say "
-                  "otherwise)")
+  sub->add_option(
+         "--tables", command.tables,
+         "Tables to print: ladder, schedulers, build, rays (Mrays/s per kind of ray, "
+         "each kind traced alone), frame (where the Whitted frame's time goes: each phase alone, "
+         "per --stages, default wide and embree), growth (the scene alone and with a generated "
+         "sphere "
+         "of --growth-triangles inside its box, 1024x768 unless --width/--height say "
+         "otherwise)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"ladder", "schedulers", "build", "rays", "growth"}))
+      ->check(CLI::IsMember({"ladder", "schedulers", "build", "rays", "frame", "growth"}))
       ->capture_default_str();
   sub->add_option("--growth-triangles", command.growth_triangles,
                   "The growth table's generated sphere: about this many triangles")
@@ -140,6 +144,13 @@ int run_bench_command(const BenchCommand& command) {
     rays.k = command.k;
     rays.budget_seconds = command.budget_seconds;
     all_match = run_ray_kinds_table(scene, base, rays, csv) && all_match;
+  }
+  if (has_table("frame")) {
+    FrameBreakdownOptions frame;
+    frame.k = command.k;
+    frame.budget_seconds = command.budget_seconds;
+    if (!command.stages.empty()) frame.stages = stages;
+    all_match = run_frame_breakdown_table(scene, base, frame, csv).answers_match && all_match;
   }
   if (has_table("growth")) {
     tracer::RenderSettings settings = base;

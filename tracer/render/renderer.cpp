@@ -249,12 +249,28 @@ ShadingSettings Renderer::shading_for(const RenderSettings& s) const {
 
 FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl* control,
                             TraversalImage* costs, FloatImage* linear) {
+  const double build_ms = prepare(s);
+  FrameStats stats = render_frame(*accel_, s, image, control, costs, linear);
+  stats.build_ms = build_ms;
+  return stats;
+}
+
+FrameStats Renderer::render_through(const Accel& accel, const RenderSettings& s, Image& image,
+                                    RenderControl* control, FloatImage* linear) {
+  const double build_ms = prepare(s);
+  FrameStats stats = render_frame(accel, s, image, control, nullptr, linear);
+  stats.build_ms = build_ms;
+  return stats;
+}
+
+FrameStats Renderer::render_frame(const Accel& accel, const RenderSettings& s, Image& image,
+                                  RenderControl* control, TraversalImage* costs,
+                                  FloatImage* linear) {
   FrameStats stats;
-  stats.build_ms = prepare(s);
   stats.tree_cached = accel_reused_;
   stats.tree_build_ms = accel_build_ms_;
   const Camera camera(camera_for(s), s.width, s.height);
-  const WhittedShader shader(*scene_, *accel_, shading_for(s));
+  const WhittedShader shader(*scene_, accel, shading_for(s));
   if (image.width != s.width || image.height != s.height) image = Image(s.width, s.height);
   if (costs && (costs->width != s.width || costs->height != s.height))
     costs->resize(s.width, s.height);
@@ -264,7 +280,7 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
   // Primary rays in 4x2 packets when the structure has a packet kernel: the
   // same hits (ray_packet.h), traced a band of two rows ahead of shading.
   // Not with the cost image, which needs each pixel's own traversal work.
-  const bool packets = !sampled && !costs && s.packets && accel_->traces_packets();
+  const bool packets = !sampled && !costs && s.packets && accel.traces_packets();
 
   std::mutex totals_mutex;
   const auto start = std::chrono::steady_clock::now();
@@ -280,7 +296,7 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
     for (int y = rect.y0; y < rect.y1 && !cancelled(); ++y) {
       if (packets && (y - rect.y0) % 2 == 0) {
         band_y = y;
-        trace_primary_band(*accel_, camera, rect, y, band, traversal);
+        trace_primary_band(accel, camera, rect, y, band, traversal);
       }
       int x = rect.x0;
       for (; x < rect.x1 && !cancelled(); ++x) {
@@ -320,7 +336,7 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
   scheduler_->run(s.width, s.height, job);
   stats.render_ms = milliseconds_since(start);
   stats.complete = !(control && control->cancel.load());
-  stats.accel = accel_->stats();
+  stats.accel = accel.stats();
   stats.threads = scheduler_->threads() > 0 ? scheduler_->threads() : s.height;
   stats.cores = std::clamp(stats.threads, 1, hardware_threads());
   return stats;

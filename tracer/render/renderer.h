@@ -76,6 +76,12 @@ class Renderer {
   // its samples) before clamping and encoding: for references and errors.
   FrameStats render(const RenderSettings& settings, Image& image, RenderControl* control = nullptr,
                     TraversalImage* costs = nullptr, FloatImage* linear = nullptr);
+  // render() with every ray asked of accel instead of the prepared structure:
+  // a wrapper that watches the frame's calls (the bench's recorder,
+  // app/bench/recorded_rays.h). accel must answer as accelerator() does; the
+  // frame takes the path accel's traces_packets() chooses, as render() does.
+  FrameStats render_through(const Accel& accel, const RenderSettings& settings, Image& image,
+                            RenderControl* control = nullptr, FloatImage* linear = nullptr);
 
   // The rays pixel (x, y) of a frame with these settings traces, recorded
   // (ray_tree.h), and its radiance: every sample of the pixel, each ray
@@ -94,6 +100,9 @@ class Renderer {
 
  private:
   double prepare_accel(const RenderSettings& settings);  // prepare() without the scheduler
+  // render() on a prepared renderer, every ray asked of accel.
+  FrameStats render_frame(const Accel& accel, const RenderSettings& settings, Image& image,
+                          RenderControl* control, TraversalImage* costs, FloatImage* linear);
 
   std::shared_ptr<const Scene> scene_;
   std::unique_ptr<Accel> accel_;

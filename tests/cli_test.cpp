@@ -646,6 +646,20 @@ TEST(Cli, BenchRaysTableTimesEveryKind) {
   }
 }
 
+// The frame table through the CLI: its --tables name, --stages as its
+// columns and the grouping line read off the recording.
+TEST(Cli, BenchFrameTableSplitsTheFrame) {
+  const tests::TempDir dir;
+  const CliResult run =
+      run_tracelab(dir, {"bench", "--tables", "frame", "--stages", "wide", "--width", "24",
+                         "--height", "16", "--k", "1", "--csv", "frame.csv"});
+  ASSERT_EQ(run.exit_code, 0) << "stderr: " << run.err;
+  EXPECT_TRUE(contains(run.out, "### Where the frame's time goes")) << run.out;
+  EXPECT_TRUE(contains(run.out, "| phase | wide ms | share |")) << run.out;
+  EXPECT_TRUE(contains(run.out, "- wide (wide, tiles): primary ")) << run.out;
+  EXPECT_TRUE(contains(read_file(dir.file("frame.csv")), "frame-shading,wide,wide,tiles,"));
+}
+
 // The growth table: the scene alone and with a generated sphere inside its
 // box, one row per structure and scene, each figure beside issue 5's target.
 // A small sphere and frame and k = 1 keep it quick; no time is asserted.

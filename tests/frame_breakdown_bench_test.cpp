@@ -95,10 +95,14 @@ TEST(FrameBreakdownBench, PrintsEveryPhaseAndTheGrouping) {
     EXPECT_EQ(column.recorded_rays[0], column.frame_rays.primary) << name;
     EXPECT_EQ(column.recorded_rays[1], column.frame_rays.shadow) << name;
     EXPECT_EQ(column.recorded_rays[2], column.frame_rays.secondary) << name;
-    double shares = 0.0;
+    double shares = 0.0, cpu_shares = 0.0;
     for (int p = 0; p < kFramePhases; ++p)
-      if (FramePhase(p) != FramePhase::frame) shares += column.share[p];
+      if (FramePhase(p) != FramePhase::frame) {
+        shares += column.share[p];
+        cpu_shares += column.cpu_share[p];
+      }
     EXPECT_NEAR(shares, 100.0, 0.01) << name;
+    EXPECT_NEAR(cpu_shares, 100.0, 0.01) << name;
     EXPECT_DOUBLE_EQ(column.share[size_t(FramePhase::frame)], 100.0) << name;
     EXPECT_EQ(column.runs, 1) << name;
     // The grouping line, with what the recording saw.

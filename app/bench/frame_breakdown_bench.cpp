@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 
 #include "app/bench/bench_clock.h"
+#include "tracer/base/thread_cpu_time.h"
 #include "tracer/geometry/camera.h"
 #include "tracer/image/float_image.h"
 #include "tracer/image/image.h"
@@ -23,13 +25,26 @@ namespace {
 // One store per rectangle row, never per ray.
 volatile uint32_t g_sink = 0;
 
-double best(const std::vector<double>& samples) {
-  return samples.empty() ? 0.0 : *std::min_element(samples.begin(), samples.end());
+// One timed run: wall-clock ms, and the CPU ms of the threads that ran it
+// (their thread clocks around each rectangle, summed), which other
+// processes' load inflates far less.
+struct PhaseTime {
+  double wall_ms = 0.0;
+  double cpu_ms = 0.0;
+};
+using PhaseSamples = std::vector<PhaseTime>;
+
+double best(const PhaseSamples& samples, double PhaseTime::*clock) {
+  double ms = samples.empty() ? 0.0 : samples[0].*clock;
+  for (const PhaseTime& t : samples) ms = std::min(ms, t.*clock);
+  return ms;
 }
-double median(std::vector<double> samples) {
+double median(const PhaseSamples& samples, double PhaseTime::*clock) {
   if (samples.empty()) return 0.0;
-  std::sort(samples.begin(), samples.end());
-  return samples[samples.size() / 2];
+  std::vector<double> ms;
+  for (const PhaseTime& t : samples) ms.push_back(t.*clock);
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
 }
 
 // The rays of a row's calls of one kind: consecutive in the record.
@@ -71,15 +86,29 @@ struct StageRun {
   bool primary_packets = false;  // every primary call of the recording was a packet
   tracer::Image image;           // accumulation's output
   tracer::FloatImage linear;     // accumulation's float store (keep_linear)
-  std::array<std::vector<double>, kFramePhases> samples;
-  std::array<std::vector<double>, 4>
-      grouped_samples;  // secondary single, packets; shadow single, packets
+  std::array<PhaseSamples, kFramePhases> samples;
+  std::array<PhaseSamples, 4> grouped_samples;  // secondary single, packets; shadow single, packets
   double spent_ms = 0.0;
 };
 
-// Runs job on every row of every rectangle the scheduler gives the frame.
-void for_each_rect_row(StageRun& run, const std::function<void(int x0, int x1, int y)>& job) {
+// Runs job on every rectangle the scheduler gives the frame, timed.
+PhaseTime run_rects(StageRun& run, const tracer::RectJob& job) {
+  std::mutex cpu_mutex;
+  double cpu_ms = 0.0;
+  const double start = now_ms();
   run.scheduler->run(run.settings.width, run.settings.height, [&](const tracer::PixelRect& rect) {
+    const double cpu_start = tracer::thread_cpu_ms();
+    job(rect);
+    const double cpu = tracer::thread_cpu_ms() - cpu_start;
+    const std::lock_guard lock(cpu_mutex);
+    cpu_ms += cpu;
+  });
+  return {now_ms() - start, cpu_ms};
+}
+
+// Runs job on every row of every rectangle the scheduler gives the frame.
+PhaseTime for_each_rect_row(StageRun& run, const std::function<void(int x0, int x1, int y)>& job) {
+  return run_rects(run, [&](const tracer::PixelRect& rect) {
     for (int y = rect.y0; y < rect.y1; ++y) job(rect.x0, rect.x1, y);
   });
 }
@@ -87,11 +116,10 @@ void for_each_rect_row(StageRun& run, const std::function<void(int x0, int x1, i
 // Each pixel's camera ray, as the frame makes them: in the 4x2 bands of
 // trace_primary_band when its primary calls were packets, else pixel by
 // pixel (spp rays a pixel for a sampled frame, without the jitter).
-double time_ray_generation(StageRun& run) {
+PhaseTime time_ray_generation(StageRun& run) {
   const tracer::Camera& camera = *run.camera;
   const int spp = run.settings.spp;
-  const double start = now_ms();
-  run.scheduler->run(run.settings.width, run.settings.height, [&](const tracer::PixelRect& rect) {
+  return run_rects(run, [&](const tracer::PixelRect& rect) {
     uint32_t sink = 0;
     if (run.primary_packets) {
       for (int y = rect.y0; y < rect.y1; y += 2) {
@@ -113,18 +141,16 @@ double time_ray_generation(StageRun& run) {
     }
     g_sink = sink;
   });
-  return now_ms() - start;
 }
 
 // The recorded calls of one kind, each with the grouping the frame used,
-// each rectangle row's calls on that row. Returns the wall-clock ms.
-double time_traversal(StageRun& run, RayUse use) {
+// each rectangle row's calls on that row.
+PhaseTime time_traversal(StageRun& run, RayUse use) {
   const tracer::Accel& accel = run.renderer->accelerator();
   const RecordedCalls& calls = run.rays.of(use);
   const bool shadow = use == RayUse::shadow;
   std::atomic<size_t> rows_replayed{0};
-  const double start = now_ms();
-  for_each_rect_row(run, [&](int x0, int, int y) {
+  const PhaseTime time = for_each_rect_row(run, [&](int x0, int, int y) {
     const RecordedRow* row = run.rays.row(x0, y);
     if (!row) return;
     rows_replayed.fetch_add(1, std::memory_order_relaxed);
@@ -149,18 +175,16 @@ double time_traversal(StageRun& run, RayUse use) {
     }
     g_sink = sink;
   });
-  const double ms = now_ms() - start;
   if (rows_replayed.load() != run.rays.rows.size())
     throw std::logic_error("bench frame: the scheduler's rectangles are not the recorded frame's");
-  return ms;
+  return time;
 }
 
 // The frame's per-pixel output: the float store where the frame keeps one,
 // encode_channel of each channel into the RGBA image.
-double time_accumulation(StageRun& run, bool keep_linear) {
+PhaseTime time_accumulation(StageRun& run, bool keep_linear) {
   tracer::Image& image = run.image;
-  const double start = now_ms();
-  run.scheduler->run(run.settings.width, run.settings.height, [&](const tracer::PixelRect& rect) {
+  return run_rects(run, [&](const tracer::PixelRect& rect) {
     for (int y = rect.y0; y < rect.y1; ++y)
       for (int x = rect.x0; x < rect.x1; ++x) {
         const glm::vec3 colour = run.colours.at(x, y);
@@ -172,20 +196,19 @@ double time_accumulation(StageRun& run, bool keep_linear) {
         out[3] = 255;
       }
   });
-  return now_ms() - start;
 }
 
-double time_frame(StageRun& run, bool keep_linear) {
+PhaseTime time_frame(StageRun& run, bool keep_linear) {
   tracer::Image image;
-  return run.renderer
-      ->render(run.settings, image, nullptr, nullptr, keep_linear ? &run.linear : nullptr)
-      .render_ms;
+  const tracer::FrameStats stats = run.renderer->render(run.settings, image, nullptr, nullptr,
+                                                        keep_linear ? &run.linear : nullptr);
+  return {stats.render_ms, stats.cpu_ms};
 }
 
 // The recorded rays of one kind in frame order, each rectangle row's rays on
 // that row: one by one, or 8 consecutive ones a call. answers, when given,
 // receive each ray's answer.
-double time_grouped(StageRun& run, RayUse use, bool packets, Answers* answers) {
+PhaseTime time_grouped(StageRun& run, RayUse use, bool packets, Answers* answers) {
   const tracer::Accel& accel = run.renderer->accelerator();
   const RecordedCalls& calls = run.rays.of(use);
   const bool shadow = use == RayUse::shadow;
@@ -193,8 +216,7 @@ double time_grouped(StageRun& run, RayUse use, bool packets, Answers* answers) {
     answers->hits.assign(shadow ? 0 : calls.rays.size(), tracer::Hit{});
     answers->occluded.assign(shadow ? calls.rays.size() : 0, 0);
   }
-  const double start = now_ms();
-  for_each_rect_row(run, [&](int x0, int, int y) {
+  return for_each_rect_row(run, [&](int x0, int, int y) {
     const RecordedRow* row = run.rays.row(x0, y);
     if (!row) return;
     const RayRange range = rays_of(calls, *row, use);
@@ -223,7 +245,6 @@ double time_grouped(StageRun& run, RayUse use, bool packets, Answers* answers) {
     }
     g_sink = sink;
   });
-  return now_ms() - start;
 }
 
 long differing(const Answers& got, const Answers& want) {
@@ -236,7 +257,7 @@ long differing(const Answers& got, const Answers& want) {
 
 // One round of every timed part of a stage, in a fixed order.
 void time_round(StageRun& run, bool keep_linear) {
-  const auto time = [&](FramePhase phase, double ms) { run.samples[size_t(phase)].push_back(ms); };
+  const auto time = [&](FramePhase phase, PhaseTime t) { run.samples[size_t(phase)].push_back(t); };
   const double start = now_ms();
   time(FramePhase::ray_generation, time_ray_generation(run));
   time(FramePhase::primary_traversal, time_traversal(run, RayUse::primary));
@@ -263,33 +284,44 @@ FrameBreakdownColumn summarise(const StageRun& run) {
   FrameBreakdownColumn column;
   column.stage = run.stage;
   column.runs = int(run.samples[size_t(FramePhase::frame)].size());
-  double others_best = 0.0, others_median = 0.0;
+  double others_best = 0.0, others_median = 0.0, others_cpu = 0.0;
   for (int p = 0; p < kFramePhases; ++p) {
     if (FramePhase(p) == FramePhase::shading) continue;
-    column.best_ms[p] = best(run.samples[p]);
-    column.median_ms[p] = median(run.samples[p]);
+    column.best_ms[p] = best(run.samples[p], &PhaseTime::wall_ms);
+    column.median_ms[p] = median(run.samples[p], &PhaseTime::wall_ms);
+    column.best_cpu_ms[p] = best(run.samples[p], &PhaseTime::cpu_ms);
     if (FramePhase(p) != FramePhase::frame) {
       others_best += column.best_ms[p];
       others_median += column.median_ms[p];
+      others_cpu += column.best_cpu_ms[p];
     }
   }
   const size_t frame = size_t(FramePhase::frame), shading = size_t(FramePhase::shading);
   column.best_ms[shading] = column.best_ms[frame] - others_best;
   column.median_ms[shading] = column.median_ms[frame] - others_median;
-  for (int p = 0; p < kFramePhases; ++p)
+  column.best_cpu_ms[shading] = column.best_cpu_ms[frame] - others_cpu;
+  for (int p = 0; p < kFramePhases; ++p) {
     column.share[p] =
         column.best_ms[frame] > 0 ? 100.0 * column.best_ms[p] / column.best_ms[frame] : 0.0;
+    column.cpu_share[p] = column.best_cpu_ms[frame] > 0
+                              ? 100.0 * column.best_cpu_ms[p] / column.best_cpu_ms[frame]
+                              : 0.0;
+  }
   for (int u = 0; u < kRayUses; ++u) {
     column.recorded_rays[u] = run.rays.uses[u].rays.size();
     column.grouping[u] = describe_grouping(run.rays.uses[u]);
   }
   column.frame_rays = run.rays.frame.rays;
   column.secondary.rays = run.rays.of(RayUse::secondary).rays.size();
-  column.secondary.single_ms = best(run.grouped_samples[0]);
-  column.secondary.packet_ms = best(run.grouped_samples[1]);
+  column.secondary.single_ms = best(run.grouped_samples[0], &PhaseTime::wall_ms);
+  column.secondary.packet_ms = best(run.grouped_samples[1], &PhaseTime::wall_ms);
   column.shadow.rays = run.rays.of(RayUse::shadow).rays.size();
-  column.shadow.single_ms = best(run.grouped_samples[2]);
-  column.shadow.packet_ms = best(run.grouped_samples[3]);
+  column.shadow.single_ms = best(run.grouped_samples[2], &PhaseTime::wall_ms);
+  column.shadow.packet_ms = best(run.grouped_samples[3], &PhaseTime::wall_ms);
+  column.secondary.single_cpu_ms = best(run.grouped_samples[0], &PhaseTime::cpu_ms);
+  column.secondary.packet_cpu_ms = best(run.grouped_samples[1], &PhaseTime::cpu_ms);
+  column.shadow.single_cpu_ms = best(run.grouped_samples[2], &PhaseTime::cpu_ms);
+  column.shadow.packet_cpu_ms = best(run.grouped_samples[3], &PhaseTime::cpu_ms);
   return column;
 }
 
@@ -400,18 +432,21 @@ FrameBreakdown run_frame_breakdown_table(std::shared_ptr<const tracer::Scene> sc
       settings.width, settings.height, options.k, threads, threads == 1 ? "" : "s");
   std::printf("| phase |");
   for (const FrameBreakdownColumn& c : result.columns)
-    std::printf(" %s ms | share |", c.stage->name);
+    std::printf(" %s ms | share | CPU ms | CPU share |", c.stage->name);
   std::printf("\n|---|");
-  for (size_t i = 0; i < result.columns.size(); ++i) std::printf("---:|---:|");
+  for (size_t i = 0; i < result.columns.size(); ++i) std::printf("---:|---:|---:|---:|");
   std::printf("\n");
   for (int p = 0; p < kFramePhases; ++p) {
     std::printf("| %s |", kFramePhaseLabels[p]);
     for (const FrameBreakdownColumn& c : result.columns)
-      std::printf(" %s | %.1f%% |", ms_text(c.best_ms[p]).c_str(), c.share[p]);
+      std::printf(" %s | %.1f%% | %s | %.1f%% |", ms_text(c.best_ms[p]).c_str(), c.share[p],
+                  ms_text(c.best_cpu_ms[p]).c_str(), c.cpu_share[p]);
     std::printf("\n");
   }
   std::printf(
-      "\nEach phase alone, k-best, round-robin with the others and the other stages. Ray "
+      "\nEach phase alone, k-best, round-robin with the others and the other stages: wall "
+      "ms, and CPU ms (the threads' CPU clocks around each rectangle, summed: less inflated "
+      "by other processes' load; the frame's is FrameStats::cpu_ms). Ray "
       "generation: each pixel's camera ray, made as the frame makes them. Traversal: the frame's "
       "recorded calls of that kind replayed with the frame's grouping, each rectangle row's calls "
       "on that row. Accumulation and encoding: encode_channel of each channel into the RGBA "
@@ -433,9 +468,13 @@ FrameBreakdown run_frame_breakdown_table(std::shared_ptr<const tracer::Scene> sc
 
   std::printf("\n### Secondary and shadow rays: 8 at a time in frame order against one by one\n\n");
   std::printf(
-      "| stage | secondary rays | one by one ms | packets of 8 ms | speedup | shadow rays | one by "
-      "one ms | packets of 8 ms | speedup | packet answers |\n");
+      "| stage | secondary rays | one by one CPU ms | packets of 8 CPU ms | speedup (CPU; wall) "
+      "| shadow rays | one by one CPU ms | packets of 8 CPU ms | speedup (CPU; wall) | packet "
+      "answers |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+  const auto speedups = [](const GroupedRays& g) {
+    return ratio(g.single_cpu_ms, g.packet_cpu_ms) + "; " + ratio(g.single_ms, g.packet_ms);
+  };
   for (const FrameBreakdownColumn& c : result.columns) {
     const bool exact = tracer::find_accel(c.stage->accel)->exact;
     const long n = c.secondary.differing + c.shadow.differing;
@@ -446,11 +485,10 @@ FrameBreakdown run_frame_breakdown_table(std::shared_ptr<const tracer::Scene> sc
       std::snprintf(answers, sizeof answers, "%s: %ld rays differ", exact ? "DIFFER" : "not exact",
                     n);
     std::printf("| %s | %zu | %s | %s | %s | %zu | %s | %s | %s | %s |\n", c.stage->name,
-                c.secondary.rays, ms_text(c.secondary.single_ms).c_str(),
-                ms_text(c.secondary.packet_ms).c_str(),
-                ratio(c.secondary.single_ms, c.secondary.packet_ms).c_str(), c.shadow.rays,
-                ms_text(c.shadow.single_ms).c_str(), ms_text(c.shadow.packet_ms).c_str(),
-                ratio(c.shadow.single_ms, c.shadow.packet_ms).c_str(), answers);
+                c.secondary.rays, ms_text(c.secondary.single_cpu_ms).c_str(),
+                ms_text(c.secondary.packet_cpu_ms).c_str(), speedups(c.secondary).c_str(),
+                c.shadow.rays, ms_text(c.shadow.single_cpu_ms).c_str(),
+                ms_text(c.shadow.packet_cpu_ms).c_str(), speedups(c.shadow).c_str(), answers);
   }
   std::printf(
       "\nThe recorded rays, each rectangle row's on that row: one by one (closest_hit, occluded) "

@@ -62,9 +62,11 @@ struct FrameBreakdownOptions {
 // Packets of 8 in frame order against one by one, for one kind of ray.
 struct GroupedRays {
   size_t rays = 0;
-  double single_ms = 0.0;  // closest_hit / occluded, each ray alone
-  double packet_ms = 0.0;  // closest_hit_packet / occluded_packet, 8 consecutive rays a call
-  long differing = 0;      // rays whose packet answer differs from their single answer
+  double single_ms = 0.0;      // closest_hit / occluded, each ray alone
+  double packet_ms = 0.0;      // closest_hit_packet / occluded_packet, 8 consecutive rays a call
+  double single_cpu_ms = 0.0;  // the same runs' CPU time, summed over the threads
+  double packet_cpu_ms = 0.0;
+  long differing = 0;  // rays whose packet answer differs from their single answer
 };
 
 struct FrameBreakdownColumn {
@@ -73,6 +75,10 @@ struct FrameBreakdownColumn {
   std::array<double, kFramePhases> best_ms{};  // shading: the frame's minus the others'
   std::array<double, kFramePhases> median_ms{};
   std::array<double, kFramePhases> share{};  // percent of the frame's best
+  // The same from the threads' CPU time (summed over them), which other
+  // processes' load inflates far less than wall time.
+  std::array<double, kFramePhases> best_cpu_ms{};
+  std::array<double, kFramePhases> cpu_share{};
   std::array<size_t, kRayUses> recorded_rays{};
   tracer::RayCounts frame_rays;  // the recording frame's FrameStats
   // Per kind, how the frame asked for its rays, read off the recording:

@@ -450,9 +450,8 @@ FrameBreakdown run_frame_breakdown_table(std::shared_ptr<const tracer::Scene> sc
       "generation: each pixel's camera ray, made as the frame makes them. Traversal: the frame's "
       "recorded calls of that kind replayed with the frame's grouping, each rectangle row's calls "
       "on that row. Accumulation and encoding: encode_channel of each channel into the RGBA "
-      "image%s. Shading is the frame's own per-pixel work: shading is the remainder, the frame "
-      "minus the other phases, so it also carries what running them together costs (caches "
-      "warm differently when a phase runs alone).\n\n",
+      "image%s; shading is the remainder: the frame minus the other phases, so it also carries "
+      "what running them together costs (caches warm differently when a phase runs alone).\n\n",
       options.keep_linear ? " and the float image store" : " (the frame keeps no float image)");
   std::printf("Grouping (read off the recording):\n");
   for (const FrameBreakdownColumn& c : result.columns) {

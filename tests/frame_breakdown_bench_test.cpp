@@ -125,6 +125,7 @@ TEST(FrameBreakdownBench, PrintsEveryPhaseAndTheGrouping) {
       EXPECT_EQ(column.shadow.differing, 0) << name;
     }
     EXPECT_TRUE(contains(csv.str(), "frame-shading," + name + ",")) << csv.str();
+    EXPECT_TRUE(contains(csv.str(), "frame-cpu-shading," + name + ",")) << csv.str();
     EXPECT_TRUE(contains(csv.str(), "frame-shadow-packets8," + name + ",")) << csv.str();
   }
   EXPECT_TRUE(contains(out, "### Secondary and shadow rays: 8 at a time")) << out;

@@ -495,7 +495,8 @@ FrameBreakdown run_frame_breakdown_table(std::shared_ptr<const tracer::Scene> sc
       "packet kernel answers those one by one). Answers: the packets' against the single rays'.\n");
 
   // CSV, in the bench's columns: the phase's share is best_ms over the
-  // frame row's best_ms; ratio_to_embree compares the same phase.
+  // frame row's best_ms; ratio_to_embree compares the same phase. The
+  // frame-cpu-* rows give the CPU ms in best_ms.
   const FrameBreakdownColumn* embree = nullptr;
   for (const FrameBreakdownColumn& c : result.columns)
     if (std::string(c.stage->accel) == "embree") embree = &c;
@@ -519,6 +520,8 @@ FrameBreakdown run_frame_breakdown_table(std::shared_ptr<const tracer::Scene> sc
       if (FramePhase(p) == FramePhase::frame) rays = c.frame_rays.total();
       row(kFramePhaseNames[p], c.best_ms[p], c.median_ms[p], rays, 0,
           embree ? embree->best_ms[p] : 0.0);
+      row(std::string("cpu-") + kFramePhaseNames[p], c.best_cpu_ms[p], kNoMedian, rays, 0,
+          embree ? embree->best_cpu_ms[p] : 0.0);
     }
     row("secondary-single", c.secondary.single_ms, kNoMedian, c.secondary.rays, 0,
         embree ? embree->secondary.single_ms : 0.0);

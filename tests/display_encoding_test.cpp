@@ -30,6 +30,15 @@ TEST(DisplayEncoding, EveryFloatNearEachStepGetsTheFormulasByte) {
   }
 }
 
+// The table's premise: no bucket of 2^16 floats holds two steps of the byte.
+TEST(DisplayEncoding, EveryBucketSpansAtMostOneStep) {
+  for (uint32_t b = 0; b < tracer::display_encoding::kBuckets - 1; ++b) {
+    const int first = encode_channel_by_pow(std::bit_cast<float>(b << 16));
+    const int last = encode_channel_by_pow(std::bit_cast<float>((b << 16) | 0xFFFFu));
+    ASSERT_LE(last - first, 1) << "bucket " << b;
+  }
+}
+
 TEST(DisplayEncoding, ASweepOfAllOfZeroToOneGetsTheFormulasByte) {
   const uint32_t one = std::bit_cast<uint32_t>(1.0f);
   for (uint32_t bits = 0; bits <= one; bits += 1021) {  // denormals included

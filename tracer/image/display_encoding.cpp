@@ -17,9 +17,10 @@ namespace {
 
 // The formula is monotonic on [0, 1], whose floats are ordered as their bit
 // patterns: each threshold is a binary search over those patterns.
-std::array<float, 256> thresholds() {
-  std::array<float, 256> t{};
+std::array<float, 257> thresholds() {
+  std::array<float, 257> t{};
   t[0] = -std::numeric_limits<float>::infinity();
+  t[256] = std::numeric_limits<float>::infinity();
   const uint32_t one = std::bit_cast<uint32_t>(1.0f);  // encodes to 255
   for (unsigned k = 1; k < 256; ++k) {
     uint32_t lo = 0, hi = one;  // the least pattern with a byte >= k is in [lo, hi]
@@ -35,9 +36,17 @@ std::array<float, 256> thresholds() {
   return t;
 }
 
+std::array<uint8_t, kBuckets> bucket_bytes() {
+  std::array<uint8_t, kBuckets> bytes{};
+  for (uint32_t b = 0; b < kBuckets; ++b)
+    bytes[b] = encode_channel_by_pow(std::bit_cast<float>(b << 16));
+  return bytes;
+}
+
 }  // namespace
 
-const std::array<float, 256> kThresholds = thresholds();
+const std::array<float, 257> kThresholds = thresholds();
+const std::array<uint8_t, kBuckets> kBucketByte = bucket_bytes();
 
 }  // namespace display_encoding
 }  // namespace tracer

@@ -107,8 +107,7 @@ void add_render_options(CLI::App& command, RenderOptions& o, OptionSet set) {
       ->check(in_range(R::kLeafSizeRange))
       ->capture_default_str();
   add_choice(command, "--build", o.build, "Tree build", tracer::build_modes(), s.build);
-  add_choice(command, "--packets", o.packets, "Ray packets", tracer::packet_modes(),
-             s.packets);
+  add_choice(command, "--packets", o.packets, "Ray packets", tracer::packet_modes(), s.packets);
   command.add_option("--eye", o.eye, "Camera position x,y,z")->delimiter(',')->expected(3);
   command.add_option("--target", o.target, "Camera target x,y,z")->delimiter(',')->expected(3);
   command.add_option("--up", o.up, "Camera up vector x,y,z")->delimiter(',')->expected(3);

@@ -25,6 +25,7 @@ add_executable(tracelab_tests
   atomic_file_test.cpp
   automatic_view_test.cpp
   box_lanes_test.cpp
+  display_encoding_test.cpp
   distinct_triangles_test.cpp
   hostile_rays_test.cpp
   image_error_test.cpp
@@ -81,6 +82,7 @@ if(TARGET tracelab_viewer)
     image_difference_test.cpp
     pixel_inspector_test.cpp
     accuracy_bench_test.cpp
+    frame_breakdown_bench_test.cpp
     results_table_test.cpp
     stability_test.cpp
     viewer_lights_test.cpp

@@ -42,8 +42,8 @@ bool finite(const glm::vec3& v) {
 // row into band (width rect.x1 - rect.x0): each packet's primary rays traced
 // together, then shaded together (WhittedShader::shade_primary_packet).
 void shade_primary_band(const WhittedShader& shader, const Accel& accel, const Camera& camera,
-                        const PixelRect& rect, int y, std::vector<glm::vec3>& band,
-                        RayCounts& rays, TraversalCounters& traversal) {
+                        const PixelRect& rect, int y, std::vector<glm::vec3>& band, RayCounts& rays,
+                        TraversalCounters& traversal) {
   const int width = rect.x1 - rect.x0;
   const int rows = std::min(2, rect.y1 - y);
   band.resize(size_t(width) * 2);
@@ -162,13 +162,6 @@ void validate_pixel(const RenderSettings& s, int x, int y, const char* flag) {
               std::to_string(s.height - 1) + ")");
 }
 
-uint8_t encode_channel(float linear) {
-  // The shader bounds what it returns (whitted_shader.h); a NaN here would
-  // still be black, not undefined behaviour in the conversion below.
-  const float c = std::isnan(linear) ? 0.0f : std::clamp(linear, 0.0f, 1.0f);
-  return uint8_t(std::pow(c, 1.0f / 2.2f) * 255.0f + 0.5f);
-}
-
 Renderer::Renderer(std::shared_ptr<const Scene> scene)
     : scene_(std::move(scene)), automatic_view_(automatic_view(*scene_)), area_lights_(*scene_) {
   const Aabb& bounds = automatic_view_.bounds;
@@ -253,12 +246,28 @@ ShadingSettings Renderer::shading_for(const RenderSettings& s) const {
 
 FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl* control,
                             TraversalImage* costs, FloatImage* linear) {
+  const double build_ms = prepare(s);
+  FrameStats stats = render_frame(*accel_, s, image, control, costs, linear);
+  stats.build_ms = build_ms;
+  return stats;
+}
+
+FrameStats Renderer::render_through(const Accel& accel, const RenderSettings& s, Image& image,
+                                    RenderControl* control, FloatImage* linear) {
+  const double build_ms = prepare(s);
+  FrameStats stats = render_frame(accel, s, image, control, nullptr, linear);
+  stats.build_ms = build_ms;
+  return stats;
+}
+
+FrameStats Renderer::render_frame(const Accel& accel, const RenderSettings& s, Image& image,
+                                  RenderControl* control, TraversalImage* costs,
+                                  FloatImage* linear) {
   FrameStats stats;
-  stats.build_ms = prepare(s);
   stats.tree_cached = accel_reused_;
   stats.tree_build_ms = accel_build_ms_;
   const Camera camera(camera_for(s), s.width, s.height);
-  const WhittedShader shader(*scene_, *accel_, shading_for(s));
+  const WhittedShader shader(*scene_, accel, shading_for(s));
   if (image.width != s.width || image.height != s.height) image = Image(s.width, s.height);
   if (costs && (costs->width != s.width || costs->height != s.height))
     costs->resize(s.width, s.height);
@@ -269,7 +278,7 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
   // same hits (ray_packet.h), traced and shaded a band of two rows ahead of
   // the pixels' output, with the packet's shadow rays to each light grouped
   // too. Not with the cost image, which needs each pixel's own traversal work.
-  const bool packets = !sampled && !costs && s.packets && accel_->traces_packets();
+  const bool packets = !sampled && !costs && s.packets && accel.traces_packets();
 
   std::mutex totals_mutex;
   const auto start = std::chrono::steady_clock::now();
@@ -285,7 +294,7 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
     for (int y = rect.y0; y < rect.y1 && !cancelled(); ++y) {
       if (packets && (y - rect.y0) % 2 == 0) {
         band_y = y;
-        shade_primary_band(shader, *accel_, camera, rect, y, band, rays, traversal);
+        shade_primary_band(shader, accel, camera, rect, y, band, rays, traversal);
       }
       int x = rect.x0;
       for (; x < rect.x1 && !cancelled(); ++x) {
@@ -320,7 +329,7 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
   scheduler_->run(s.width, s.height, job);
   stats.render_ms = milliseconds_since(start);
   stats.complete = !(control && control->cancel.load());
-  stats.accel = accel_->stats();
+  stats.accel = accel.stats();
   stats.threads = scheduler_->threads() > 0 ? scheduler_->threads() : s.height;
   stats.cores = std::clamp(stats.threads, 1, hardware_threads());
   return stats;

@@ -72,6 +72,16 @@ inline TriangleLanes8 load(const LeafTriangles& triangles, uint32_t first) {
   }
   return lanes;
 }
+// Leaf-ordered triangle i in every lane: one triangle against a packet's rays.
+inline TriangleLanes8 broadcast(const LeafTriangles& triangles, uint32_t i) {
+  TriangleLanes8 lanes;
+  for (int axis = 0; axis < 3; ++axis) {
+    lanes.v0[axis] = _mm256_broadcast_ss(triangles.row(0 + axis) + i);
+    lanes.e1[axis] = _mm256_broadcast_ss(triangles.row(3 + axis) + i);
+    lanes.e2[axis] = _mm256_broadcast_ss(triangles.row(6 + axis) + i);
+  }
+  return lanes;
+}
 inline uint32_t mask(uint32_t lanes) { return lanes >= 8 ? 0xffu : (1u << lanes) - 1u; }
 }  // namespace leaf_lanes
 
@@ -122,12 +132,7 @@ inline void LeafTriangles::closest_in_range(const RayPacket& packet, const RayLa
   // Otherwise each triangle once, broadcast against all the rays.
   const __m256 active_lanes = lane_mask(active);
   for (uint32_t i = first; i < first + count; ++i) {
-    TriangleLanes8 triangle;
-    for (int axis = 0; axis < 3; ++axis) {
-      triangle.v0[axis] = _mm256_broadcast_ss(row(0 + axis) + i);
-      triangle.e1[axis] = _mm256_broadcast_ss(row(3 + axis) + i);
-      triangle.e2[axis] = _mm256_broadcast_ss(row(6 + axis) + i);
-    }
+    const TriangleLanes8 triangle = leaf_lanes::broadcast(*this, i);
     const LaneHits8 h = intersect_lanes</*kEarlyOut=*/true>(rays, triangle);
     const __m256 hit = _mm256_and_ps(h.hit, active_lanes);
     if (!_mm256_testz_ps(hit, hit)) best.keep_closer(h, order_[i], hit);
@@ -149,12 +154,7 @@ inline uint32_t LeafTriangles::occluded_in_range(const RayPacket& packet, const 
   }
   // Otherwise each triangle once against the rays not yet occluded.
   for (uint32_t i = first; i < first + count && active != 0; ++i) {
-    TriangleLanes8 triangle;
-    for (int axis = 0; axis < 3; ++axis) {
-      triangle.v0[axis] = _mm256_broadcast_ss(row(0 + axis) + i);
-      triangle.e1[axis] = _mm256_broadcast_ss(row(3 + axis) + i);
-      triangle.e2[axis] = _mm256_broadcast_ss(row(6 + axis) + i);
-    }
+    const TriangleLanes8 triangle = leaf_lanes::broadcast(*this, i);
     const LaneHits8 h = intersect_lanes</*kEarlyOut=*/true>(rays, triangle);
     const __m256 before_end = _mm256_cmp_ps(h.t, t_max, _CMP_LT_OQ);
     const uint32_t hit = active & uint32_t(_mm256_movemask_ps(_mm256_and_ps(h.hit, before_end)));

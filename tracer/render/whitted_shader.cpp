@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <optional>
 
 #include "tracer/geometry/unit_vector.h"
 #include "tracer/render/ray_tree.h"
@@ -36,6 +37,29 @@ bool traceable(const Ray& ray) { return is_finite(ray.origin) && is_finite(ray.d
   constexpr float kMaxRadiance = 1e30f;
   if (!(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b))) return glm::vec3(0.0f);
   return glm::min(c, glm::vec3(kMaxRadiance));
+}
+
+// The shadow ray from a surface point to a point light and the cosine it
+// weighs by; none when the light is at the point or behind the surface (no
+// shadow ray needed). The unnormalised direction reaches the light at t = 1.
+struct LightRay {
+  Ray shadow;
+  float cosine;
+};
+std::optional<LightRay> light_ray(const PointLight& light, const glm::vec3& point,
+                                  const glm::vec3& normal, const glm::vec3& shadow_origin) {
+  const glm::vec3 to_light = light.position - point;
+  const float distance = glm::length(to_light);
+  if (!(distance > 0.0f)) return std::nullopt;
+  const glm::vec3 l = to_light / distance;
+  const float cosine = glm::dot(normal, l);
+  if (!(cosine > 0.0f)) return std::nullopt;
+  Ray shadow;
+  shadow.origin = shadow_origin;
+  shadow.direction = light.position - shadow_origin;
+  shadow.t_min = 0.0f;
+  shadow.t_max = 1.0f;
+  return LightRay{shadow, cosine};
 }
 
 }  // namespace
@@ -84,22 +108,13 @@ void WhittedShader::shade_packet(const RayPacket& packet, const Hit* hits, int d
     for (uint32_t mask = lit; mask != 0; mask &= mask - 1) {
       const int i = __builtin_ctz(mask);
       const Surface& s = surfaces[i];
-      const glm::vec3 to_light = light.position - s.point;
-      const float distance = glm::length(to_light);
-      if (!(distance > 0.0f)) continue;
-      const glm::vec3 l = to_light / distance;
-      const float cosine = glm::dot(s.normal, l);
-      if (!(cosine > 0.0f)) continue;
-      Ray shadow;
-      shadow.origin = s.above;
-      shadow.direction = light.position - s.above;
-      shadow.t_min = 0.0f;
-      shadow.t_max = 1.0f;
+      const std::optional<LightRay> ray = light_ray(light, s.point, s.normal, s.above);
+      if (!ray) continue;
       ++path.rays.shadow;
-      if (!traceable(shadow)) continue;  // never reaches its light, as in reaches_light()
+      if (!traceable(ray->shadow)) continue;  // never reaches its light, as in reaches_light()
       lane_of[shadows.count] = i;
-      cosine_of[shadows.count] = cosine;
-      shadows.rays[shadows.count++] = shadow;
+      cosine_of[shadows.count] = ray->cosine;
+      shadows.rays[shadows.count++] = ray->shadow;
     }
     if (shadows.count == 0) continue;
     const uint32_t occluded = accel_.occluded_packet(shadows, path.traversal);
@@ -116,61 +131,37 @@ void WhittedShader::shade_packet(const RayPacket& packet, const Hit* hits, int d
 
   // add_bounces() lane by lane: the lanes' reflected rays as one packet, their
   // refracted rays as another, traced and shaded a bounce deeper together.
-  enum class Bounce : uint8_t { none, mirror, total_reflection, fresnel };
-  Bounce bounce[RayPacket::kSize];
-  float fresnel[RayPacket::kSize];
+  Bounces bounces[RayPacket::kSize];
   RayPacket reflected, refracted;
   int reflected_index[RayPacket::kSize], refracted_index[RayPacket::kSize];
   for (int i = 0; i < packet.count; ++i) {
-    bounce[i] = Bounce::none;
-    if (!(found >> i & 1u) || surfaces[i].material->kind == MaterialKind::diffuse) continue;
-    const Surface& s = surfaces[i];
-    const Material& material = *s.material;
-    const glm::vec3 d = glm::normalize(packet.rays[i].direction);
-    const float cos_i = std::min(1.0f, -glm::dot(d, s.normal));
-    Ray r;
-    r.origin = s.above;
-    r.direction = d + 2.0f * cos_i * s.normal;
+    if (!(found >> i & 1u)) continue;
+    bounces[i] = bounces_of(packet.rays[i], surfaces[i]);
+    if (bounces[i].kind == BounceKind::none) continue;
     reflected_index[i] = reflected.count;
-    reflected.rays[reflected.count++] = r;
-    if (material.kind == MaterialKind::mirror) {
-      bounce[i] = Bounce::mirror;
-      continue;
-    }
-    const float eta = s.front ? 1.0f / material.index_of_refraction : material.index_of_refraction;
-    const float sin2_t = eta * eta * std::max(0.0f, 1.0f - cos_i * cos_i);
-    if (sin2_t >= 1.0f) {
-      bounce[i] = Bounce::total_reflection;
-      continue;
-    }
-    const float cos_t = std::sqrt(1.0f - sin2_t);
-    const float r_s = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
-    const float r_p = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
-    fresnel[i] = std::clamp(0.5f * (r_s * r_s + r_p * r_p), 0.0f, 1.0f);
-    bounce[i] = Bounce::fresnel;
-    Ray t;
-    t.origin = s.below;
-    t.direction = eta * d + (eta * cos_i - cos_t) * s.normal;
+    reflected.rays[reflected.count++] = bounces[i].reflected;
+    if (bounces[i].kind != BounceKind::fresnel) continue;
     refracted_index[i] = refracted.count;
-    refracted.rays[refracted.count++] = t;
+    refracted.rays[refracted.count++] = bounces[i].refracted;
   }
   glm::vec3 reflected_colour[RayPacket::kSize], refracted_colour[RayPacket::kSize];
   if (reflected.count > 0) trace_packet(reflected, depth + 1, reflected_colour, path);
   if (refracted.count > 0) trace_packet(refracted, depth + 1, refracted_colour, path);
   for (int i = 0; i < packet.count; ++i) {
-    switch (bounce[i]) {
-      case Bounce::none:
+    const Bounces& b = bounces[i];
+    switch (b.kind) {
+      case BounceKind::none:
         break;
-      case Bounce::mirror:
+      case BounceKind::mirror:
         colours[i] =
             colours[i] + surfaces[i].material->specular * reflected_colour[reflected_index[i]];
         break;
-      case Bounce::total_reflection:
+      case BounceKind::total_reflection:
         colours[i] = colours[i] + reflected_colour[reflected_index[i]];
         break;
-      case Bounce::fresnel:
-        colours[i] = colours[i] + fresnel[i] * reflected_colour[reflected_index[i]] +
-                     (1.0f - fresnel[i]) * refracted_colour[refracted_index[i]];
+      case BounceKind::fresnel:
+        colours[i] = colours[i] + b.fresnel * reflected_colour[reflected_index[i]] +
+                     (1.0f - b.fresnel) * refracted_colour[refracted_index[i]];
         break;
     }
   }
@@ -262,19 +253,10 @@ glm::vec3 WhittedShader::direct_light(const glm::vec3& point, const glm::vec3& n
     return sum + area_light(normal, shadow_origin, path);
   RayCounts& rays = path.rays;
   for (const PointLight& light : settings_.lights) {
-    const glm::vec3 to_light = light.position - point;
-    const float distance = glm::length(to_light);
-    if (!(distance > 0.0f)) continue;
-    const glm::vec3 l = to_light / distance;
-    const float cosine = glm::dot(normal, l);
-    if (!(cosine > 0.0f)) continue;  // facing away: no shadow ray needed
-    Ray shadow;
-    shadow.origin = shadow_origin;
-    shadow.direction = light.position - shadow_origin;
-    shadow.t_min = 0.0f;
-    shadow.t_max = 1.0f;  // the light itself, with an unnormalised direction
+    const std::optional<LightRay> ray = light_ray(light, point, normal, shadow_origin);
+    if (!ray) continue;
     ++rays.shadow;
-    if (reaches_light(shadow, path)) sum += light.intensity * cosine;
+    if (reaches_light(ray->shadow, path)) sum += light.intensity * ray->cosine;
   }
   return sum;
 }
@@ -318,34 +300,52 @@ glm::vec3 WhittedShader::shade(const Ray& ray, const Hit& hit, int depth, Path& 
   return add_bounces(ray, s, colour, depth, path);
 }
 
-glm::vec3 WhittedShader::add_bounces(const Ray& ray, const Surface& s, glm::vec3 colour, int depth,
-                                     Path& path) const {
+WhittedShader::Bounces WhittedShader::bounces_of(const Ray& ray, const Surface& s) {
   const Material& material = *s.material;
-  if (!secondary_rays_ || depth >= settings_.bounces || material.kind == MaterialKind::diffuse)
-    return colour;
-
+  Bounces b;
+  if (material.kind == MaterialKind::diffuse) return b;
   const glm::vec3 d = glm::normalize(ray.direction);
   const float cos_i = std::min(1.0f, -glm::dot(d, s.normal));
-  const glm::vec3 reflected_direction = d + 2.0f * cos_i * s.normal;
-  Ray reflected;
-  reflected.origin = s.above;
-  reflected.direction = reflected_direction;
-  if (material.kind == MaterialKind::mirror)
-    return colour + material.specular * trace(reflected, depth + 1, RayKind::reflection, path);
-
+  b.reflected.origin = s.above;
+  b.reflected.direction = d + 2.0f * cos_i * s.normal;
+  if (material.kind == MaterialKind::mirror) {
+    b.kind = BounceKind::mirror;
+    return b;
+  }
   // Dielectric: exact Fresnel for unpolarised light, total internal reflection.
   const float eta = s.front ? 1.0f / material.index_of_refraction : material.index_of_refraction;
   const float sin2_t = eta * eta * std::max(0.0f, 1.0f - cos_i * cos_i);
-  if (sin2_t >= 1.0f) return colour + trace(reflected, depth + 1, RayKind::reflection, path);
+  if (sin2_t >= 1.0f) {
+    b.kind = BounceKind::total_reflection;
+    return b;
+  }
   const float cos_t = std::sqrt(1.0f - sin2_t);
   const float r_s = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
   const float r_p = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
-  const float fresnel = std::clamp(0.5f * (r_s * r_s + r_p * r_p), 0.0f, 1.0f);
-  Ray refracted;
-  refracted.origin = s.below;
-  refracted.direction = eta * d + (eta * cos_i - cos_t) * s.normal;
-  return colour + fresnel * trace(reflected, depth + 1, RayKind::reflection, path) +
-         (1.0f - fresnel) * trace(refracted, depth + 1, RayKind::refraction, path);
+  b.kind = BounceKind::fresnel;
+  b.fresnel = std::clamp(0.5f * (r_s * r_s + r_p * r_p), 0.0f, 1.0f);
+  b.refracted.origin = s.below;
+  b.refracted.direction = eta * d + (eta * cos_i - cos_t) * s.normal;
+  return b;
+}
+
+glm::vec3 WhittedShader::add_bounces(const Ray& ray, const Surface& s, glm::vec3 colour, int depth,
+                                     Path& path) const {
+  if (!secondary_rays_ || depth >= settings_.bounces) return colour;
+  const Bounces b = bounces_of(ray, s);
+  switch (b.kind) {
+    case BounceKind::none:
+      return colour;
+    case BounceKind::mirror:
+      return colour +
+             s.material->specular * trace(b.reflected, depth + 1, RayKind::reflection, path);
+    case BounceKind::total_reflection:
+      return colour + trace(b.reflected, depth + 1, RayKind::reflection, path);
+    case BounceKind::fresnel:
+      break;
+  }
+  return colour + b.fresnel * trace(b.reflected, depth + 1, RayKind::reflection, path) +
+         (1.0f - b.fresnel) * trace(b.refracted, depth + 1, RayKind::refraction, path);
 }
 
 }  // namespace tracer

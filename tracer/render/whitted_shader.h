@@ -104,6 +104,17 @@ class WhittedShader {
   // wide frame, callgrind: 1.9% fewer instructions than packets of any size).
   static constexpr int kMinSecondaryPacket = 3;
   // colour (emission and direct light) plus the mirror's or glass's bounces.
+  // The rays a mirror or glass hit casts and how they weigh (none for a
+  // diffuse surface): the one place of that arithmetic, for add_bounces()
+  // and shade_packet() alike, so the two stay bit for bit the same.
+  enum class BounceKind : uint8_t { none, mirror, total_reflection, fresnel };
+  struct Bounces {
+    BounceKind kind = BounceKind::none;
+    Ray reflected;  // mirror, total_reflection, fresnel
+    Ray refracted;  // fresnel
+    float fresnel = 0.0f;
+  };
+  static Bounces bounces_of(const Ray& ray, const Surface& surface);
   glm::vec3 add_bounces(const Ray& ray, const Surface& surface, glm::vec3 colour, int depth,
                         Path& path) const;
   glm::vec3 direct_light(const glm::vec3& point, const glm::vec3& normal,

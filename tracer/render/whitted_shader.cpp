@@ -76,6 +76,38 @@ glm::vec3 WhittedShader::trace_primary(const Ray& ray, RayCounts& rays,
   return hit.found() ? bounded_radiance(shade(ray, hit, 0, path)) : glm::vec3(0.0f);
 }
 
+// Inlined by force: as a call (g++'s choice) it cost the packet frame 2%
+// more instructions, a Bounces copied out per hit (callgrind).
+[[gnu::always_inline]] inline WhittedShader::Bounces WhittedShader::bounces_of(const Ray& ray,
+                                                                               const Surface& s) {
+  const Material& material = *s.material;
+  Bounces b;
+  if (material.kind == MaterialKind::diffuse) return b;
+  const glm::vec3 d = glm::normalize(ray.direction);
+  const float cos_i = std::min(1.0f, -glm::dot(d, s.normal));
+  b.reflected.origin = s.above;
+  b.reflected.direction = d + 2.0f * cos_i * s.normal;
+  if (material.kind == MaterialKind::mirror) {
+    b.kind = BounceKind::mirror;
+    return b;
+  }
+  // Dielectric: exact Fresnel for unpolarised light, total internal reflection.
+  const float eta = s.front ? 1.0f / material.index_of_refraction : material.index_of_refraction;
+  const float sin2_t = eta * eta * std::max(0.0f, 1.0f - cos_i * cos_i);
+  if (sin2_t >= 1.0f) {
+    b.kind = BounceKind::total_reflection;
+    return b;
+  }
+  const float cos_t = std::sqrt(1.0f - sin2_t);
+  const float r_s = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+  const float r_p = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
+  b.kind = BounceKind::fresnel;
+  b.fresnel = std::clamp(0.5f * (r_s * r_s + r_p * r_p), 0.0f, 1.0f);
+  b.refracted.origin = s.below;
+  b.refracted.direction = eta * d + (eta * cos_i - cos_t) * s.normal;
+  return b;
+}
+
 void WhittedShader::shade_primary_packet(const RayPacket& packet, const Hit* hits,
                                          glm::vec3* colours, RayCounts& rays,
                                          TraversalCounters& traversal) const {
@@ -131,25 +163,28 @@ void WhittedShader::shade_packet(const RayPacket& packet, const Hit* hits, int d
 
   // add_bounces() lane by lane: the lanes' reflected rays as one packet, their
   // refracted rays as another, traced and shaded a bounce deeper together.
-  Bounces bounces[RayPacket::kSize];
+  BounceKind kind[RayPacket::kSize];
+  float fresnel[RayPacket::kSize];
   RayPacket reflected, refracted;
   int reflected_index[RayPacket::kSize], refracted_index[RayPacket::kSize];
   for (int i = 0; i < packet.count; ++i) {
+    kind[i] = BounceKind::none;
     if (!(found >> i & 1u)) continue;
-    bounces[i] = bounces_of(packet.rays[i], surfaces[i]);
-    if (bounces[i].kind == BounceKind::none) continue;
+    const Bounces b = bounces_of(packet.rays[i], surfaces[i]);
+    kind[i] = b.kind;
+    fresnel[i] = b.fresnel;
+    if (b.kind == BounceKind::none) continue;
     reflected_index[i] = reflected.count;
-    reflected.rays[reflected.count++] = bounces[i].reflected;
-    if (bounces[i].kind != BounceKind::fresnel) continue;
+    reflected.rays[reflected.count++] = b.reflected;
+    if (b.kind != BounceKind::fresnel) continue;
     refracted_index[i] = refracted.count;
-    refracted.rays[refracted.count++] = bounces[i].refracted;
+    refracted.rays[refracted.count++] = b.refracted;
   }
   glm::vec3 reflected_colour[RayPacket::kSize], refracted_colour[RayPacket::kSize];
   if (reflected.count > 0) trace_packet(reflected, depth + 1, reflected_colour, path);
   if (refracted.count > 0) trace_packet(refracted, depth + 1, refracted_colour, path);
   for (int i = 0; i < packet.count; ++i) {
-    const Bounces& b = bounces[i];
-    switch (b.kind) {
+    switch (kind[i]) {
       case BounceKind::none:
         break;
       case BounceKind::mirror:
@@ -160,8 +195,8 @@ void WhittedShader::shade_packet(const RayPacket& packet, const Hit* hits, int d
         colours[i] = colours[i] + reflected_colour[reflected_index[i]];
         break;
       case BounceKind::fresnel:
-        colours[i] = colours[i] + b.fresnel * reflected_colour[reflected_index[i]] +
-                     (1.0f - b.fresnel) * refracted_colour[refracted_index[i]];
+        colours[i] = colours[i] + fresnel[i] * reflected_colour[reflected_index[i]] +
+                     (1.0f - fresnel[i]) * refracted_colour[refracted_index[i]];
         break;
     }
   }
@@ -298,35 +333,6 @@ glm::vec3 WhittedShader::shade(const Ray& ray, const Hit& hit, int depth, Path& 
   if (s.material->diffuse != glm::vec3(0.0f))
     colour += s.material->diffuse * direct_light(s.point, s.normal, s.above, path);
   return add_bounces(ray, s, colour, depth, path);
-}
-
-WhittedShader::Bounces WhittedShader::bounces_of(const Ray& ray, const Surface& s) {
-  const Material& material = *s.material;
-  Bounces b;
-  if (material.kind == MaterialKind::diffuse) return b;
-  const glm::vec3 d = glm::normalize(ray.direction);
-  const float cos_i = std::min(1.0f, -glm::dot(d, s.normal));
-  b.reflected.origin = s.above;
-  b.reflected.direction = d + 2.0f * cos_i * s.normal;
-  if (material.kind == MaterialKind::mirror) {
-    b.kind = BounceKind::mirror;
-    return b;
-  }
-  // Dielectric: exact Fresnel for unpolarised light, total internal reflection.
-  const float eta = s.front ? 1.0f / material.index_of_refraction : material.index_of_refraction;
-  const float sin2_t = eta * eta * std::max(0.0f, 1.0f - cos_i * cos_i);
-  if (sin2_t >= 1.0f) {
-    b.kind = BounceKind::total_reflection;
-    return b;
-  }
-  const float cos_t = std::sqrt(1.0f - sin2_t);
-  const float r_s = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
-  const float r_p = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
-  b.kind = BounceKind::fresnel;
-  b.fresnel = std::clamp(0.5f * (r_s * r_s + r_p * r_p), 0.0f, 1.0f);
-  b.refracted.origin = s.below;
-  b.refracted.direction = eta * d + (eta * cos_i - cos_t) * s.normal;
-  return b;
 }
 
 glm::vec3 WhittedShader::add_bounces(const Ray& ray, const Surface& s, glm::vec3 colour, int depth,

@@ -12,6 +12,7 @@ option(TRACELAB_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(TRACELAB_APP "Build the tracelab command-line program" ON)
 option(TRACELAB_TBB "Build the tbb scheduler when oneTBB is found" ON)
 option(TRACELAB_EMBREE "Build the embree structure when Embree 3 is found" ON)
+option(TRACELAB_MPI "Distribute render and bench --sweep over MPI when MPI is found" ON)
 set(TRACELAB_SANITIZE "" CACHE STRING "Sanitizers for every target: '', 'address,undefined' or 'thread'")
 
 set(CMAKE_CXX_STANDARD 20)

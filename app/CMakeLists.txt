@@ -46,6 +46,31 @@ tracelab_layer(tracelab_bench app/bench
   bench/timed_frames.cpp)
 target_link_libraries(tracelab_bench PUBLIC tracelab_io)
 
+# MPI is optional: without it (or TRACELAB_MPI=OFF) the same commands run
+# in one process (single_process_group.cpp in place of mpi_process_group.cpp).
+if(TRACELAB_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  set(process_group_source distributed/mpi_process_group.cpp)
+  message(STATUS "tracelab: MPI ${MPI_CXX_VERSION}: render and bench --sweep run across ranks")
+else()
+  set(process_group_source distributed/single_process_group.cpp)
+  message(STATUS "tracelab: no MPI (or TRACELAB_MPI=OFF): render and bench --sweep in one process")
+endif()
+tracelab_layer(tracelab_distributed app/distributed
+  distributed/distributed_reference.cpp
+  distributed/distributed_render.cpp
+  distributed/job_handout.cpp
+  distributed/process_group.cpp
+  distributed/sweep_file.cpp
+  distributed/sweep_results.cpp
+  ${process_group_source})
+target_link_libraries(tracelab_distributed PUBLIC tracelab_io)
+if(MPI_CXX_FOUND)
+  target_link_libraries(tracelab_distributed PRIVATE MPI::MPI_CXX)
+endif()
+
 tracelab_layer(tracelab_viewer app/viewer
   viewer/accuracy_points.cpp
   viewer/draw_rate.cpp
@@ -108,12 +133,15 @@ tracelab_layer(tracelab_cli app/cli
   cli/bench_command.cpp
   cli/compare_command.cpp
   cli/depth_range_option.cpp
+  cli/frame_output.cpp
   cli/inspect_command.cpp
   cli/pixel_option.cpp
   cli/render_command.cpp
   cli/render_options.cpp
+  cli/sweep_command.cpp
   cli/view_command.cpp)
-target_link_libraries(tracelab_cli PUBLIC tracelab_bench tracelab_window CLI11::CLI11)
+target_link_libraries(tracelab_cli PUBLIC tracelab_bench tracelab_distributed tracelab_window
+                      CLI11::CLI11)
 
 add_executable(tracelab cli/main.cpp)
 target_link_libraries(tracelab PRIVATE tracelab_cli)

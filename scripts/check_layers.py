@@ -24,10 +24,11 @@ ALLOWED = {
     "app/io": ["app/io"] + TRACER,
     "app/bench": ["app/bench", "app/io"] + TRACER,
     "app/viewer": ["app/viewer", "app/io"] + TRACER,
+    "app/distributed": ["app/distributed", "app/io"] + TRACER,
     "app/display": ["app/display", "app/viewer", "app/io"] + TRACER,
     "app/window": ["app/window", "app/display", "app/viewer", "app/io"] + TRACER,
-    "app/cli": ["app/cli", "app/bench", "app/window", "app/display", "app/viewer",
-                "app/io"] + TRACER,
+    "app/cli": ["app/cli", "app/bench", "app/distributed", "app/window", "app/display",
+                "app/viewer", "app/io"] + TRACER,
 }
 FORBIDDEN_IN_TRACER = re.compile(r"#include\s*<(GL/|GLFW/|imgui|backends/|mpi)")
 PROJECT_INCLUDE = re.compile(r'#include\s*"((?:tracer|app)/[a-z_]+)/[^"]+"')

@@ -35,6 +35,7 @@ add_executable(tracelab_tests
   obj_loader_test.cpp
   octree_test.cpp
   progressive_accumulator_test.cpp
+  render_region_test.cpp
   sah_bvh_test.cpp
   sampling_test.cpp
   settings_test.cpp
@@ -85,10 +86,11 @@ if(TARGET tracelab_viewer)
     frame_breakdown_bench_test.cpp
     results_table_test.cpp
     stability_test.cpp
+    sweep_results_test.cpp
     viewer_lights_test.cpp
     viewer_session_test.cpp)
   target_link_libraries(tracelab_app_tests PRIVATE
-    tracelab_viewer tracelab_bench tracelab_test_scenes GTest::gtest_main)
+    tracelab_viewer tracelab_bench tracelab_distributed tracelab_test_scenes GTest::gtest_main)
   gtest_discover_tests(tracelab_app_tests DISCOVERY_TIMEOUT 60)
 endif()
 
@@ -98,6 +100,15 @@ if(TARGET tracelab)
   target_compile_definitions(tracelab_cli_tests PRIVATE TRACELAB_EXE="$<TARGET_FILE:tracelab>")
   add_dependencies(tracelab_cli_tests tracelab)
   gtest_discover_tests(tracelab_cli_tests DISCOVERY_TIMEOUT 60)
+
+  # render and bench --sweep across MPI ranks: mpirun -np 1..3 on the program
+  # (distributed/mpi_cases.sh), skipped when it is built without MPI.
+  foreach(case render_parity reference_parity sweep_rerun sweep_killed_rank render_killed_rank)
+    add_test(NAME Distributed.${case}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/distributed/mpi_cases.sh ${case}
+              $<TARGET_FILE:tracelab> ${PROJECT_SOURCE_DIR}/scenes)
+    set_tests_properties(Distributed.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
 endif()
 
 # The viewer's display path on OSMesa, headless: the project's shaders and

@@ -13,6 +13,7 @@
 #include "app/bench/ray_kinds_bench.h"
 #include "app/bench/scheduler_bench.h"
 #include "app/bench/stability_bench.h"
+#include "app/cli/sweep_command.h"
 #include "app/io/scene_files.h"
 #include "app/io/stats_json.h"
 #include "tracer/base/error.h"
@@ -65,11 +66,18 @@ CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
   sub->add_flag("--stability", command.stability,
                 "The named scenarios where methods fail, each with its rule (exit 1 if one fails)");
   sub->add_flag("--quick", command.quick, "With --stability: the smaller cases the tests use");
+  sub->add_option("--sweep", command.sweep_path,
+                  "Run a sweep file's jobs (one a line: SCENE [render flags] [--k N] [--error]), "
+                  "shared out among the ranks under mpirun; a rerun skips finished jobs");
+  sub->add_option("--out", command.sweep_out,
+                  "With --sweep: the results folder, one file a job (default: SWEEP.results)");
   command.command = sub;
   return sub;
 }
 
 int run_bench_command(const BenchCommand& command) {
+  if (!command.sweep_path.empty())
+    return run_sweep_command({command.sweep_path, command.sweep_out, command.csv_path});
   if (command.stability) return run_stability_bench(command.csv_path, command.quick);
   if (command.accuracy) {
     RenderOptions options = command.options;

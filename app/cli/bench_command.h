@@ -25,6 +25,8 @@ struct BenchCommand {
   bool accuracy = false;                       // speed against accuracy instead (accuracy_bench.h)
   bool stability = false;                      // the failure scenarios instead (stability_bench.h)
   bool quick = false;                          // --stability: the tests' smaller cases
+  std::string sweep_path;  // --sweep: a sweep file's jobs instead (sweep_command.h)
+  std::string sweep_out;   // --out: its results folder
   CLI::App* command = nullptr;
 };
 

@@ -4,7 +4,11 @@
 #include <iostream>
 #include <optional>
 
+#include "app/cli/frame_output.h"
 #include "app/cli/render_options.h"
+#include "app/distributed/distributed_reference.h"
+#include "app/distributed/distributed_render.h"
+#include "app/distributed/row_bands.h"
 #include "app/io/reference_images.h"
 #include "app/io/scene_files.h"
 #include "app/io/stats_json.h"
@@ -14,11 +18,25 @@
 #include "tracer/render/stage_table.h"
 
 namespace tracelab {
+namespace {
+
+void print_processes(const ProcessGroup& group, double place_ms, double wait_ms) {
+  if (group.size() > 1)
+    std::printf(
+        "processes  %d (%s), rows in bands of %d; rank 0 placed rows in %.1f ms, "
+        "waited %.1f ms for the others\n",
+        group.size(), group.implementation().c_str(), kBandRows, place_ms, wait_ms);
+}
+
+}  // namespace
 
 CLI::App* add_render_command(CLI::App& app, RenderCommand& command) {
   CLI::App* sub = app.add_subcommand("render", "Render one frame to a PNG and print its stats");
   add_render_options(*sub, command.options, OptionSet::render);
-  sub->add_option("-o,--output", command.output, "PNG to write")->capture_default_str();
+  sub->add_option("-o,--output", command.output,
+                  "PNG to write (.pfm: the linear float frame as PFM); under mpirun, the ranks "
+                  "render interleaved rows and rank 0 writes the one-process frame")
+      ->capture_default_str();
   sub->add_option("--stats", command.stats_path, "Write the frame's stats as JSON here");
   sub->add_flag("--reference", command.reference,
                 "Render this view's reference (256 spp, depth 16, robust offsets, in the "
@@ -35,35 +53,43 @@ int run_render_command(const RenderCommand& command) {
   const std::string scene_file =
       command.options.scene.empty() ? default_scene_path() : command.options.scene;
   const auto scene = load_scene(scene_file);
+  // Under mpirun or srun every rank runs this command; rank 0 prints and writes.
+  const std::unique_ptr<ProcessGroup> group = join_process_group();
   if (command.reference) {
-    const Reference reference = load_or_render_reference(scene_file, scene, view);
-    tracer::Image encoded(reference.image.width, reference.image.height);
-    for (int y = 0; y < encoded.height; ++y)
-      for (int x = 0; x < encoded.width; ++x)
-        for (int c = 0; c < 3; ++c)
-          encoded.pixel(x, y)[c] = tracer::encode_channel(reference.image.at(x, y)[c]);
-    for (size_t i = 3; i < encoded.rgba.size(); i += 4) encoded.rgba[i] = 255;
-    tracer::write_png(encoded, command.output);
+    DistributedReference distributed = distributed_reference(*group, scene_file, scene, view);
+    if (group->rank() != 0) {
+      group->finish();
+      return 0;
+    }
+    const Reference& reference = distributed.reference;
+    write_frame(reference.image, encode_frame(reference.image), command.output);
     if (reference.cached)
       std::printf("reference  cached: %s\n", reference.path.c_str());
     else
       std::printf("reference  rendered in %.1f s: %s\n", reference.render_ms / 1e3,
                   reference.path.empty() ? "(not cached)" : reference.path.c_str());
+    print_processes(*group, distributed.place_ms, distributed.wait_ms);
     std::printf("wrote      %s\n", command.output.c_str());
+    group->finish();
     return 0;
   }
   const tracer::RenderSettings& settings = view;
   tracer::Renderer renderer(scene);
-  const double build_ms = renderer.prepare(settings);
-  tracer::Image image;
-  tracer::FloatImage linear;
-  const tracer::FrameStats frame = renderer.render(settings, image, nullptr, nullptr, &linear);
-  tracer::write_png(image, command.output);
+  const DistributedFrame distributed = render_distributed(*group, renderer, settings, true);
+  const double build_ms = distributed.stats.build_ms;
+  const tracer::FrameStats& frame = distributed.stats;
   std::optional<tracer::ImageError> error;
   if (command.measure_error) {
-    const Reference reference = load_or_render_reference(scene_file, scene, view);
-    error = tracer::measure_error(tracer::to_display(image), tracer::to_display(reference.image));
+    const Reference reference = distributed_reference(*group, scene_file, scene, view).reference;
+    if (group->rank() == 0)
+      error = tracer::measure_error(tracer::to_display(distributed.image),
+                                    tracer::to_display(reference.image));
   }
+  if (group->rank() != 0) {
+    group->finish();
+    return 0;
+  }
+  write_frame(distributed.linear, distributed.image, command.output);
 
   const tracer::StagePreset* stage = tracer::stage_of(settings);
   const tracer::AccelStats& a = frame.accel;
@@ -89,6 +115,7 @@ int run_render_command(const RenderCommand& command) {
               static_cast<unsigned long long>(frame.rays.primary),
               static_cast<unsigned long long>(frame.rays.shadow),
               static_cast<unsigned long long>(frame.rays.secondary));
+  print_processes(*group, distributed.place_ms, distributed.wait_ms);
   if (error)
     std::printf("error      rmse %.6f, psnr %.2f dB, %ld of %ld pixels differ from the reference\n",
                 error->rmse, error->psnr_db, error->differing_pixels, error->pixels);
@@ -99,6 +126,7 @@ int run_render_command(const RenderCommand& command) {
                     "stats JSON");
     std::printf("wrote      %s\n", command.stats_path.c_str());
   }
+  group->finish();
   return 0;
 }
 

@@ -115,39 +115,37 @@ bool usable_reference(const tracer::FloatImage& image, const tracer::RenderSetti
   return true;
 }
 
-Reference load_or_render_reference(const std::string& scene_file,
-                                   std::shared_ptr<const tracer::Scene> scene,
-                                   const tracer::RenderSettings& view) {
-  const tracer::RenderSettings settings = reference_settings(view, *scene);
-  Reference reference;
-  reference.path = reference_path(scene_file, settings);
-  if (tracer::is_regular_file(reference.path)) {
-    try {
-      reference.image = tracer::read_pfm(reference.path);
-      if (usable_reference(reference.image, settings)) {
-        reference.cached = true;
-        return reference;
-      }
-      std::fprintf(stderr,
-                   "tracelab: warning: %s: a cached reference of another size or with pixels "
-                   "that are not finite and >= 0; rendering it again\n",
-                   reference.path.c_str());
-    } catch (const tracer::InputError& e) {
-      std::fprintf(stderr, "tracelab: warning: %s; rendering the reference again\n", e.what());
+std::optional<Reference> read_cached_reference(const std::string& path,
+                                               const tracer::RenderSettings& settings) {
+  if (!tracer::is_regular_file(path)) return std::nullopt;
+  try {
+    Reference reference;
+    reference.path = path;
+    reference.image = tracer::read_pfm(path);
+    if (usable_reference(reference.image, settings)) {
+      reference.cached = true;
+      return reference;
     }
+    std::fprintf(stderr,
+                 "tracelab: warning: %s: a cached reference of another size or with pixels "
+                 "that are not finite and >= 0; rendering it again\n",
+                 path.c_str());
+  } catch (const tracer::InputError& e) {
+    std::fprintf(stderr, "tracelab: warning: %s; rendering the reference again\n", e.what());
   }
+  return std::nullopt;
+}
+
+void announce_reference_render(const tracer::RenderSettings& settings, const std::string& path) {
   std::fprintf(stderr,
                "tracelab: rendering the reference (%dx%d, %d spp, %s, %d light samples, "
                "depth %d, robust offsets, watertight test) for %s\n",
                settings.width, settings.height, settings.spp,
                light_model_name(light_model(settings)), settings.light_samples, settings.bounces,
-               reference.path.c_str());
-  tracer::Renderer renderer(std::move(scene));
-  tracer::Image encoded;
-  const auto start = std::chrono::steady_clock::now();
-  renderer.render(settings, encoded, nullptr, nullptr, &reference.image);
-  reference.render_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+               path.c_str());
+}
+
+void cache_reference(Reference& reference) {
   // The cache only saves time: a folder that cannot hold it (read-only, a
   // file, a full disk) costs the next run a render, not this one its result.
   std::error_code error;
@@ -162,6 +160,24 @@ Reference load_or_render_reference(const std::string& scene_file,
     std::fprintf(stderr, "tracelab: warning: %s; the reference is not cached\n", e.what());
     reference.path.clear();
   }
+}
+
+Reference load_or_render_reference(const std::string& scene_file,
+                                   std::shared_ptr<const tracer::Scene> scene,
+                                   const tracer::RenderSettings& view) {
+  const tracer::RenderSettings settings = reference_settings(view, *scene);
+  const std::string path = reference_path(scene_file, settings);
+  if (std::optional<Reference> cached = read_cached_reference(path, settings)) return *cached;
+  Reference reference;
+  reference.path = path;
+  announce_reference_render(settings, path);
+  tracer::Renderer renderer(std::move(scene));
+  tracer::Image encoded;
+  const auto start = std::chrono::steady_clock::now();
+  renderer.render(settings, encoded, nullptr, nullptr, &reference.image);
+  reference.render_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  cache_reference(reference);
   return reference;
 }
 

@@ -17,6 +17,7 @@
 // The cache key holds the light samples, so a reference of one light model
 // is never read for the other.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "tracer/image/float_image.h"
@@ -59,5 +60,16 @@ bool usable_reference(const tracer::FloatImage& image, const tracer::RenderSetti
 Reference load_or_render_reference(const std::string& scene_file,
                                    std::shared_ptr<const tracer::Scene> scene,
                                    const tracer::RenderSettings& view);
+
+// The halves of load_or_render_reference, for a caller that renders the
+// reference its own way (app/distributed): the usable reference cached at
+// `path` for these reference settings, if any (a warning for an unusable
+// one); and the rendered reference written to reference.path (a folder that
+// cannot take it costs a warning and clears reference.path).
+std::optional<Reference> read_cached_reference(const std::string& path,
+                                               const tracer::RenderSettings& reference);
+void cache_reference(Reference& reference);
+// The line on stderr before a reference is rendered.
+void announce_reference_render(const tracer::RenderSettings& reference, const std::string& path);
 
 }  // namespace tracelab

@@ -247,7 +247,8 @@ ShadingSettings Renderer::shading_for(const RenderSettings& s) const {
 FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl* control,
                             TraversalImage* costs, FloatImage* linear) {
   const double build_ms = prepare(s);
-  FrameStats stats = render_frame(*accel_, s, image, control, costs, linear);
+  FrameStats stats =
+      render_frame(*accel_, s, PixelRect{0, 0, s.width, s.height}, image, control, costs, linear);
   stats.build_ms = build_ms;
   return stats;
 }
@@ -255,14 +256,29 @@ FrameStats Renderer::render(const RenderSettings& s, Image& image, RenderControl
 FrameStats Renderer::render_through(const Accel& accel, const RenderSettings& s, Image& image,
                                     RenderControl* control, FloatImage* linear) {
   const double build_ms = prepare(s);
-  FrameStats stats = render_frame(accel, s, image, control, nullptr, linear);
+  FrameStats stats =
+      render_frame(accel, s, PixelRect{0, 0, s.width, s.height}, image, control, nullptr, linear);
   stats.build_ms = build_ms;
   return stats;
 }
 
-FrameStats Renderer::render_frame(const Accel& accel, const RenderSettings& s, Image& image,
-                                  RenderControl* control, TraversalImage* costs,
-                                  FloatImage* linear) {
+FrameStats Renderer::render_region(const RenderSettings& s, const PixelRect& region, Image& image,
+                                   FloatImage* linear, RenderControl* control) {
+  const double build_ms = prepare(s);
+  require(0 <= region.x0 && region.x0 < region.x1 && region.x1 <= s.width && 0 <= region.y0 &&
+              region.y0 < region.y1 && region.y1 <= s.height,
+          "region " + std::to_string(region.x0) + "," + std::to_string(region.y0) + " to " +
+              std::to_string(region.x1) + "," + std::to_string(region.y1) +
+              " is empty or outside the " + std::to_string(s.width) + "x" +
+              std::to_string(s.height) + " image");
+  FrameStats stats = render_frame(*accel_, s, region, image, control, nullptr, linear);
+  stats.build_ms = build_ms;
+  return stats;
+}
+
+FrameStats Renderer::render_frame(const Accel& accel, const RenderSettings& s,
+                                  const PixelRect& region, Image& image, RenderControl* control,
+                                  TraversalImage* costs, FloatImage* linear) {
   FrameStats stats;
   stats.tree_cached = accel_reused_;
   stats.tree_build_ms = accel_build_ms_;
@@ -326,11 +342,14 @@ FrameStats Renderer::render_frame(const Accel& accel, const RenderSettings& s, I
     stats.traversal.boxes_tested += traversal.boxes_tested;
     stats.traversal.triangles_tested += traversal.triangles_tested;
   };
-  scheduler_->run(s.width, s.height, job);
+  // The scheduler shares out the region as if it were a whole image.
+  scheduler_->run(region.x1 - region.x0, region.y1 - region.y0, [&](const PixelRect& r) {
+    job({r.x0 + region.x0, r.y0 + region.y0, r.x1 + region.x0, r.y1 + region.y0});
+  });
   stats.render_ms = milliseconds_since(start);
   stats.complete = !(control && control->cancel.load());
   stats.accel = accel.stats();
-  stats.threads = scheduler_->threads() > 0 ? scheduler_->threads() : s.height;
+  stats.threads = scheduler_->threads() > 0 ? scheduler_->threads() : region.y1 - region.y0;
   stats.cores = std::clamp(stats.threads, 1, hardware_threads());
   return stats;
 }

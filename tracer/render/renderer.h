@@ -83,6 +83,13 @@ class Renderer {
   // frame takes the path accel's traces_packets() chooses, as render() does.
   FrameStats render_through(const Accel& accel, const RenderSettings& settings, Image& image,
                             RenderControl* control = nullptr, FloatImage* linear = nullptr);
+  // render() of the pixels inside region only; the rest of image and linear
+  // keep what they held. A pixel's samples are f(seed, pixel, sample), so
+  // each pixel is the one render() gives, and a frame rendered in regions
+  // (by several processes: app/distributed) is the whole frame bit for bit.
+  // Throws InputError for a region outside the image, or empty.
+  FrameStats render_region(const RenderSettings& settings, const PixelRect& region, Image& image,
+                           FloatImage* linear = nullptr, RenderControl* control = nullptr);
 
   // The rays pixel (x, y) of a frame with these settings traces, recorded
   // (ray_tree.h), and its radiance: every sample of the pixel, each ray
@@ -102,8 +109,10 @@ class Renderer {
  private:
   double prepare_accel(const RenderSettings& settings);  // prepare() without the scheduler
   // render() on a prepared renderer, every ray asked of accel.
-  FrameStats render_frame(const Accel& accel, const RenderSettings& settings, Image& image,
-                          RenderControl* control, TraversalImage* costs, FloatImage* linear);
+  // region: the pixels to render, inside the image.
+  FrameStats render_frame(const Accel& accel, const RenderSettings& settings,
+                          const PixelRect& region, Image& image, RenderControl* control,
+                          TraversalImage* costs, FloatImage* linear);
 
   std::shared_ptr<const Scene> scene_;
   std::unique_ptr<Accel> accel_;

@@ -103,7 +103,7 @@ int run_sweep_command(const SweepOptions& options) {
   HandoutCost cost;
   if (group->rank() != 0) {
     hand_out_jobs(*group, {}, run_sweep_job, nullptr, cost);
-    group->finish();
+    if (cost.ranks_lost == 0) group->finish();
     return 0;
   }
   prepare_results_folder(folder);
@@ -162,7 +162,7 @@ int run_sweep_command(const SweepOptions& options) {
     write_text_file(options.csv_path, csv, "sweep CSV");
     std::printf("wrote      %s\n", options.csv_path.c_str());
   }
-  // A lost rank never reaches MPI_Finalize, which would wait for it.
+  // After a lost rank nobody meets in MPI_Finalize (job_handout.h).
   if (cost.ranks_lost == 0) group->finish();
   return failed + not_done > 0 ? 1 : 0;
 }

@@ -15,7 +15,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-enum Tag : int { kReady = 31, kJob = 32, kResult = 33, kStop = 34, kBeat = 35 };
+enum Tag : int { kReady = 31, kJob = 32, kResult = 33, kStop = 34, kBeat = 35, kFinish = 36 };
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -61,8 +61,22 @@ SweepJob decode_job(const std::string& bytes) {
   return job;
 }
 
-// Ranks other than 0: ask, run, answer, until told to stop.
-void serve_jobs(ProcessGroup& group, const JobRunner& run) {
+// After kStop, a rank waits (rank 0 beating) for kFinish, whose byte says
+// whether every rank is alive to meet in MPI_Finalize: after a lost rank,
+// Open MPI's MPI_Finalize may wait for ever, so then nobody calls it.
+bool wait_for_finish(ProcessGroup& group, std::chrono::milliseconds limit) {
+  for (;;) {
+    std::optional<Message> message = group.receive(limit);
+    if (!message)
+      throw tracer::RenderError("rank 0 sent nothing for " + std::to_string(limit.count() / 1000) +
+                                " s (killed, or its host is gone)");
+    if (message->tag == kFinish) return message->bytes == "1";
+  }
+}
+
+// Ranks other than 0: ask, run, answer, until told to stop; then whether
+// to meet in MPI_Finalize.
+bool serve_jobs(ProcessGroup& group, const JobRunner& run) {
   const std::chrono::milliseconds limit = silence_limit();
   group.send(0, kReady, {}, limit);
   for (auto asked = Clock::now();; asked = Clock::now()) {
@@ -70,7 +84,7 @@ void serve_jobs(ProcessGroup& group, const JobRunner& run) {
     if (!message)
       throw tracer::RenderError("rank 0 sent nothing for " + std::to_string(limit.count() / 1000) +
                                 " s (killed, or its host is gone)");
-    if (message->tag == kStop) return;
+    if (message->tag == kStop) return wait_for_finish(group, limit);
     if (message->tag != kJob) continue;
     const double handout_ms = ms_since(asked);
     const SweepJob job = decode_job(message->bytes);
@@ -103,7 +117,7 @@ std::vector<SweepRow> hand_out_jobs(ProcessGroup& group, const std::vector<Sweep
                                     const std::function<void(const SweepRow&)>& on_result,
                                     HandoutCost& cost) {
   if (group.rank() != 0) {
-    serve_jobs(group, run);
+    if (!serve_jobs(group, run)) cost.ranks_lost = 1;
     return {};
   }
   const std::chrono::milliseconds limit = silence_limit();
@@ -158,7 +172,18 @@ std::vector<SweepRow> hand_out_jobs(ProcessGroup& group, const std::vector<Sweep
       if (r.state == RankState::asking || r.state == RankState::busy) return true;
     return false;
   };
+  auto last_beat = Clock::now();
   while (local || !pending.empty() || remote_active()) {
+    if (Clock::now() - last_beat >= kHeartbeatInterval) {  // the stopped ranks wait for kFinish
+      last_beat = Clock::now();
+      for (int r = 1; r < group.size(); ++r)
+        if (ranks[size_t(r)].state == RankState::stopped) try {
+            group.send(r, kBeat, {}, limit);
+          } catch (const tracer::RenderError&) {
+            ranks[size_t(r)].state = RankState::lost;
+            ++cost.ranks_lost;
+          }
+    }
     if (!local && !pending.empty()) {
       local_job = pending.front();
       pending.pop_front();
@@ -217,6 +242,13 @@ std::vector<SweepRow> hand_out_jobs(ProcessGroup& group, const std::vector<Sweep
       }
     }
   }
+  const std::string finalize = cost.ranks_lost == 0 ? "1" : "0";
+  for (int r = 1; r < group.size(); ++r)
+    if (ranks[size_t(r)].state == RankState::stopped) try {
+        group.send(r, kFinish, finalize, limit);
+      } catch (const tracer::RenderError&) {
+        ++cost.ranks_lost;
+      }
   return rows;
 }
 

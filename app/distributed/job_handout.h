@@ -23,6 +23,9 @@ struct HandoutCost {
   double rank0_ms = 0.0;   // rank 0's time answering requests: receiving, sending jobs
   double waited_ms = 0.0;  // the other ranks' time from asking for a job to getting it, summed
   int jobs_handed_out = 0;
+  // Ranks that went silent (rank 0), or 1 when rank 0 said some did (the
+  // others): then no rank calls ProcessGroup::finish, since Open MPI's
+  // MPI_Finalize may wait for ever for a lost rank.
   int ranks_lost = 0;
 };
 

@@ -3,6 +3,7 @@
 // back as return codes (MPI_ERRORS_RETURN), never as an abort.
 #include <mpi.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <thread>
@@ -96,8 +97,22 @@ class MpiProcesses final : public ProcessGroup {
     }
   }
   void finish() override {
-    if (!finished_) MPI_Finalize();
+    if (finished_) return;
     finished_ = true;
+    if (rank_ == 0 && size_ > 1) {
+      // Rank 0 finishes last, when every other rank is in MPI_Finalize or
+      // dead; one it counted as lost but still alive (stopped, frozen) would
+      // keep MPI_Finalize waiting for ever, so it gets a time limit.
+      std::thread([limit = silence_limit()] {
+        std::this_thread::sleep_for(limit);
+        std::fprintf(stderr,
+                     "tracelab: warning: MPI_Finalize waited %lld s for a rank that went "
+                     "silent; exiting without it\n",
+                     static_cast<long long>(limit.count() / 1000));
+        std::_Exit(1);
+      }).detach();
+    }
+    MPI_Finalize();
   }
 
  private:

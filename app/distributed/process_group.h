@@ -31,9 +31,9 @@ class ProcessGroup {
   virtual void send(int to, int tag, std::string_view bytes, std::chrono::milliseconds timeout) = 0;
   // The next message from any rank, waiting at most `wait`; none if none came.
   virtual std::optional<Message> receive(std::chrono::milliseconds wait) = 0;
-  // Once every rank is done and well: MPI_Finalize, which waits for all of
-  // them. After a failure the program exits without it, so a dead rank
-  // cannot hang the others' exit; the launcher then ends the job.
+  // At the end: MPI_Finalize, which waits for every rank that is alive (rank
+  // 0, last, for at most silence_limit(): then it exits with status 1). After
+  // a failure the program exits without it, and the launcher ends the job.
   virtual void finish() = 0;
 };
 

@@ -218,8 +218,8 @@ std::vector<SweepRow> hand_out_jobs(ProcessGroup& group, const std::vector<Sweep
         const int index = rank.job;
         rank.job = -1;
         cost.rank0_ms += ms_since(start);
+        answer(r);  // first: writing the row (an fsync) would keep the rank waiting
         record(index, std::move(*row));
-        answer(r);
       } else if (message->tag == kReady && rank.state == RankState::asking) {
         cost.rank0_ms += ms_since(start);
         answer(r);

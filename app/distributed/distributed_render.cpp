@@ -160,6 +160,7 @@ DistributedFrame gather_bands(ProcessGroup& group, tracer::Renderer& renderer,
   const auto start = Clock::now();
   DistributedFrame frame;
   frame.processes = group.size();
+  frame.stats.threads = 0;  // a sum over the ranks
   frame.linear = tracer::FloatImage(settings.width, settings.height);
   const int total_bands = band_count(settings.height);
   int bands_placed = 0;
@@ -194,7 +195,7 @@ DistributedFrame gather_bands(ProcessGroup& group, tracer::Renderer& renderer,
           frame.stats.traversal.boxes_tested += own.traversal.boxes_tested;
           frame.stats.traversal.triangles_tested += own.traversal.triangles_tested;
           frame.stats.cpu_ms += own.cpu_ms;
-          frame.stats.threads = own.threads;
+          frame.stats.threads += own.threads;  // the others' may have come first
           frame.stats.accel = own.accel;
           rank_done[0] = true;
           ++ranks_done;

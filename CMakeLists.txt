@@ -77,6 +77,7 @@ find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(OpenEXR 3 CONFIG REQUIRED)  # EXR images (libopenexr-dev)
 
 add_subdirectory(tracer)
 if(TRACELAB_APP)

@@ -20,6 +20,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 tracelab_layer(tracelab_io app/io
+  io/frame_image_file.cpp
   io/ray_tree_json.cpp
   io/ray_tree_text.cpp
   io/reference_images.cpp
@@ -91,6 +92,8 @@ tracelab_layer(tracelab_display app/display
   display/results_panel.cpp
   display/lights_panel.cpp
   display/shader_program.cpp
+  display/tone_panel.cpp
+  display/toned_frame.cpp
   display/viewer_display.cpp
   display/viewer_panel.cpp
   display/views_panel.cpp
@@ -112,6 +115,7 @@ tracelab_layer(tracelab_cli app/cli
   cli/pixel_option.cpp
   cli/render_command.cpp
   cli/render_options.cpp
+  cli/tone_options.cpp
   cli/view_command.cpp)
 target_link_libraries(tracelab_cli PUBLIC tracelab_bench tracelab_window CLI11::CLI11)
 

@@ -3,7 +3,8 @@
 # runs each for a bounded time on its corpus (tests/fuzz/corpus/<name>/):
 #   scripts/fuzz.sh [SECONDS_EACH]        (default 60)
 # A crash leaves crash-* in build-fuzz/ and exits non-zero; turn it into a
-# named regression test (tests/obj_loader_test.cpp, tests/image_error_test.cpp)
+# named regression test (tests/obj_loader_test.cpp, tests/image_error_test.cpp,
+# tests/exr_image_test.cpp)
 # and add the input to the corpus.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -15,19 +16,22 @@ flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recov
        -I"$root")
 common=("$root"/tracer/base/read_file.cpp "$root"/tracer/base/atomic_file.cpp)
 
+# shellcheck disable=SC2207  # pkg-config's words are meant to split
+exr=($(pkg-config --cflags --libs OpenEXR))
 build() {  # name, sources...
   local name="$1"; shift
   echo "fuzz: building $name"
-  "$cxx" "${flags[@]}" "$@" "${common[@]}" -ltinyobjloader -lstb -o "$out/$name"
+  "$cxx" "${flags[@]}" "$@" "${common[@]}" -ltinyobjloader -lstb "${exr[@]}" -o "$out/$name"
 }
 build obj_loader_fuzzer "$root"/tests/fuzz/obj_loader_fuzzer.cpp \
   "$root"/tracer/scene/obj_loader.cpp "$root"/tracer/scene/polygon_triangulation.cpp \
   "$root"/tracer/scene/scene.cpp
 build image_reader_fuzzer "$root"/tests/fuzz/image_reader_fuzzer.cpp \
   "$root"/tracer/image/image.cpp "$root"/tracer/image/float_image.cpp
+build exr_reader_fuzzer "$root"/tests/fuzz/exr_reader_fuzzer.cpp "$root"/tracer/image/exr_image.cpp
 
 status=0
-for name in obj_loader_fuzzer image_reader_fuzzer; do
+for name in obj_loader_fuzzer image_reader_fuzzer exr_reader_fuzzer; do
   corpus="$root/tests/fuzz/corpus/${name%_fuzzer}"
   work="$out/corpus-${name%_fuzzer}"
   mkdir -p "$work"

@@ -10,6 +10,7 @@ packages=(
   libglfw3-dev libgl-dev libosmesa6-dev libimgui-dev  # the viewer and its headless test
   xvfb xauth                                          # the viewer's smoke test in CI
   clang libclang-rt-14-dev                            # libFuzzer for scripts/fuzz.sh
+  libopenexr-dev                                      # EXR images (the reference implementation)
   libtbb-dev libembree-dev                            # optional references: tbb scheduler, embree structure
 )
 packages+=("$@")  # extra packages a caller needs (e.g. python3-matplotlib)

@@ -2,9 +2,9 @@
 // Shows the tracer's frame in its rectangle of the window, one texel per
 // pixel when the sizes match (texelFetch, no filtering, so the screen shows
 // the tracer's bytes exactly), nearest texel otherwise.
-//   colour mode: the tracer's sRGB-like bytes (gamma 1/2.2) decoded, scaled
-//   by 2^exposure and encoded again with the display gamma; with exposure 0
-//   and gamma 2.2 the bytes pass through untouched.
+//   colour mode: the bytes as uploaded, untouched: exposure, tone curve and
+//   gamma were applied on the CPU (app/display/toned_frame.h), so the screen
+//   shows exactly the bytes `render` writes with the same settings.
 //   heat-map mode: a pixel's traversal cost (boxes or triangles its rays
 //   tested), log scaled against the frame's largest, in false colour.
 //   split mode: colour mode, from u_image left of the divider and from
@@ -16,14 +16,9 @@ uniform int u_split_x;           // split mode: the divider, pixels from the rec
 uniform ivec4 u_rect;            // x, y (window pixels, bottom-left origin), width, height
 uniform ivec2 u_texture_size;
 uniform int u_mode;              // 0: colour, 1: heat map, 2: split
-uniform bool u_identity;         // exposure 0 and gamma 2.2: pass the bytes through
-uniform float u_exposure_scale;  // 2^exposure
-uniform float u_inverse_gamma;   // 1 / display gamma
 uniform float u_cost_log_max;    // log2(1 + largest cost in the frame), at least 1
 
 out vec4 frag_colour;
-
-const float kTracerGamma = 2.2;
 
 // A perceptually ordered ramp: black, blue, magenta, orange, yellow, white.
 vec3 heat_colour(float v) {
@@ -45,12 +40,6 @@ void main() {
     frag_colour = vec4(heat_colour(log2(1.0 + cost) / u_cost_log_max), 1.0);
     return;
   }
-  vec4 c = u_mode == 2 && p.x >= u_split_x ? texelFetch(u_second, texel, 0)
-                                           : texelFetch(u_image, texel, 0);
-  if (u_identity) {
-    frag_colour = c;
-    return;
-  }
-  vec3 linear = pow(c.rgb, vec3(kTracerGamma)) * u_exposure_scale;
-  frag_colour = vec4(pow(clamp(linear, 0.0, 1.0), vec3(u_inverse_gamma)), 1.0);
+  frag_colour = u_mode == 2 && p.x >= u_split_x ? texelFetch(u_second, texel, 0)
+                                                : texelFetch(u_image, texel, 0);
 }

@@ -27,6 +27,7 @@ add_executable(tracelab_tests
   box_lanes_test.cpp
   display_encoding_test.cpp
   distinct_triangles_test.cpp
+  exr_image_test.cpp
   hostile_rays_test.cpp
   image_error_test.cpp
   inspect_test.cpp
@@ -41,6 +42,7 @@ add_executable(tracelab_tests
   stage_parity_test.cpp
   triangle_box_overlap_test.cpp
   triangle_intersect8_test.cpp
+  tone_mapping_test.cpp
   tree_boxes_test.cpp
   triangle_test.cpp
   wide_bvh_test.cpp

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -17,7 +18,9 @@
 
 #include "app/viewer/image_difference.h"
 #include "tests/test_scenes.h"
+#include "tracer/image/exr_image.h"
 #include "tracer/image/image.h"
+#include "tracer/image/tone_mapping.h"
 #include "tracer/render/stage_table.h"
 
 namespace tracer {
@@ -1107,6 +1110,145 @@ TEST(ViewerOnDisplay, FirstFrameShowsLitShadedSurfaces) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_EQ(tests::shading_problem(read_png(dir.file("first.png"))), "");
   }
+}
+
+// --- EXR and tone mapping (issue 16) -----------------------------------------
+
+const std::vector<std::string> kSmallFrame = {"--width", "40", "--height", "30", "--threads", "2"};
+
+CliResult render_to(const tests::TempDir& dir, const std::string& output,
+                    const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {"render", "-o", output};
+  args.insert(args.end(), kSmallFrame.begin(), kSmallFrame.end());
+  args.insert(args.end(), extra.begin(), extra.end());
+  return run_tracelab(dir, args);
+}
+
+bool same_bits(const FloatImage& a, const FloatImage& b) {
+  return a.width == b.width && a.height == b.height &&
+         std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(glm::vec3)) == 0;
+}
+
+// -o x.exr holds the frame's linear radiance: the PFM's floats bit for bit,
+// and the PNG's bytes are its encoding.
+TEST(Cli, RenderExrIsTheFrameFloatImage) {
+  const tests::TempDir dir;
+  for (const char* name : {"f.exr", "f.pfm", "f.png"}) ASSERT_EQ(render_to(dir, name).exit_code, 0);
+  const FloatImage exr = read_exr(dir.file("f.exr"));
+  EXPECT_EQ(exr.width, 40);
+  EXPECT_TRUE(same_bits(exr, read_pfm(dir.file("f.pfm"))));
+  EXPECT_EQ(tone_map(exr, ToneMapping{}), read_png(dir.file("f.png")));
+}
+
+// The defaults spelled out change no byte; other settings give exactly
+// tone_map of the frame's radiance.
+TEST(Cli, RenderToneFlagsMapTheFloatImage) {
+  const tests::TempDir dir;
+  ASSERT_EQ(render_to(dir, "f.exr").exit_code, 0);
+  ASSERT_EQ(render_to(dir, "plain.png").exit_code, 0);
+  ASSERT_EQ(
+      render_to(dir, "defaults.png", {"--exposure", "0", "--tonemap", "none", "--gamma", "2.2"})
+          .exit_code,
+      0);
+  EXPECT_EQ(read_file(dir.file("plain.png")), read_file(dir.file("defaults.png")));
+  const FloatImage linear = read_exr(dir.file("f.exr"));
+  const ToneMapping tone{1.5f, ToneCurve::filmic, 1.8f};
+  ASSERT_EQ(
+      render_to(dir, "toned.png", {"--exposure", "1.5", "--tonemap", "filmic", "--gamma", "1.8"})
+          .exit_code,
+      0);
+  const Image toned = read_png(dir.file("toned.png"));
+  EXPECT_EQ(toned, tone_map(linear, tone));
+  EXPECT_GT(count_differing_pixels(toned, read_png(dir.file("plain.png"))), 0);
+}
+
+TEST(Cli, BadToneValuesNameTheirFlag) {
+  const tests::TempDir dir;
+  struct Case {
+    std::vector<std::string> args;
+    std::vector<std::string> says;
+  };
+  const Case cases[] = {
+      {{"--exposure", "nan"}, {"--exposure 'nan'", "-20 to 20"}},
+      {{"--exposure", "1e30"}, {"--exposure '1e30'"}},
+      {{"--exposure", "-inf"}, {"--exposure"}},
+      {{"--exposure", "2stops"}, {"--exposure '2stops'"}},
+      {{"--tonemap", "reinhard"}, {"--tonemap 'reinhard'", "none, filmic"}},
+      {{"--gamma", "0"}, {"--gamma '0'", "0.2 to 5"}},
+      {{"--gamma", "nan"}, {"--gamma"}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args[1]);
+    expect_input_error(render_to(dir, "x.png", c.args), c.says);
+  }
+  expect_input_error(run_tracelab(dir, {"view", "--tonemap", "x"}, kNoDisplay), {"--tonemap"});
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.png")));
+}
+
+TEST(Cli, CompareReadsExr) {
+  const tests::TempDir dir;
+  for (const char* name : {"f.exr", "f.pfm", "f.png"}) ASSERT_EQ(render_to(dir, name).exit_code, 0);
+  const CliResult same = run_tracelab(dir, {"compare", "f.exr", "f.pfm"});
+  ASSERT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_TRUE(contains(same.out, "psnr        inf (identical)")) << same.out;
+  const CliResult png = run_tracelab(dir, {"compare", "f.png", "f.exr"});
+  ASSERT_EQ(png.exit_code, 0) << png.err;
+  EXPECT_TRUE(contains(png.out, "differing   0 of 1200")) << png.out;
+}
+
+// Hostile EXR files through the CLI: one line naming the file, exit 2.
+TEST(Cli, HostileExrFilesAreRefused) {
+  const tests::TempDir dir;
+  ASSERT_EQ(render_to(dir, "good.exr").exit_code, 0);
+  const std::string good = read_file(dir.file("good.exr"));
+  dir.write("cut.exr", good.substr(0, good.size() / 2));
+  dir.write("empty.exr", "");
+  dir.write("text.exr", "this is not an image\n");
+  std::string huge = good;
+  huge.replace(huge.find("dataWindow") + 21, 16,
+               std::string("\0\0\0\0\0\0\0\0\xff\xff\0\0\xff\xff\0\0", 16));  // 65536 x 65536
+  dir.write("huge.exr", huge);
+  std::filesystem::create_directory(dir.file("folder.exr"));
+  for (const char* name : {"cut.exr", "empty.exr", "text.exr", "huge.exr", "folder.exr"}) {
+    SCOPED_TRACE(name);
+    expect_input_error(run_tracelab(dir, {"compare", name, "good.exr"}), {name});
+  }
+  expect_input_error(run_tracelab(dir, {"compare", "huge.exr", "good.exr"}),
+                     {"65536x65536", "16384"});
+}
+
+// An EXR output that cannot be written: one line, non-zero, nothing left.
+TEST(Cli, UnwritableExrOutputsFailCleanly) {
+  const tests::TempDir dir;
+  std::filesystem::create_directory(dir.file("folder.exr"));
+  std::filesystem::create_symlink("/dev/full", dir.file("full.exr"));
+  for (const char* name : {"folder.exr", "full.exr", "missing/dir/f.exr"}) {
+    SCOPED_TRACE(name);
+    const CliResult run = render_to(dir, name);
+    EXPECT_NE(run.exit_code, 0);
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_TRUE(contains(run.err, name)) << run.err;
+  }
+  EXPECT_TRUE(std::filesystem::is_directory(dir.file("folder.exr")));
+}
+
+// The viewer's screenshot with tone settings is the PNG `render` writes with
+// the same flags (both map the frame's radiance with tracer::ToneMapper).
+TEST(ViewerOnDisplay, ToneMappedScreenshotEqualsRender) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (CI runs this under xvfb-run)";
+  const tests::TempDir dir;
+  const std::vector<std::string> tone = {"--exposure", "-1.5",    "--tonemap",
+                                         "filmic",     "--gamma", "2"};
+  std::vector<std::string> view = {"view", "--frames", "2", "--screenshot", "view.png"};
+  view.insert(view.end(), kSmallFrame.begin(), kSmallFrame.end());
+  view.insert(view.end(), tone.begin(), tone.end());
+  const CliResult run = run_tracelab(dir, view);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ASSERT_EQ(render_to(dir, "render.png", tone).exit_code, 0);
+  ASSERT_EQ(render_to(dir, "plain.png").exit_code, 0);
+  const Image shot = read_png(dir.file("view.png"));
+  EXPECT_EQ(shot, read_png(dir.file("render.png")));
+  EXPECT_GT(count_differing_pixels(shot, read_png(dir.file("plain.png"))), 0);
 }
 
 }  // namespace

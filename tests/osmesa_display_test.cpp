@@ -145,23 +145,22 @@ tracer::RenderSettings viewer_settings() {
 
 // Every pixel of the image rectangle against the traced frame, after the
 // display transform (exact in identity, within 1 otherwise: GPU pow).
+// The image area shows `shown` byte for byte (the shader maps nothing:
+// tone mapping is the CPU's, app/display/toned_frame.h).
 void expect_image_area_shows(const HeadlessDisplay& window, const display::ScreenRect& rect,
-                             const tracer::Image& traced,
-                             const display::DisplaySettings& settings) {
+                             const tracer::Image& traced) {
   ASSERT_EQ(rect.width, traced.width);
   ASSERT_EQ(rect.height, traced.height);
-  const int tolerance = settings.identity() ? 0 : 1;
   long wrong = 0;
   for (int y = 0; y < traced.height; ++y)
     for (int x = 0; x < traced.width; ++x) {
       const uint8_t* shown = window.pixel(rect.x + x, rect.y + y);
       const uint8_t* want = traced.pixel(x, y);
       for (int c = 0; c < 3; ++c)
-        if (std::abs(int(shown[c]) - int(display::display_colour(want[c], settings))) > tolerance) {
+        if (shown[c] != want[c]) {
           if (wrong++ < 5)
             ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": shown "
-                          << int(shown[c]) << ", traced " << int(want[c]) << ", expected "
-                          << int(display::display_colour(want[c], settings));
+                          << int(shown[c]) << ", expected " << int(want[c]);
           break;
         }
     }
@@ -217,18 +216,34 @@ TEST_F(OsmesaDisplay, ImageAreaHoldsTheTracersFrameAndThePanelHoldsText) {
   EXPECT_EQ(frame->image, tests::render_image(scene_, same))
       << "the viewer renders what render renders";
   EXPECT_EQ(display_->image_rect(), display_->layout().image_area);
-  expect_image_area_shows(*window_, display_->image_rect(), frame->image, display_->settings);
+  expect_image_area_shows(*window_, display_->image_rect(), frame->image);
   EXPECT_GT(text_rows_in(*window_, display_->layout().panel), 60);
   window_->dump("osmesa-display");
 }
 
-TEST_F(OsmesaDisplay, ExposureAndGammaMatchTheCpuTransform) {
+// The screen shows the frame's radiance tone mapped on the CPU: the bytes
+// `render --exposure 1 --tonemap filmic --gamma 1.8` writes (tone_map of the
+// same linear image), and what a screenshot saves; back to the traced bytes
+// with the defaults.
+TEST_F(OsmesaDisplay, ToneMappingShowsWhatRenderWrites) {
+  session_->accumulate = false;  // the screen keeps the frame's own radiance
   window_->frames_until_complete(*session_, *display_);
-  display_->settings.exposure_stops = 1.0f;
-  display_->settings.gamma = 1.8f;
-  window_->frame(*session_, *display_, 10.0);
-  expect_image_area_shows(*window_, display_->image_rect(), session_->last_complete()->image,
-                          display_->settings);
+  const auto& frame = session_->last_complete();
+  ASSERT_TRUE(frame.has_value());
+  for (const tracer::ToneMapping& tone :
+       {tracer::ToneMapping{1.0f, tracer::ToneCurve::none, 1.8f},
+        tracer::ToneMapping{1.0f, tracer::ToneCurve::filmic, 1.8f},
+        tracer::ToneMapping{-2.0f, tracer::ToneCurve::filmic, 2.2f}}) {
+    display_->settings.tone = tone;
+    window_->frame(*session_, *display_, 10.0);
+    const tracer::Image want = tracer::tone_map(frame->linear, tone);
+    EXPECT_NE(want, frame->image) << "the settings change nothing";
+    EXPECT_EQ(session_->screenshot_image(tone), want);
+    expect_image_area_shows(*window_, display_->image_rect(), want);
+  }
+  display_->settings.tone = {};
+  window_->frame(*session_, *display_, 11.0);
+  expect_image_area_shows(*window_, display_->image_rect(), frame->image);
 }
 
 TEST_F(OsmesaDisplay, HeatMapShowsTraversalCostFromBlackToWhite) {
@@ -261,7 +276,7 @@ TEST_F(OsmesaDisplay, ResizeRendersAtTheNewSizeAndKeepsBothAreasRight) {
   EXPECT_EQ(frame->image.width, 1100 - display::kPanelWidth);
   EXPECT_EQ(frame->image.height, 640);
   EXPECT_EQ(display_->layout().panel.height, 640);
-  expect_image_area_shows(*window_, display_->image_rect(), frame->image, display_->settings);
+  expect_image_area_shows(*window_, display_->image_rect(), frame->image);
   EXPECT_GT(text_rows_in(*window_, display_->layout().panel), 60);
 
   // A fixed resolution letterboxes into the area: centred, aspect kept.

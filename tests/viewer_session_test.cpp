@@ -18,6 +18,7 @@
 #include "app/viewer/plot_scale.h"
 #include "tests/test_scenes.h"
 #include "tracer/base/error.h"
+#include "tracer/image/exr_image.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
 
@@ -419,7 +420,7 @@ TEST(ViewerSession, ReadsTheReferenceTheCliCachedForThisView) {
   for (glm::vec3& c : grey.rgb) c = glm::vec3(0.25f);
   const std::string path = reference_path(file, reference);
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  tracer::write_pfm(grey, path);
+  tracer::write_exr(grey, path);
   ViewerSession reader(tiny_view(16, 12), true);
   reader.accumulate = false;
   reader.set_scene(scene, file);
@@ -431,6 +432,35 @@ TEST(ViewerSession, ReadsTheReferenceTheCliCachedForThisView) {
   const tracer::ImageError want = tracer::measure_error(
       tracer::to_display(reader.last_complete()->image), tracer::to_display(grey));
   EXPECT_EQ(reader.accuracy_points().points()[0].error->rmse, want.rmse);
+}
+
+// References are cached as EXR, read back bit for bit; a PFM an older
+// tracelab cached under the same name is still read when there is no EXR.
+TEST(ReferenceImages, CachedAsExrAndAnOldPfmStillRead) {
+  const PrivateCache cache;
+  const std::string file = tests::scene_path("tests/cube.obj");
+  const auto scene = tests::load_scene(file);
+  const tracer::RenderSettings view = tiny_view(8, 6);
+  const Reference rendered = load_or_render_reference(file, scene, view);
+  ASSERT_FALSE(rendered.cached);
+  ASSERT_TRUE(rendered.path.ends_with(".exr")) << rendered.path;
+  EXPECT_EQ(tracer::read_exr(rendered.path).rgb, rendered.image.rgb);
+  const Reference again = load_or_render_reference(file, scene, view);
+  EXPECT_TRUE(again.cached);
+  EXPECT_EQ(again.image.rgb, rendered.image.rgb);
+
+  const std::string pfm = std::filesystem::path(rendered.path).replace_extension(".pfm").string();
+  tracer::FloatImage grey(8, 6);
+  for (glm::vec3& c : grey.rgb) c = glm::vec3(0.25f);
+  tracer::write_pfm(grey, pfm);
+  EXPECT_EQ(load_or_render_reference(file, scene, view).image.rgb, rendered.image.rgb)
+      << "the EXR comes first";
+  std::filesystem::remove(rendered.path);
+  const Reference old = load_or_render_reference(file, scene, view);
+  EXPECT_TRUE(old.cached);
+  EXPECT_EQ(old.path, pfm);
+  EXPECT_EQ(old.image.rgb, grey.rgb);
+  EXPECT_EQ(cached_reference_file(rendered.path), pfm);
 }
 
 // The cache only saves time: when its folder cannot be made (here a file

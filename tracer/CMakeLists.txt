@@ -58,10 +58,13 @@ target_link_libraries(tracer_accel PUBLIC tracer_scene tracer_schedule)
 
 tracelab_layer(tracer_image tracer/image
   image/display_encoding.cpp
+  image/exr_image.cpp
   image/float_image.cpp
   image/image.cpp
-  image/image_error.cpp)
-target_link_libraries(tracer_image PUBLIC tracer_base PRIVATE PkgConfig::STB)
+  image/image_error.cpp
+  image/image_format.cpp
+  image/tone_mapping.cpp)
+target_link_libraries(tracer_image PUBLIC tracer_base PRIVATE PkgConfig::STB OpenEXR::OpenEXR)
 
 tracelab_layer(tracer_render tracer/render
   render/area_lights.cpp

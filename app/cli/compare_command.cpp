@@ -35,9 +35,11 @@ ParsedScale parse_diff_scale(const std::string& text) {
 
 CLI::App* add_compare_command(CLI::App& app, CompareCommand& command) {
   CLI::App* sub = app.add_subcommand(
-      "compare", "Error of an image against another (PNG or PFM): RMSE, PSNR, differing pixels");
-  sub->add_option("image", command.image, "The image measured (.png or .pfm)")->required();
-  sub->add_option("reference", command.reference, "What it is measured against (.png or .pfm)")
+      "compare",
+      "Error of an image against another (PNG, EXR or PFM): RMSE, PSNR, differing pixels");
+  sub->add_option("image", command.image, "The image measured (.png, .exr or .pfm)")->required();
+  sub->add_option("reference", command.reference,
+                  "What it is measured against (.png, .exr or .pfm)")
       ->required();
   sub->add_option("--json", command.json_path, "Also write the measures as JSON here");
   sub->add_option("--diff-image", command.diff_image,

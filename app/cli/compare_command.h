@@ -1,5 +1,5 @@
 #pragma once
-// `tracelab compare A B`: the error of image A against image B (PNG or PFM):
+// `tracelab compare A B`: the error of image A against image B (PNG, EXR or PFM):
 // RMSE, PSNR, mean and largest absolute error, and the share of pixels that
 // differ. With --diff-image F, also where they differ: per pixel, the
 // largest channel difference in false colour (app/viewer/image_difference.h)

@@ -5,10 +5,10 @@
 #include <optional>
 
 #include "app/cli/render_options.h"
+#include "app/io/frame_image_file.h"
 #include "app/io/reference_images.h"
 #include "app/io/scene_files.h"
 #include "app/io/stats_json.h"
-#include "tracer/image/display_encoding.h"
 #include "tracer/image/image_error.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
@@ -18,12 +18,15 @@ namespace tracelab {
 CLI::App* add_render_command(CLI::App& app, RenderCommand& command) {
   CLI::App* sub = app.add_subcommand("render", "Render one frame to a PNG and print its stats");
   add_render_options(*sub, command.options, OptionSet::render);
-  sub->add_option("-o,--output", command.output, "PNG to write")->capture_default_str();
+  add_tone_options(*sub, command.options.tone);
+  sub->add_option("-o,--output", command.output,
+                  "PNG to write (.exr or .pfm: the linear float image, before tone mapping)")
+      ->capture_default_str();
   sub->add_option("--stats", command.stats_path, "Write the frame's stats as JSON here");
   sub->add_flag("--reference", command.reference,
                 "Render this view's reference (256 spp, depth 16, robust offsets, in the "
                 "frame's light model: point lights, or 16 area-light samples with "
-                "--light-samples > 0), cached as PFM; -o gets its PNG");
+                "--light-samples > 0), cached as EXR; -o gets its PNG (or EXR)");
   sub->add_flag("--error", command.measure_error,
                 "Measure the frame against its view's reference in its light model (rendered "
                 "once, then cached)");
@@ -32,18 +35,13 @@ CLI::App* add_render_command(CLI::App& app, RenderCommand& command) {
 
 int run_render_command(const RenderCommand& command) {
   const tracer::RenderSettings view = resolve_settings(command.options);
+  const tracer::ToneMapping tone = resolve_tone(command.options.tone);
   const std::string scene_file =
       command.options.scene.empty() ? default_scene_path() : command.options.scene;
   const auto scene = load_scene(scene_file);
   if (command.reference) {
     const Reference reference = load_or_render_reference(scene_file, scene, view);
-    tracer::Image encoded(reference.image.width, reference.image.height);
-    for (int y = 0; y < encoded.height; ++y)
-      for (int x = 0; x < encoded.width; ++x)
-        for (int c = 0; c < 3; ++c)
-          encoded.pixel(x, y)[c] = tracer::encode_channel(reference.image.at(x, y)[c]);
-    for (size_t i = 3; i < encoded.rgba.size(); i += 4) encoded.rgba[i] = 255;
-    tracer::write_png(encoded, command.output);
+    write_frame_image(command.output, reference.image, nullptr, tone);
     if (reference.cached)
       std::printf("reference  cached: %s\n", reference.path.c_str());
     else
@@ -58,7 +56,7 @@ int run_render_command(const RenderCommand& command) {
   tracer::Image image;
   tracer::FloatImage linear;
   const tracer::FrameStats frame = renderer.render(settings, image, nullptr, nullptr, &linear);
-  tracer::write_png(image, command.output);
+  write_frame_image(command.output, linear, &image, tone);
   std::optional<tracer::ImageError> error;
   if (command.measure_error) {
     const Reference reference = load_or_render_reference(scene_file, scene, view);

@@ -11,7 +11,7 @@ struct RenderCommand {
   RenderOptions options;
   std::string output = "tracelab.png";
   std::string stats_path;      // empty: no JSON
-  bool reference = false;      // render this view's reference instead (cached PFM)
+  bool reference = false;      // render this view's reference instead (cached EXR)
   bool measure_error = false;  // measure the frame against its view's reference
 };
 

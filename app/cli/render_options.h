@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/tone_options.h"
 #include "tracer/render/render_settings.h"
 
 namespace tracelab {
@@ -28,6 +29,7 @@ struct RenderOptions {
   std::vector<std::string> lights;  // "x,y,z[,intensity]"
   std::string view_file;            // --view-file: named views (app/io/view_file.h)
   std::string view;                 // --view: one of them, or a built-in, as the camera
+  ToneOptions tone;                 // --exposure, --tonemap, --gamma: add_tone_options
   tracer::RenderSettings settings;
 };
 

@@ -70,6 +70,7 @@ CLI::App* add_view_command(CLI::App& app, ViewCommand& command) {
       "view",
       "Open the interactive viewer (the default command; renders a PNG when there is no display)");
   add_render_options(*sub, command.options, OptionSet::render);
+  add_tone_options(*sub, command.options.tone);
   // The shared options give render's fixed size as the default; here the
   // image follows the window unless a size is given.
   const tracer::RenderSettings defaults;
@@ -149,6 +150,7 @@ int run_view_command(ViewCommand& command) {
   window.accumulate = command.accumulate;
   window.screenshot = command.screenshot;
   window.window_shot = command.window_shot;
+  window.tone = resolve_tone(command.options.tone);
   const tracer::RenderSettings settings = resolve_settings(command.options);
   // A fixed size is known now: a pixel outside it fails before any window.
   if (window.inspect && command.fixed_resolution)

@@ -1,11 +1,16 @@
 #include "app/display/compare_display.h"
 
+#include "app/display/toned_frame.h"
+
 namespace tracelab::display {
 
-void CompareDisplay::upload(const ViewerSession& session) {
-  if (!comparison.update(session) || !comparison.comparable()) return;
+void CompareDisplay::upload(const ViewerSession& session, const tracer::ToneMapping& tone) {
+  const bool changed = comparison.update(session);
+  if (!comparison.comparable() || (!changed && tone == b_tone_)) return;
+  b_tone_ = tone;
   const tracer::Image& b = comparison.b_image();
-  b_.upload_colour(b, 0, b.height);
+  b_.upload_colour(tone_map_bytes(b, tone), 0, b.height);
+  if (!changed) return;
   const tracer::Image& colours = comparison.difference_colours();
   difference_.upload_colour(colours, 0, colours.height);
 }
@@ -20,7 +25,7 @@ bool CompareDisplay::draw_image(const ImagePass& pass, const FrameTexture& a,
     case CompareMode::off:
       return false;
     case CompareMode::split:
-      pass.draw_split(a, b_, split_pixel(comparison.split, rect), rect, window_height, settings);
+      pass.draw_split(a, b_, split_pixel(comparison.split, rect), rect, window_height);
       return true;
     case CompareMode::toggle:
       if (!comparison.showing_b) return false;

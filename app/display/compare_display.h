@@ -19,8 +19,9 @@ class CompareDisplay {
   FrameComparison comparison;
 
   // After the session's update: brings the comparison up to date and
-  // uploads B and the difference when they changed.
-  void upload(const ViewerSession& session);
+  // uploads B (tone mapped from its bytes, toned_frame.h) and the difference
+  // when they or the tone changed.
+  void upload(const ViewerSession& session, const tracer::ToneMapping& tone);
   // Draws the pair into rect in the comparison's mode. False when the
   // caller should draw A as always: comparison off, the heat map on, the
   // pair not comparable, or toggle showing A.
@@ -30,6 +31,7 @@ class CompareDisplay {
  private:
   FrameTexture b_;
   FrameTexture difference_;
+  tracer::ToneMapping b_tone_;  // of B's texture
 };
 
 // The divider of a split at `split` (share of the width), in pixels from rect's left.

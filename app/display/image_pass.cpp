@@ -14,9 +14,6 @@ ImagePass::ImagePass()
       u_rect_(program_.uniform("u_rect")),
       u_texture_size_(program_.uniform("u_texture_size")),
       u_mode_(program_.uniform("u_mode")),
-      u_identity_(program_.uniform("u_identity")),
-      u_exposure_scale_(program_.uniform("u_exposure_scale")),
-      u_inverse_gamma_(program_.uniform("u_inverse_gamma")),
       u_cost_log_max_(program_.uniform("u_cost_log_max")),
       u_second_(program_.uniform("u_second")),
       u_split_x_(program_.uniform("u_split_x")) {
@@ -28,19 +25,17 @@ ImagePass::~ImagePass() { glDeleteVertexArrays(1, &empty_vertex_array_); }
 void ImagePass::draw(const FrameTexture& texture, const ScreenRect& rect, int window_height,
                      const DisplaySettings& settings, uint32_t max_cost) const {
   draw_mode(settings.heat_map ? Mode::heat_map : Mode::colour, texture, texture.colour(), 0, rect,
-            window_height, settings, max_cost);
+            window_height, max_cost);
 }
 
 void ImagePass::draw_split(const FrameTexture& left, const FrameTexture& right, int split_x,
-                           const ScreenRect& rect, int window_height,
-                           const DisplaySettings& settings) const {
+                           const ScreenRect& rect, int window_height) const {
   if (left.width() != right.width() || left.height() != right.height()) return;
-  draw_mode(Mode::split, left, right.colour(), split_x, rect, window_height, settings, 0);
+  draw_mode(Mode::split, left, right.colour(), split_x, rect, window_height, 0);
 }
 
 void ImagePass::draw_mode(Mode mode, const FrameTexture& texture, GLuint second, int split_x,
-                          const ScreenRect& rect, int window_height,
-                          const DisplaySettings& settings, uint32_t max_cost) const {
+                          const ScreenRect& rect, int window_height, uint32_t max_cost) const {
   if (texture.empty() || rect.width <= 0 || rect.height <= 0) return;
   const int bottom = window_height - rect.y - rect.height;  // GL counts rows from the bottom
   glViewport(rect.x, bottom, rect.width, rect.height);
@@ -62,9 +57,6 @@ void ImagePass::draw_mode(Mode mode, const FrameTexture& texture, GLuint second,
   glUniform4i(u_rect_, rect.x, bottom, rect.width, rect.height);
   glUniform2i(u_texture_size_, texture.width(), texture.height());
   glUniform1i(u_mode_, int(mode));
-  glUniform1i(u_identity_, settings.identity() ? 1 : 0);
-  glUniform1f(u_exposure_scale_, std::exp2(settings.exposure_stops));
-  glUniform1f(u_inverse_gamma_, 1.0f / std::max(settings.gamma, 0.1f));
   glUniform1f(u_cost_log_max_, std::max(1.0f, std::log2(1.0f + float(max_cost))));
   glBindVertexArray(empty_vertex_array_);
   glDrawArrays(GL_TRIANGLES, 0, 3);

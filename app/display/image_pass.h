@@ -22,20 +22,19 @@ class ImagePass {
   void draw(const FrameTexture& texture, const ScreenRect& rect, int window_height,
             const DisplaySettings& settings, uint32_t max_cost) const;
   // left's texels left of split_x (pixels from rect's left), right's from
-  // there on; both of one size, both through the colour transform.
+  // there on; both of one size, both shown as uploaded (tone mapped on the CPU).
   void draw_split(const FrameTexture& left, const FrameTexture& right, int split_x,
-                  const ScreenRect& rect, int window_height, const DisplaySettings& settings) const;
+                  const ScreenRect& rect, int window_height) const;
 
  private:
   enum class Mode { colour = 0, heat_map = 1, split = 2 };  // shaders/image.frag's u_mode
   void draw_mode(Mode mode, const FrameTexture& texture, GLuint second, int split_x,
-                 const ScreenRect& rect, int window_height, const DisplaySettings& settings,
-                 uint32_t max_cost) const;
+                 const ScreenRect& rect, int window_height, uint32_t max_cost) const;
 
   ShaderProgram program_;
   GLuint empty_vertex_array_ = 0;  // core profile draws need one bound, even without attributes
-  GLint u_image_, u_cost_, u_rect_, u_texture_size_, u_mode_, u_identity_, u_exposure_scale_,
-      u_inverse_gamma_, u_cost_log_max_, u_second_, u_split_x_;
+  GLint u_image_, u_cost_, u_rect_, u_texture_size_, u_mode_, u_cost_log_max_, u_second_,
+      u_split_x_;
 };
 
 }  // namespace tracelab::display

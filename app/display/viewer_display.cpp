@@ -61,9 +61,8 @@ std::optional<glm::mat4> frame_world_to_clip(const ViewerSession& session) {
 
 double ViewerDisplay::upload(const ViewerSession& session, const ViewerSession::Update& update) {
   const auto start = std::chrono::steady_clock::now();
-  const tracer::Image& image = session.shown_image();
   const tracer::TraversalImage& costs = session.shown_costs();
-  if (update.rows) texture_.upload_colour(image, update.rows->y0, update.rows->y1);
+  upload_colour(session, update);
   // The cost texture only while the heat map shows: it is twice the colour's size.
   if (settings.heat_map) {
     const bool whole = !uploaded_heat_ || uploaded_channel_ != settings.heat_channel;
@@ -81,8 +80,23 @@ double ViewerDisplay::upload(const ViewerSession& session, const ViewerSession::
   }
   const double upload_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  compare_.upload(session);  // its own work, not the frame's upload the panel times
+  compare_.upload(session, settings.tone);  // its own work, not the frame's upload the panel times
   return upload_ms;
+}
+
+void ViewerDisplay::upload_colour(const ViewerSession& session,
+                                  const ViewerSession::Update& update) {
+  const tracer::Image& image = session.shown_image();
+  std::optional<TonedFrame::Rows> rows;
+  if (update.rows) rows = TonedFrame::Rows{update.rows->y0, update.rows->y1};
+  if (settings.tone != uploaded_tone_) rows = TonedFrame::Rows{0, image.height};
+  uploaded_tone_ = settings.tone;
+  if (settings.tone.is_default()) {
+    if (rows) texture_.upload_colour(image, rows->y0, rows->y1);
+  } else if (const auto changed =
+                 toned_.update(image, session.shown_linear(), settings.tone, rows)) {
+    texture_.upload_colour(toned_.image(), changed->y0, changed->y1);
+  }
 }
 
 PanelActions ViewerDisplay::draw(ViewerSession& session, int width, int height,

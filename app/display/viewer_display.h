@@ -15,6 +15,7 @@
 #include "app/display/image_pass.h"
 #include "app/display/screen_rect.h"
 #include "app/display/see_why.h"
+#include "app/display/toned_frame.h"
 #include "app/display/viewer_panel.h"
 #include "app/viewer/viewer_session.h"
 
@@ -47,7 +48,11 @@ class ViewerDisplay {
   SeeWhy see_why;  // the inspector and the BVH overlay
 
  private:
+  // The shown image's bytes, tone mapped when settings.tone asks (toned_frame.h).
+  void upload_colour(const ViewerSession& session, const ViewerSession::Update& update);
   FrameTexture texture_;
+  TonedFrame toned_;
+  tracer::ToneMapping uploaded_tone_;  // of the colour texture
   ImagePass pass_;
   BoxOverlay box_overlay_;
   WindowLayout layout_;

@@ -15,6 +15,7 @@
 #include "app/display/inspector_panel.h"
 #include "app/display/lights_panel.h"
 #include "app/display/results_panel.h"
+#include "app/display/tone_panel.h"
 #include "app/display/views_panel.h"
 #include "app/viewer/plot_scale.h"
 #include "tracer/accel/octree_bvh.h"
@@ -386,12 +387,7 @@ void camera_section(ViewerSession& session, PanelActions& actions) {
 }
 
 void display_section(DisplaySettings& display, const ViewerSession& session) {
-  ImGui::SliderFloat("exposure", &display.exposure_stops, -4.0f, 4.0f, "%+.1f stops");
-  ImGui::SliderFloat("gamma", &display.gamma, 1.0f, 3.0f, "%.2f");
-  if (ImGui::Button("as traced")) {
-    display.exposure_stops = 0.0f;
-    display.gamma = kTracerGamma;
-  }
+  tone_controls(display.tone);
   ImGui::Checkbox("heat map: tests per pixel", &display.heat_map);
   ImGui::BeginDisabled(!display.heat_map);
   int channel = display.heat_channel == CostChannel::boxes ? 0 : 1;

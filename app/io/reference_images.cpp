@@ -10,6 +10,8 @@
 
 #include "tracer/base/error.h"
 #include "tracer/base/read_file.h"
+#include "tracer/image/exr_image.h"
+#include "tracer/image/image_format.h"
 #include "tracer/render/area_lights.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/sample_stream.h"
@@ -104,7 +106,13 @@ std::string reference_path(const std::string& scene_file, const tracer::RenderSe
   std::snprintf(name, sizeof name, "%016llx", static_cast<unsigned long long>(key.value()));
   const std::string stem = std::filesystem::path(scene_file).stem().string();
   return cache_directory() + "/references/" + stem + "-" + std::to_string(r.width) + "x" +
-         std::to_string(r.height) + "-" + name + ".pfm";
+         std::to_string(r.height) + "-" + name + ".exr";
+}
+
+std::string cached_reference_file(const std::string& path) {
+  if (tracer::is_regular_file(path)) return path;
+  const std::string pfm = std::filesystem::path(path).replace_extension(".pfm").string();
+  return tracer::is_regular_file(pfm) ? pfm : "";
 }
 
 bool usable_reference(const tracer::FloatImage& image, const tracer::RenderSettings& reference) {
@@ -121,17 +129,18 @@ Reference load_or_render_reference(const std::string& scene_file,
   const tracer::RenderSettings settings = reference_settings(view, *scene);
   Reference reference;
   reference.path = reference_path(scene_file, settings);
-  if (tracer::is_regular_file(reference.path)) {
+  if (const std::string file = cached_reference_file(reference.path); !file.empty()) {
     try {
-      reference.image = tracer::read_pfm(reference.path);
+      reference.image = tracer::read_float_image(file);
       if (usable_reference(reference.image, settings)) {
+        reference.path = file;
         reference.cached = true;
         return reference;
       }
       std::fprintf(stderr,
                    "tracelab: warning: %s: a cached reference of another size or with pixels "
                    "that are not finite and >= 0; rendering it again\n",
-                   reference.path.c_str());
+                   file.c_str());
     } catch (const tracer::InputError& e) {
       std::fprintf(stderr, "tracelab: warning: %s; rendering the reference again\n", e.what());
     }
@@ -157,7 +166,7 @@ Reference load_or_render_reference(const std::string& scene_file,
     if (error)
       throw tracer::OutputError(folder.string() +
                                 ": cannot create the cache folder: " + error.message());
-    tracer::write_pfm(reference.image, reference.path);
+    tracer::write_exr(reference.image, reference.path);
   } catch (const tracer::OutputError& e) {
     std::fprintf(stderr, "tracelab: warning: %s; the reference is not cached\n", e.what());
     reference.path.clear();

@@ -1,8 +1,9 @@
 #pragma once
 // Reference images: the same renderer, at settings beyond every knob, for a
 // scene and a view; the ground truth that errors are measured against.
-// Computed once, kept on disk as PFM (linear float) under the cache directory,
-// keyed by the scene file's bytes, the view, the lights and these settings.
+// Computed once, kept on disk as EXR (linear 32-bit float, lossless) under the
+// cache directory (a PFM cached before EXR is still read), keyed by the scene
+// file's bytes, the view, the lights and these settings.
 //
 // The reference settings (chosen so that a 256x192 reference of
 // CornellBox-Water takes about a minute on 2 cores, and its own noise sits
@@ -41,8 +42,12 @@ tracer::RenderSettings reference_settings(const tracer::RenderSettings& view,
 
 // $TRACELAB_CACHE_DIR, else $XDG_CACHE_HOME/tracelab, else ~/.cache/tracelab.
 std::string cache_directory();
-// Where the reference for this scene file and these settings lives.
+// Where the reference for this scene file and these settings lives (.exr).
 std::string reference_path(const std::string& scene_file, const tracer::RenderSettings& reference);
+// The file the cache holds for reference_path `path`: the EXR, else the PFM
+// an older tracelab cached under the same name; empty when neither is a
+// regular file.
+std::string cached_reference_file(const std::string& path);
 
 struct Reference {
   tracer::FloatImage image;

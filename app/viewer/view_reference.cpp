@@ -7,6 +7,7 @@
 #include "tracer/base/error.h"
 #include "tracer/base/read_file.h"
 #include "tracer/image/float_image.h"
+#include "tracer/image/image_format.h"
 
 namespace tracelab {
 
@@ -69,13 +70,13 @@ bool ViewReference::update(std::shared_ptr<const tracer::Scene> scene,
     cached_image_.reset();
     reference_ = reference_settings(settings, *scene_);
     // The CLI's cache is keyed by the scene file's bytes: hashing a large
-    // OBJ and reading a PFM must not stall the UI thread.
+    // OBJ and reading an EXR must not stall the UI thread.
     cache_lookup_ = std::async(std::launch::async, [scene_file, reference = reference_] {
       std::optional<tracer::FloatImage> image;
       try {
-        const std::string path = reference_path(scene_file, reference);
-        if (tracer::is_regular_file(path)) {
-          tracer::FloatImage read = tracer::read_pfm(path);
+        const std::string path = cached_reference_file(reference_path(scene_file, reference));
+        if (!path.empty()) {
+          tracer::FloatImage read = tracer::read_float_image(path);
           if (usable_reference(read, reference)) image = std::move(read);
         }
       } catch (const tracer::InputError&) {

@@ -240,6 +240,7 @@ ViewerSession::Update ViewerSession::update(int area_width, int area_height, dou
   // A later pass's rows stay off screen: the mean replaces the image when the pass completes.
   if (request_.pass == 0)
     if (auto rows = background_.take_finished_rows(shown_, shown_costs_)) {
+      shown_linear_current_ = false;
       if (u.rows) {
         u.rows->y0 = std::min(u.rows->y0, rows->y0);
         u.rows->y1 = std::max(u.rows->y1, rows->y1);
@@ -271,6 +272,8 @@ void ViewerSession::frame_finished(tracer::BackgroundRenderer::FinishedFrame fra
   if (frame.settings.pass == 0) {
     // The whole frame, in case rows of it went by while a request changed.
     shown_ = frame.image;
+    shown_linear_ = frame.linear;
+    shown_linear_current_ = true;
     shown_costs_ = frame.costs;
     u.rows = tracer::BackgroundRenderer::RowSpan{0, shown_.height, true};
     if (previewing_) return;
@@ -295,6 +298,8 @@ void ViewerSession::frame_finished(tracer::BackgroundRenderer::FinishedFrame fra
   accumulated_stats_.traversal.triangles_tested += frame.stats.traversal.triangles_tested;
   ++accumulated_stats_passes_;
   accumulator_.encode(shown_);
+  shown_linear_ = accumulator_.mean();
+  shown_linear_current_ = true;
   u.rows = tracer::BackgroundRenderer::RowSpan{0, shown_.height, false};
   // The accumulated state as points too, at 2, 4, 8, ... passes and the last.
   const int k = accumulator_.passes();
@@ -363,6 +368,11 @@ void ViewerSession::update_reference(double now, Update& u) {
 }
 
 std::string ViewerSession::screenshot_stamp() { return local_time_stamp(); }
+
+tracer::Image ViewerSession::screenshot_image(const tracer::ToneMapping& tone) const {
+  if (tone.is_default()) return screenshot_image();
+  return tracer::tone_map(passes() > 1 ? shown_linear_ : last_complete_->linear, tone);
+}
 
 std::string ViewerSession::screenshot_name(const std::string& suffix,
                                            const std::string& stamp) const {

@@ -16,6 +16,7 @@
 #include "app/viewer/view_bookmarks.h"
 #include "app/viewer/view_reference.h"
 #include "tracer/image/image.h"
+#include "tracer/image/tone_mapping.h"
 #include "tracer/render/background_renderer.h"
 #include "tracer/render/progressive_accumulator.h"
 #include "tracer/render/render_settings.h"
@@ -136,6 +137,15 @@ class ViewerSession {
   const tracer::Image& screenshot_image() const {
     return passes() > 1 ? shown_ : last_complete_->image;
   }
+  // The same image as the display shows it with `tone`: tone mapped from its
+  // linear radiance (the bytes above with the default settings).
+  tracer::Image screenshot_image(const tracer::ToneMapping& tone) const;
+  // The linear radiance of shown_image() when it is a whole frame (a pass 0
+  // that completed, or the mean of the passes); nullptr while rows of a frame
+  // in flight are on screen, which have only their bytes.
+  const tracer::FloatImage* shown_linear() const {
+    return shown_linear_current_ ? &shown_linear_ : nullptr;
+  }
   const std::string& render_error() const { return render_error_; }
   const std::deque<FrameTimes>& history() const { return history_; }
   // The statistics of the passes in last_complete()'s configuration, summed
@@ -242,6 +252,8 @@ class ViewerSession {
   double pending_upload_ms_ = 0.0;
 
   tracer::Image shown_;
+  tracer::FloatImage shown_linear_;  // shown_'s radiance, when shown_linear_current_
+  bool shown_linear_current_ = false;
   tracer::TraversalImage shown_costs_;
   std::optional<tracer::BackgroundRenderer::FinishedFrame> last_complete_;
   std::string render_error_;

@@ -240,6 +240,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
   display::ViewerDisplay viewer;
   viewer.comparison().mode = options.compare;
   viewer.comparison().showing_b = options.compare_showing_b;
+  viewer.settings.tone = options.tone;
   if (options.overlay_depth) {
     viewer.see_why.overlay.boxes = true;
     viewer.see_why.overlay.min_depth = options.overlay_depth->first;
@@ -302,7 +303,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
       screenshot_pending = false;
       status.screenshot_message.clear();
       const std::string stamp = ViewerSession::screenshot_stamp();
-      save_png(session.screenshot_image(), session.screenshot_name("", stamp),
+      save_png(session.screenshot_image(viewer.settings.tone), session.screenshot_name("", stamp),
                status.screenshot_message);
       window_shot_pending = true;
       window_shot_path = session.screenshot_name("-window", stamp);
@@ -375,7 +376,7 @@ int run_viewer_window(ViewerSession& session, const WindowOptions& options) {
     if (scripted_done) {
       std::string message;
       if (!options.screenshot.empty())
-        save_png(session.screenshot_image(), options.screenshot, message);
+        save_png(session.screenshot_image(viewer.settings.tone), options.screenshot, message);
       if (!options.window_shot.empty())
         save_png(display::read_back_buffer(width, height), options.window_shot, message);
       const tracer::FrameStats& stats = session.last_complete()->stats;

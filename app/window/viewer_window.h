@@ -30,6 +30,8 @@ struct WindowOptions {
   std::optional<std::pair<int, int>> inspect;
   // The BVH overlay on from the start, with this depth range (--overlay-depth).
   std::optional<std::pair<int, int>> overlay_depth;
+  // The display's tone mapping from the start (--exposure, --tonemap, --gamma).
+  tracer::ToneMapping tone;
 };
 
 // Why a window could not open ("" when it can): no display, no GL 3.3.

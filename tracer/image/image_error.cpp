@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "tracer/base/error.h"
+#include "tracer/image/image_format.h"
 
 namespace tracer {
 
@@ -28,8 +29,7 @@ DisplayImage to_display(const FloatImage& image) {
 }
 
 DisplayImage load_display_image(const std::string& path) {
-  const std::string extension = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-  if (extension == ".pfm" || extension == ".PFM") return to_display(read_pfm(path));
+  if (holds_float_image(image_format_of(path))) return to_display(read_float_image(path));
   return to_display(read_png(path));
 }
 

@@ -20,7 +20,8 @@ struct DisplayImage {
 
 DisplayImage to_display(const Image& image);       // bytes / 255
 DisplayImage to_display(const FloatImage& image);  // clamp, then gamma 1/2.2, no rounding
-// A .png or .pfm file; throws InputError naming the path.
+// A .exr or .pfm file (by image_format_of), else a PNG; throws InputError
+// naming the path.
 DisplayImage load_display_image(const std::string& path);
 
 struct ImageError {

@@ -78,6 +78,16 @@ struct ExrClaims {
   size_t header_end = 0;  // where the offset table starts
 };
 
+// Text from the file (a name, or the library's message quoting one) as a
+// message may show it: printable ASCII, at most `most` characters, so a
+// hostile file's bytes never reach the terminal.
+std::string printable(const std::string& text, size_t most) {
+  std::string shown;
+  for (char c : text.substr(0, most)) shown += c >= ' ' && c <= '~' ? c : '?';
+  return text.size() > most ? shown + "..." : shown;
+}
+std::string shown_name(const std::string& name) { return "'" + printable(name, 40) + "'"; }
+
 class HeaderReader {
  public:
   HeaderReader(const std::string& bytes, const std::string& path) : bytes_(bytes), path_(path) {}
@@ -118,8 +128,9 @@ void read_channels(HeaderReader& in, size_t end, ExrClaims& claims) {
     const int32_t type = in.int32(end);
     in.at_ += 4;  // pLinear and three reserved bytes
     const int32_t x_sampling = in.int32(end), y_sampling = in.int32(end);
-    if (type < 0 || type > 2) in.fail("channel " + name + " has an unknown pixel type");
-    if (x_sampling != 1 || y_sampling != 1) in.fail("channel " + name + " is subsampled");
+    if (type < 0 || type > 2) in.fail("channel " + shown_name(name) + " has an unknown pixel type");
+    if (x_sampling != 1 || y_sampling != 1)
+      in.fail("channel " + shown_name(name) + " is subsampled");
     claims.bytes_per_pixel += type == 1 ? 2 : 4;  // half, else uint or float
     claims.red |= name == "R";
     claims.green |= name == "G";
@@ -147,7 +158,7 @@ ExrClaims read_claims(const std::string& bytes, const std::string& path) {
     const std::string type = in.text(bytes.size());
     const int32_t size = in.int32(bytes.size());
     if (size < 0 || size_t(size) > bytes.size() - in.at_)
-      in.fail("attribute " + name + " claims " + std::to_string(size) +
+      in.fail("attribute " + shown_name(name) + " claims " + std::to_string(size) +
               " bytes, past the end of the file");
     const size_t end = in.at_ + size_t(size);
     if (name == "dataWindow" && type == "box2i" && size == 16) {
@@ -251,7 +262,7 @@ FloatImage decode_exr(const std::string& bytes, const std::string& path) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw InputError(path + ": not a readable EXR: " + e.what());
+    throw InputError(path + ": not a readable EXR: " + printable(e.what(), 200));
   }
 }
 

@@ -236,11 +236,17 @@ ViewerSession::Update ViewerSession::update(int area_width, int area_height, dou
     configuration_generation_ = request_generation_;
   }
 
+  const bool had_linear = shown_linear_current_;
+  shown_linear_current_ = false;  // frame_finished sets it again for a whole frame
   if (auto frame = background_.take_finished_frame()) frame_finished(std::move(*frame), now, u);
+  const bool completed_now = shown_linear_current_;
+  shown_linear_current_ = shown_linear_current_ || had_linear;
   // A later pass's rows stay off screen: the mean replaces the image when the pass completes.
   if (request_.pass == 0)
     if (auto rows = background_.take_finished_rows(shown_, shown_costs_)) {
-      shown_linear_current_ = false;
+      // Rows of a frame in flight have only their bytes; the last rows of
+      // the frame that completed just now are already its image.
+      if (!completed_now) shown_linear_current_ = false;
       if (u.rows) {
         u.rows->y0 = std::min(u.rows->y0, rows->y0);
         u.rows->y1 = std::max(u.rows->y1, rows->y1);

@@ -221,6 +221,31 @@ TEST_F(OsmesaDisplay, ImageAreaHoldsTheTracersFrameAndThePanelHoldsText) {
   window_->dump("osmesa-display");
 }
 
+// The CPU side of the display's tone mapping (no GL): rows of a frame in
+// flight are mapped from their bytes, a whole frame from its radiance, and a
+// new tone maps everything again.
+TEST(TonedFrame, RowsFromBytesUntilTheFrameHasItsRadiance) {
+  tracer::FloatImage linear(4, 3);
+  for (size_t i = 0; i < linear.rgb.size(); ++i) linear.rgb[i] = glm::vec3(0.07f * float(i));
+  const tracer::Image traced = tracer::tone_map(linear, {});
+  const tracer::ToneMapping tone{1.0f, tracer::ToneCurve::filmic, 2.2f};
+  display::TonedFrame toned;
+  auto rows = toned.update(traced, nullptr, tone, display::TonedFrame::Rows{1, 2});
+  ASSERT_TRUE(rows.has_value());
+  EXPECT_EQ(rows->y0, 0) << "the first call maps the whole frame";
+  EXPECT_EQ(rows->y1, 3);
+  EXPECT_EQ(toned.image(), display::tone_map_bytes(traced, tone));
+  rows = toned.update(traced, &linear, tone, display::TonedFrame::Rows{0, 3});
+  EXPECT_EQ(toned.image(), tracer::tone_map(linear, tone));
+  EXPECT_NE(toned.image(), display::tone_map_bytes(traced, tone)) << "bytes lose precision";
+  EXPECT_FALSE(toned.update(traced, &linear, tone, std::nullopt).has_value());
+  const tracer::ToneMapping darker{-1.0f, tracer::ToneCurve::none, 2.2f};
+  rows = toned.update(traced, &linear, darker, std::nullopt);
+  ASSERT_TRUE(rows.has_value());
+  EXPECT_EQ(toned.image(), tracer::tone_map(linear, darker));
+  EXPECT_EQ(display::tone_map_bytes(traced, {}), traced);
+}
+
 // The screen shows the frame's radiance tone mapped on the CPU: the bytes
 // `render --exposure 1 --tonemap filmic --gamma 1.8` writes (tone_map of the
 // same linear image), and what a screenshot saves; back to the traced bytes

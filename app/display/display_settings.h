@@ -3,8 +3,6 @@
 // (exposure, curve, gamma: tracer/image/tone_mapping.h, mapped on the CPU by
 // toned_frame.h, the same bytes `render` writes with the same flags) and the
 // heat map. The shader in shaders/image.frag shows the mapped bytes as they are.
-#include <cstdint>
-
 #include "app/display/frame_texture.h"
 #include "tracer/image/tone_mapping.h"
 
@@ -14,9 +12,6 @@ struct DisplaySettings {
   tracer::ToneMapping tone;  // the default: the bytes as traced
   bool heat_map = false;     // show traversal cost instead of colour
   CostChannel heat_channel = CostChannel::triangles;
-
-  // The bytes are shown as traced.
-  bool identity() const { return tone.is_default(); }
 };
 
 }  // namespace tracelab::display

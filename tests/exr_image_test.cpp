@@ -199,6 +199,10 @@ TEST(ExrImage, HugeDimensionsAreRefusedBeforeAllocating) {
   std::string big = header(rgb_header(16000, 16000));
   big += std::string(16000 * 8, '\0');  // an offset table that is there
   EXPECT_NE(refusal(big).find("more than its"), std::string::npos) << refusal(big);
+  // Uncompressed pixels are the file's bytes: 300 x 300 of float RGB needs
+  // a megabyte, not a few kilobytes.
+  std::string raw = header(rgb_header(300, 300)) + std::string(300 * 8 + 4096, '\0');
+  EXPECT_NE(refusal(raw).find("more than its"), std::string::npos) << refusal(raw);
 }
 
 TEST(ExrImage, LyingHeadersAreRefused) {

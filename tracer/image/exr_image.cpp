@@ -65,10 +65,14 @@ class MemoryOutput : public Imf::OStream {
 // compresses together (the file's offset table has one entry per such chunk).
 constexpr int kLinesPerChunk[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};
 constexpr int kCompressions = int(std::size(kLinesPerChunk));
-// Deflate's best case (as tracer/image/image.cpp's PNG bound); the other
-// lossless compressions give less, so a header claiming more decoded bytes
-// than this times the file's size is lying.
-constexpr double kMaxCompressionRatio = 1032.0;
+// The most decoded bytes each compression can give per byte of the file, so
+// that a header claiming more pixels than the file can hold is refused
+// before anything is allocated: none 1 (the pixels are the bytes); RLE 64
+// (a run of 128 in 2 bytes); the rest deflate's best case, about 1032 (as
+// tracer/image/image.cpp's PNG bound; a PIZ or DWA file of one flat colour
+// might compress further and would be refused).
+constexpr double kMaxCompressionRatio[] = {1, 64, 1032, 1032, 1032, 1032, 1032, 1032, 1032, 1032};
+static_assert(std::size(kMaxCompressionRatio) == std::size(kLinesPerChunk));
 
 struct ExrClaims {
   int64_t width = 0, height = 0;
@@ -188,7 +192,7 @@ ExrClaims read_claims(const std::string& bytes, const std::string& path) {
   if (int64_t(bytes.size() - claims.header_end) < chunks * 8)
     in.fail("the file ends inside its offset table");
   const double decoded = double(claims.width) * double(claims.height) * claims.bytes_per_pixel;
-  if (decoded > double(bytes.size()) * kMaxCompressionRatio)
+  if (decoded > double(bytes.size()) * kMaxCompressionRatio[claims.compression])
     in.fail("it claims " + std::to_string(claims.width) + "x" + std::to_string(claims.height) +
             " pixels, more than its " + std::to_string(bytes.size()) + " bytes can hold");
   return claims;

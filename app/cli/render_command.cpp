@@ -4,15 +4,14 @@
 #include <iostream>
 #include <optional>
 
-#include "app/cli/frame_output.h"
 #include "app/cli/render_options.h"
 #include "app/distributed/distributed_reference.h"
 #include "app/distributed/distributed_render.h"
 #include "app/distributed/row_bands.h"
+#include "app/io/frame_image_file.h"
 #include "app/io/reference_images.h"
 #include "app/io/scene_files.h"
 #include "app/io/stats_json.h"
-#include "tracer/image/display_encoding.h"
 #include "tracer/image/image_error.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
@@ -33,15 +32,17 @@ void print_processes(const ProcessGroup& group, double place_ms, double wait_ms)
 CLI::App* add_render_command(CLI::App& app, RenderCommand& command) {
   CLI::App* sub = app.add_subcommand("render", "Render one frame to a PNG and print its stats");
   add_render_options(*sub, command.options, OptionSet::render);
+  add_tone_options(*sub, command.options.tone);
   sub->add_option("-o,--output", command.output,
-                  "PNG to write (.pfm: the linear float frame as PFM); under mpirun, the ranks "
-                  "render interleaved rows and rank 0 writes the one-process frame")
+                  "PNG to write (.exr or .pfm: the linear float image, before tone "
+                  "mapping); under mpirun, the ranks render interleaved rows and rank 0 "
+                  "writes the one-process frame")
       ->capture_default_str();
   sub->add_option("--stats", command.stats_path, "Write the frame's stats as JSON here");
   sub->add_flag("--reference", command.reference,
                 "Render this view's reference (256 spp, depth 16, robust offsets, in the "
                 "frame's light model: point lights, or 16 area-light samples with "
-                "--light-samples > 0), cached as PFM; -o gets its PNG");
+                "--light-samples > 0), cached as EXR; -o gets its PNG (or EXR)");
   sub->add_flag("--error", command.measure_error,
                 "Measure the frame against its view's reference in its light model (rendered "
                 "once, then cached)");
@@ -50,6 +51,7 @@ CLI::App* add_render_command(CLI::App& app, RenderCommand& command) {
 
 int run_render_command(const RenderCommand& command) {
   const tracer::RenderSettings view = resolve_settings(command.options);
+  const tracer::ToneMapping tone = resolve_tone(command.options.tone);
   const std::string scene_file =
       command.options.scene.empty() ? default_scene_path() : command.options.scene;
   const auto scene = load_scene(scene_file);
@@ -62,7 +64,7 @@ int run_render_command(const RenderCommand& command) {
       return 0;
     }
     const Reference& reference = distributed.reference;
-    write_frame(reference.image, encode_frame(reference.image), command.output);
+    write_frame_image(command.output, reference.image, nullptr, tone);
     if (reference.cached)
       std::printf("reference  cached: %s\n", reference.path.c_str());
     else
@@ -89,7 +91,7 @@ int run_render_command(const RenderCommand& command) {
     group->finish();
     return 0;
   }
-  write_frame(distributed.linear, distributed.image, command.output);
+  write_frame_image(command.output, distributed.linear, &distributed.image, tone);
 
   const tracer::StagePreset* stage = tracer::stage_of(settings);
   const tracer::AccelStats& a = frame.accel;

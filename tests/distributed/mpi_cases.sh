@@ -44,7 +44,7 @@ rank_pid() {
 
 case "$case_name" in
 render_parity)
-  # One process without mpirun, then 1, 2 and 3 ranks: the same PNG and PFM bytes.
+  # One process without mpirun, then 1, 2 and 3 ranks: the same PNG, PFM and EXR bytes.
   variants=("--width 64 --height 48"
             "--width 64 --height 45 --stage wide --spp 2"
             "--width 64 --height 48 --spp 3 --light-samples 2 --bounces 3")
@@ -53,38 +53,43 @@ render_parity)
     "$exe" render "$scene" $v -o "$work/one.png" >/dev/null
     # shellcheck disable=SC2086
     "$exe" render "$scene" $v -o "$work/one.pfm" >/dev/null
+    # shellcheck disable=SC2086
+    "$exe" render "$scene" $v -o "$work/one.exr" >/dev/null
     for n in 1 2 3; do
       # shellcheck disable=SC2086
       run_np "$n" render "$scene" $v -o "$work/np$n.png" > "$work/out.txt"
       # shellcheck disable=SC2086
       run_np "$n" render "$scene" $v -o "$work/np$n.pfm" >/dev/null
+      # shellcheck disable=SC2086
+      run_np "$n" render "$scene" $v -o "$work/np$n.exr" >/dev/null
       cmp "$work/one.png" "$work/np$n.png" || fail "$v: PNG of -np $n differs from one process"
       cmp "$work/one.pfm" "$work/np$n.pfm" || fail "$v: PFM of -np $n differs from one process"
+      cmp "$work/one.exr" "$work/np$n.exr" || fail "$v: EXR of -np $n differs from one process"
       if [ "$n" -gt 1 ]; then
         grep -q "^processes  $n " "$work/out.txt" || fail "-np $n: no processes line"
       fi
     done
-    echo "ok: $v: -np 1, 2, 3 equal one process (PNG and PFM)"
+    echo "ok: $v: -np 1, 2, 3 equal one process (PNG, PFM and EXR)"
   done
   ;;
 reference_parity)
-  # The reference's PFM cache file and its PNG, one process against 3 ranks.
+  # The reference's EXR cache file and its PNG, one process against 3 ranks.
   flags=(--width 32 --height 24 --light-samples 1)
   TRACELAB_CACHE_DIR="$work/one" "$exe" render "$scene" "${flags[@]}" --reference \
     -o "$work/one.png" >/dev/null
   TRACELAB_CACHE_DIR="$work/three" run_np 3 render "$scene" "${flags[@]}" --reference \
     -o "$work/three.png" > "$work/out.txt"
-  one=$(find "$work/one" -name '*.pfm'); three=$(find "$work/three" -name '*.pfm')
+  one=$(find "$work/one" -name '*.exr'); three=$(find "$work/three" -name '*.exr')
   [ -n "$one" ] && [ -n "$three" ] || fail "no cached reference"
   [ "$(basename "$one")" = "$(basename "$three")" ] || fail "different cache keys"
-  cmp "$one" "$three" || fail "the reference PFM of -np 3 differs from one process"
+  cmp "$one" "$three" || fail "the reference EXR of -np 3 differs from one process"
   cmp "$work/one.png" "$work/three.png" || fail "the reference PNG of -np 3 differs"
   # Cached now: all ranks agree to read it, and the PNG is the same again.
   TRACELAB_CACHE_DIR="$work/three" run_np 3 render "$scene" "${flags[@]}" --reference \
     -o "$work/again.png" > "$work/out.txt"
   grep -q "reference  cached" "$work/out.txt" || fail "the second run did not read the cache"
   cmp "$work/one.png" "$work/again.png" || fail "the cached reference PNG differs"
-  echo "ok: reference of -np 3 equals one process (PFM cache file and PNG)"
+  echo "ok: reference of -np 3 equals one process (EXR cache file and PNG)"
   ;;
 sweep_rerun)
   cat > "$work/jobs.sweep" <<JOBS

@@ -2,6 +2,8 @@
 # Builds the libFuzzer harnesses in tests/fuzz/ with clang (ASan + UBSan) and
 # runs each for a bounded time on its corpus (tests/fuzz/corpus/<name>/):
 #   scripts/fuzz.sh [SECONDS_EACH]        (default 60)
+# The glTF and PLY readers' harnesses run for 3/4 of SECONDS_EACH (45 s of
+# 60), so the two of them add 90 s to CI, not 120.
 # A crash leaves crash-* in build-fuzz/ and exits non-zero; turn it into a
 # named regression test (tests/obj_loader_test.cpp, tests/image_error_test.cpp)
 # and add the input to the corpus.
@@ -18,22 +20,30 @@ common=("$root"/tracer/base/read_file.cpp "$root"/tracer/base/atomic_file.cpp)
 build() {  # name, sources...
   local name="$1"; shift
   echo "fuzz: building $name"
-  "$cxx" "${flags[@]}" "$@" "${common[@]}" -ltinyobjloader -lstb -o "$out/$name"
+  "$cxx" "${flags[@]}" "$@" "${common[@]}" -ltinyobjloader -lstb -ltinygltf -lassimp \
+    -o "$out/$name"
 }
 build obj_loader_fuzzer "$root"/tests/fuzz/obj_loader_fuzzer.cpp \
   "$root"/tracer/scene/obj_loader.cpp "$root"/tracer/scene/polygon_triangulation.cpp \
   "$root"/tracer/scene/scene.cpp
+scene=("$root"/tracer/scene/polygon_triangulation.cpp "$root"/tracer/scene/scene.cpp)
+build gltf_loader_fuzzer "$root"/tests/fuzz/gltf_loader_fuzzer.cpp \
+  "$root"/tracer/scene/gltf_loader.cpp "${scene[@]}" "$root"/tracer/geometry/camera.cpp
+build ply_loader_fuzzer "$root"/tests/fuzz/ply_loader_fuzzer.cpp \
+  "$root"/tracer/scene/ply_loader.cpp "${scene[@]}"
 build image_reader_fuzzer "$root"/tests/fuzz/image_reader_fuzzer.cpp \
   "$root"/tracer/image/image.cpp "$root"/tracer/image/float_image.cpp
 
 status=0
-for name in obj_loader_fuzzer image_reader_fuzzer; do
+for name in obj_loader_fuzzer image_reader_fuzzer gltf_loader_fuzzer ply_loader_fuzzer; do
+  time_each="$seconds"
+  case "$name" in gltf_loader_fuzzer|ply_loader_fuzzer) time_each=$((seconds * 3 / 4)) ;; esac
   corpus="$root/tests/fuzz/corpus/${name%_fuzzer}"
   work="$out/corpus-${name%_fuzzer}"
   mkdir -p "$work"
-  echo "fuzz: $name for $seconds s (corpus $corpus)"
+  echo "fuzz: $name for $time_each s (corpus $corpus)"
   # -rss_limit_mb: an input that makes the reader allocate gigabytes is a bug.
-  if ! (cd "$out" && "./$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if ! (cd "$out" && "./$name" -max_total_time="$time_each" -timeout=10 -rss_limit_mb=2048 \
         -max_len=65536 -print_final_stats=1 "$work" "$corpus" 2>&1 | tail -n 12); then
     status=1
   fi

@@ -27,6 +27,7 @@ add_executable(tracelab_tests
   box_lanes_test.cpp
   display_encoding_test.cpp
   distinct_triangles_test.cpp
+  gltf_loader_test.cpp
   hostile_rays_test.cpp
   image_error_test.cpp
   inspect_test.cpp
@@ -34,9 +35,11 @@ add_executable(tracelab_tests
   obj_line_forms_test.cpp
   obj_loader_test.cpp
   octree_test.cpp
+  ply_loader_test.cpp
   progressive_accumulator_test.cpp
   sah_bvh_test.cpp
   sampling_test.cpp
+  scene_formats_test.cpp
   settings_test.cpp
   stage_parity_test.cpp
   triangle_box_overlap_test.cpp
@@ -69,6 +72,9 @@ gtest_discover_tests(tracelab_thread_tests DISCOVERY_TIMEOUT 60)
 # The layers: no file includes a layer above or beside its own, and the
 # tracer includes no GL, window, ImGui or MPI header.
 find_package(Python3 COMPONENTS Interpreter)
+# scene_formats_test runs scripts/write_scene_formats.py with it.
+set_source_files_properties(scene_formats_test.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TRACELAB_PYTHON=\"${Python3_EXECUTABLE}\";TRACELAB_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 if(Python3_FOUND)
   add_test(NAME Layers.IncludeOnlyTheirOwnAndLowerLayers
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "tracer/render/renderer.h"
-#include "tracer/scene/obj_loader.h"
+#include "tracer/scene/scene_reader.h"
 
 namespace tracer::tests {
 
@@ -29,7 +29,8 @@ bool shared_scene_exists(const std::string& name) {
 
 LoadedScene load_with_warnings(const std::string& path) {
   std::vector<std::string> warnings;
-  Scene scene = load_obj(path, [&](const std::string& warning) { warnings.push_back(warning); });
+  Scene scene =
+      load_scene_file(path, [&](const std::string& warning) { warnings.push_back(warning); });
   return {std::move(scene), std::move(warnings)};
 }
 

@@ -30,10 +30,14 @@ tracelab_layer(tracer_scene tracer/scene
   scene/automatic_view.cpp
   scene/distinct_triangles.cpp
   scene/generated_sphere.cpp
+  scene/gltf_loader.cpp
   scene/obj_loader.cpp
+  scene/ply_loader.cpp
   scene/polygon_triangulation.cpp
-  scene/scene.cpp)
-target_link_libraries(tracer_scene PUBLIC tracer_geometry PRIVATE tinyobjloader::tinyobjloader)
+  scene/scene.cpp
+  scene/scene_reader.cpp)
+target_link_libraries(tracer_scene PUBLIC tracer_geometry
+  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF assimp::assimp)
 
 tracelab_layer(tracer_schedule tracer/schedule
   schedule/executor.cpp

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "tracer/scene/obj_loader.h"
+#include "tracer/scene/scene_reader.h"
 
 #ifndef TRACELAB_SOURCE_SCENES
 #define TRACELAB_SOURCE_SCENES "scenes"
@@ -30,7 +30,7 @@ std::string shared_scenes_dir() { return TRACELAB_SHARED_SCENES; }
 
 std::shared_ptr<const tracer::Scene> load_scene(const std::string& path) {
   const std::string file = path.empty() ? default_scene_path() : path;
-  return std::make_shared<const tracer::Scene>(tracer::load_obj(
+  return std::make_shared<const tracer::Scene>(tracer::load_scene_file(
       file,
       [](const std::string& warning) { std::cerr << "tracelab: warning: " << warning << "\n"; }));
 }

@@ -10,7 +10,7 @@
 #include "tracer/base/error.h"
 #include "tracer/geometry/camera.h"
 #include "tracer/render/stage_table.h"
-#include "tracer/scene/obj_loader.h"
+#include "tracer/scene/scene_reader.h"
 
 namespace tracelab {
 namespace {
@@ -82,7 +82,7 @@ void ViewerSession::open_scene(const std::string& path) {
   scene_message_ = "loading " + loading_path_ + " ...";
   loading_ = std::async(std::launch::async, [file = loading_path_] {
     LoadedScene loaded;
-    loaded.scene = std::make_shared<const tracer::Scene>(tracer::load_obj(
+    loaded.scene = std::make_shared<const tracer::Scene>(tracer::load_scene_file(
         file, [&](const std::string& warning) { loaded.warnings.push_back(warning); }));
     loaded.automatic_view = tracer::automatic_view(*loaded.scene);
     return loaded;
@@ -179,7 +179,7 @@ tracer::RenderSettings ViewerSession::make_request(int area_width, int area_heig
   // The default light follows the automatic camera (a new window shape);
   // once the camera moves it stays where it is.
   if (fit_lights_ || (light_origin_ == LightOrigin::fitted && !camera)) {
-    lights_ = {fitted};
+    lights_ = scene_->lights.empty() ? std::vector<tracer::PointLight>{fitted} : scene_->lights;
     light_origin_ = LightOrigin::fitted;
     fit_lights_ = false;
   }

@@ -232,9 +232,10 @@ CameraSettings Renderer::camera_for(const RenderSettings& s) const {
 
 ShadingSettings Renderer::shading_for(const RenderSettings& s) const {
   ShadingSettings shading;
-  shading.lights = s.lights.empty()
-                       ? std::vector<PointLight>{default_light(automatic_view_, camera_for(s))}
-                       : s.lights;
+  shading.lights = !s.lights.empty() ? s.lights
+                   : !scene_->lights.empty()
+                       ? scene_->lights  // the file's (glTF)
+                       : std::vector<PointLight>{default_light(automatic_view_, camera_for(s))};
   shading.ambient = s.ambient;
   shading.bounces = s.bounces;
   shading.ray_offset = ray_offset_;

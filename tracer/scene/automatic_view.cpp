@@ -35,6 +35,7 @@ CentreHit closest_hit(const Scene& scene, const glm::vec3& origin, const glm::ve
 AutomaticView automatic_view(const Scene& scene) {
   AutomaticView view;
   view.bounds = scene.bounds();
+  view.file_camera = scene.camera;
   if (view.bounds.empty()) return view;
   const float size = glm::length(view.bounds.extent());
   glm::vec3 sum(0.0f);
@@ -74,6 +75,7 @@ AutomaticView automatic_view(const Scene& scene) {
 
 CameraSettings automatic_camera(const AutomaticView& view, float vertical_fov_degrees,
                                 float aspect) {
+  if (view.file_camera) return *view.file_camera;
   if (!view.interior) return frame_bounds(view.bounds, vertical_fov_degrees, aspect);
   CameraSettings camera;
   camera.vertical_fov_degrees = vertical_fov_degrees;

@@ -16,6 +16,8 @@
 // the centre sees farther along it, from halfway between the centre and the
 // first surface behind it (so in open space), at the centre.
 //
+// A camera the file gives (glTF) is used as it is, instead of either.
+//
 // The light. With emissive triangles (Ke): just below their centroid, as
 // before. Without: a key light near the eye, up and to the left of it by
 // kKeyLightOffset of the eye's distance to the target, so the surfaces the
@@ -39,9 +41,10 @@ inline constexpr float kKeyLightOffset = 0.3f;
 struct AutomaticView {
   Aabb bounds;
   bool interior = false;
-  glm::vec3 interior_eye{0.0f};            // when interior
-  glm::vec3 interior_target{0.0f};         // the box centre
-  std::optional<glm::vec3> emitter_light;  // just below the emitters' centroid
+  glm::vec3 interior_eye{0.0f};               // when interior
+  glm::vec3 interior_target{0.0f};            // the box centre
+  std::optional<glm::vec3> emitter_light;     // just below the emitters' centroid
+  std::optional<CameraSettings> file_camera;  // Scene::camera
 };
 
 AutomaticView automatic_view(const Scene& scene);

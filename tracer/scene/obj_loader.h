@@ -1,15 +1,12 @@
 #pragma once
 // Wavefront OBJ + MTL, read with Debian's tinyobjloader after a line-by-line
 // check that names the file and line of anything broken.
-#include <functional>
 #include <string>
 
 #include "tracer/scene/scene.h"
+#include "tracer/scene/warning_sink.h"
 
 namespace tracer {
-
-// Called once per tolerated problem (missing MTL, unknown material).
-using WarningSink = std::function<void(const std::string&)>;
 
 // Throws InputError ("FILE:LINE: what") for a path that is no regular file, a
 // malformed line, a NaN, infinite or out-of-range number, an out-of-range

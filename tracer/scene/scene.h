@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "tracer/geometry/aabb.h"
+#include "tracer/geometry/camera.h"
 #include "tracer/geometry/coordinate_range.h"
 #include "tracer/scene/material.h"
 
@@ -55,6 +57,11 @@ struct Scene {
   std::vector<TriangleIndices> triangles;
   std::vector<Shape> shapes;
   std::vector<Material> materials;  // never empty: index 0 may be the default
+  // What the file itself says of the view (glTF's first camera and its
+  // KHR_lights_punctual point lights); OBJ and PLY say nothing. Used when
+  // the user gives no --camera / --light, before the automatic view.
+  std::optional<CameraSettings> camera;
+  std::vector<PointLight> lights;
 
   size_t triangle_count() const { return triangles.size(); }
   glm::vec3 vertex(uint32_t triangle, int corner) const {

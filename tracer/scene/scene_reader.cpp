@@ -1,0 +1,25 @@
+#include "tracer/scene/scene_reader.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "tracer/base/error.h"
+#include "tracer/scene/gltf_loader.h"
+#include "tracer/scene/obj_loader.h"
+#include "tracer/scene/ply_loader.h"
+
+namespace tracer {
+
+Scene load_scene_file(const std::string& path, const WarningSink& warn) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  if (extension == ".obj") return load_obj(path, warn);
+  if (extension == ".gltf" || extension == ".glb") return load_gltf(path, warn);
+  if (extension == ".ply") return load_ply(path, warn);
+  throw InputError(path + ": unknown scene format" +
+                   (extension.empty() ? std::string(" (no extension)") : " '" + extension + "'") +
+                   "; tracelab reads " + std::string(kSceneFormats));
+}
+
+}  // namespace tracer

@@ -37,10 +37,12 @@ tracelab_layer(tracelab_bench app/bench
   bench/frame_breakdown_bench.cpp
   bench/growth_bench.cpp
   bench/ladder_bench.cpp
+  bench/load_bench.cpp
   bench/ray_kinds_bench.cpp
   bench/recorded_rays.cpp
   bench/scheduler_bench.cpp
   bench/same_tree.cpp
+  bench/scene_format_writers.cpp
   bench/stability_bench.cpp
   bench/stability_scenarios.cpp
   bench/timed_frames.cpp)

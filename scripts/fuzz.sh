@@ -43,7 +43,8 @@ for name in obj_loader_fuzzer image_reader_fuzzer gltf_loader_fuzzer ply_loader_
   mkdir -p "$work"
   echo "fuzz: $name for $time_each s (corpus $corpus)"
   # -rss_limit_mb: an input that makes the reader allocate gigabytes is a bug.
-  if ! (cd "$out" && "./$name" -max_total_time="$time_each" -timeout=10 -rss_limit_mb=2048 \
+  # Assimp leaks on its PLY parse errors (tests/assimp_lsan.supp says why).
+  if ! (cd "$out" && LSAN_OPTIONS="suppressions=$root/tests/assimp_lsan.supp" "./$name" -max_total_time="$time_each" -timeout=10 -rss_limit_mb=2048 \
         -max_len=65536 -print_final_stats=1 "$work" "$corpus" 2>&1 | tail -n 12); then
     status=1
   fi

@@ -11,6 +11,7 @@ packages=(
   xvfb xauth                                          # the viewer's smoke test in CI
   clang libclang-rt-14-dev                            # libFuzzer for scripts/fuzz.sh
   libtbb-dev libembree-dev                            # optional references: tbb scheduler, embree structure
+  libtinygltf-dev libassimp-dev                       # glTF and PLY scenes (tracer/scene)
 )
 packages+=("$@")  # extra packages a caller needs (e.g. python3-matplotlib)
 

@@ -52,7 +52,8 @@ if(TRACELAB_WITH_EMBREE)
   target_sources(tracelab_tests PRIVATE embree_scene_test.cpp)
 endif()
 target_link_libraries(tracelab_tests PRIVATE tracelab_test_scenes GTest::gtest_main)
-gtest_discover_tests(tracelab_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(tracelab_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/assimp_lsan.supp")  # Assimp's own leak
 
 add_executable(tracelab_thread_tests
   background_renderer_test.cpp

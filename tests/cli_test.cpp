@@ -203,6 +203,28 @@ TEST(Cli, ViewRejectsBadInspectAndOverlayDepth) {
   }
 }
 
+TEST(Cli, OpensGltfAndPlyAndRefusesBrokenOnesWithExitTwo) {
+  const tests::TempDir dir;
+  const std::string ply = dir.write(
+      "tri.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  const CliResult run = run_tracelab(dir, {"render", ply, "--width", "8", "--height", "6"});
+  EXPECT_EQ(run.exit_code, 0) << "stderr: " << run.err;
+  std::string huge = read_file(ply);
+  huge.replace(huge.find("vertex 3"), 8, "vertex 1099511627776");
+  expect_input_error(run_tracelab(dir, {"render", dir.write("huge.ply", huge)}),
+                     {"huge.ply:3:", "vertices"});
+  std::string glb("glTF\2\0\0\0\x1c\0\0\0\xff\xff\xff\xffJSON{}  ", 28);
+  expect_input_error(run_tracelab(dir, {"render", dir.write("huge.glb", glb)}),
+                     {"huge.glb", "claims 4294967295 bytes"});
+  expect_input_error(run_tracelab(dir, {"render", dir.write("scene.stl", "solid")}),
+                     {"scene.stl", "unknown scene format '.stl'", ".gltf"});
+  expect_input_error(run_tracelab(dir, {"render", dir.file("missing.glb")}),
+                     {"missing.glb", "no such file"});
+}
+
 TEST(Cli, RejectsZeroThreads) {
   const tests::TempDir dir;
   expect_input_error(run_tracelab(dir, {"render", "--threads", "0"}), {"--threads"});

@@ -69,6 +69,11 @@ TEST(PlyLoader, ReadsNormalsAndVertexColours) {
 TEST(PlyLoader, RefusesHostileFiles) {
   expect_error("", "not a PLY file");
   expect_error("ply\nformat ascii 1.0\nelement vertex 3\n", "no 'end_header'");
+  // "end_header" inside a comment is no end of the header: Assimp searched
+  // past the file for one (found by the fuzzer, a hang).
+  expect_error("ply\nformat ascii 1.0\ncomment see end_header\nelement vertex 3\n",
+               "no 'end_header' line");
+  expect_error("ply\nformat ascii 1.0\nelem\nend_header\n", ":3: 'elem' is no PLY header keyword");
   // 2^40 vertices claimed, a few bytes given: refused before Assimp allocates.
   std::string huge = kHeader;
   huge.replace(huge.find("vertex 5"), 8, "vertex 1099511627776");

@@ -10,6 +10,7 @@
 #include "app/bench/frame_breakdown_bench.h"
 #include "app/bench/growth_bench.h"
 #include "app/bench/ladder_bench.h"
+#include "app/bench/load_bench.h"
 #include "app/bench/ray_kinds_bench.h"
 #include "app/bench/scheduler_bench.h"
 #include "app/bench/stability_bench.h"
@@ -43,9 +44,9 @@ CLI::App* add_bench_command(CLI::App& app, BenchCommand& command) {
          "per --stages, default wide and embree), growth (the scene alone and with a generated "
          "sphere "
          "of --growth-triangles inside its box, 1024x768 unless --width/--height say "
-         "otherwise)")
+         "otherwise), load (reading the scene as OBJ, glTF and PLY)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"ladder", "schedulers", "build", "rays", "frame", "growth"}))
+      ->check(CLI::IsMember({"ladder", "schedulers", "build", "rays", "frame", "growth", "load"}))
       ->capture_default_str();
   sub->add_option("--growth-triangles", command.growth_triangles,
                   "The growth table's generated sphere: about this many triangles")
@@ -165,6 +166,12 @@ int run_bench_command(const BenchCommand& command) {
     growth.budget_seconds = command.budget_seconds;
     growth.sphere_triangles = command.growth_triangles;
     all_match = run_growth_table(scene, settings, growth, csv) && all_match;
+  }
+  if (has_table("load")) {
+    LoadBenchOptions load;
+    if (command.command && command.command->count("--k") > 0) load.k = command.k;
+    load.budget_seconds = command.budget_seconds;
+    all_match = run_load_table(*scene, load, csv) && all_match;
   }
   if (!command.csv_path.empty()) write_text_file(command.csv_path, csv.str(), "bench CSV");
   if (!all_match) {

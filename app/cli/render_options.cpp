@@ -12,6 +12,7 @@
 #include "tracer/geometry/coordinate_range.h"
 #include "tracer/render/renderer.h"
 #include "tracer/render/stage_table.h"
+#include "tracer/scene/scene_reader.h"
 
 namespace tracelab {
 namespace {
@@ -94,7 +95,9 @@ bool exists(const std::string& path) {
 void add_render_options(CLI::App& command, RenderOptions& o, OptionSet set) {
   using R = tracer::RenderSettings;
   R& s = o.settings;
-  command.add_option("scene", o.scene, "Wavefront OBJ file (default: the bundled scene)");
+  command.add_option(
+      "scene", o.scene,
+      "Scene file: " + std::string(tracer::kSceneFormats) + " (default: the bundled scene)");
   command.add_option("--width", s.width, "Image width in pixels")->capture_default_str();
   command.add_option("--height", s.height, "Image height in pixels")->capture_default_str();
   command.add_option("--threads", s.threads, "Worker threads for pooled schedulers")

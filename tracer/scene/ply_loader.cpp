@@ -46,15 +46,25 @@ void check_ply_header(const std::string& bytes, const std::string& path) {
   };
   if (bytes.compare(0, 3, "ply") != 0 || bytes.size() < 4 || (bytes[3] != '\n' && bytes[3] != '\r'))
     throw InputError(path + ": not a PLY file (it does not start with 'ply')");
-  const size_t end = bytes.find("end_header");
-  if (end == std::string::npos || end > kMaxPlyHeaderBytes)
-    throw InputError(path + ": no 'end_header' in the first " + std::to_string(kMaxPlyHeaderBytes) +
-                     " bytes: not a PLY header");
-  size_t body = bytes.find('\n', end);
-  body = body == std::string::npos ? bytes.size() : body + 1;
+  // The header ends at a line that is "end_header" and nothing else (a
+  // comment may contain the word; Assimp then searched past the file).
+  size_t body = std::string::npos;
+  for (size_t at = 0; at < bytes.size() && at < kMaxPlyHeaderBytes;) {
+    size_t next = bytes.find('\n', at);
+    if (next == std::string::npos) next = bytes.size();
+    std::string_view line(bytes.data() + at, next - at);
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.remove_suffix(1);
+    if (line == "end_header") {
+      body = std::min(next + 1, bytes.size());
+      break;
+    }
+    at = next + 1;
+  }
+  if (body == std::string::npos)
+    throw InputError(path + ": no 'end_header' line in the first " +
+                     std::to_string(kMaxPlyHeaderBytes) + " bytes: not a PLY header");
   const uint64_t body_bytes = bytes.size() - body;
-
-  std::istringstream lines(bytes.substr(0, end));
+  std::istringstream lines(bytes.substr(0, body));
   bool ascii = false, have_format = false, faces_seen = false;
   struct Element {
     std::string name;
@@ -71,6 +81,9 @@ void check_ply_header(const std::string& bytes, const std::string& path) {
     std::istringstream words(text);
     std::string key;
     words >> key;
+    if (key.empty() || key == "ply" || key == "comment" || key == "obj_info") continue;
+    if (key != "format" && key != "element" && key != "property" && key != "end_header")
+      fail(number, "'" + key + "' is no PLY header keyword");
     if (key == "format") {
       std::string format;
       words >> format;
@@ -94,6 +107,8 @@ void check_ply_header(const std::string& bytes, const std::string& path) {
       if (element.name == "vertex" && faces_seen)
         fail(number, "vertices are declared after faces (Assimp reads them first)");
       elements.push_back(element);
+    } else if (key == "end_header") {
+      break;
     } else if (key == "property") {
       if (elements.empty()) fail(number, "a property before any element");
       Element& element = elements.back();

@@ -216,7 +216,7 @@ TEST(Cli, OpensGltfAndPlyAndRefusesBrokenOnesWithExitTwo) {
   huge.replace(huge.find("vertex 3"), 8, "vertex 1099511627776");
   expect_input_error(run_tracelab(dir, {"render", dir.write("huge.ply", huge)}),
                      {"huge.ply:3:", "vertices"});
-  std::string glb("glTF\2\0\0\0\x1c\0\0\0\xff\xff\xff\xffJSON{}  ", 28);
+  std::string glb("glTF\2\0\0\0\x18\0\0\0\xff\xff\xff\xffJSON{}  ", 24);
   expect_input_error(run_tracelab(dir, {"render", dir.write("huge.glb", glb)}),
                      {"huge.glb", "claims 4294967295 bytes"});
   expect_input_error(run_tracelab(dir, {"render", dir.write("scene.stl", "solid")}),
@@ -897,6 +897,58 @@ std::vector<HostileCase> hostile_cases() {
        render({"s.obj", "--stage", "octree"}),
        0,
        {},
+       nullptr},
+      {"a GLB whose JSON chunk claims 4 GB",
+       write("s.glb", std::string("glTF\2\0\0\0\x18\0\0\0\xff\xff\xff\xffJSON{}  ", 24)),
+       render({"s.glb"}),
+       2,
+       {"s.glb", "claims 4294967295 bytes"},
+       nullptr},
+      {"a glTF whose buffer names /dev/zero",
+       [write](const tests::TempDir& dir) {
+         write("s.gltf", R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 8, )"
+                         R"("uri": "z.bin"}]})")(dir);
+         ASSERT_EQ(std::system(("ln -s /dev/zero " + dir.file("z.bin")).c_str()), 0);
+       },
+       render({"s.gltf"}),
+       2,
+       {"z.bin", "character device"},
+       nullptr},
+      {"a glTF accessor of 2^31 vertices in a 36-byte buffer",
+       write("s.gltf",
+             R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],)"
+             R"( "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "accessors": )"
+             R"([{"bufferView": 0, "componentType": 5126, "count": 2147483648, "type": "VEC3"}],)"
+             R"( "bufferViews": [{"buffer": 0, "byteLength": 36}], "buffers": [{"byteLength": )"
+             R"(36, "uri": "data:application/octet-stream;base64,)"
+             R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})"),
+       render({"s.gltf"}),
+       2,
+       {"s.gltf", "2147483648 elements do not fit"},
+       nullptr},
+      {"a PLY header claiming 2^40 vertices",
+       write("s.ply",
+             "ply\nformat binary_little_endian 1.0\nelement vertex 1099511627776\n"
+             "property float x\nproperty float y\nproperty float z\nend_header\n"),
+       render({"s.ply"}),
+       2,
+       {"s.ply:3:", "1099511627776 vertices"},
+       nullptr},
+      {"a PLY face index out of range",
+       write("s.ply",
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+             "property float y\nproperty float z\nelement face 1\n"
+             "property list uchar int vertex_indices\nend_header\n"
+             "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"),
+       render({"s.ply"}),
+       2,
+       {"s.ply", "vertex index 3 is out of range"},
+       nullptr},
+      {"a scene of unknown format (.stl)",
+       write("s.stl", "solid"),
+       render({"s.stl"}),
+       2,
+       {"s.stl", "unknown scene format"},
        nullptr},
       {"--light at 1e30",
        nullptr,

@@ -167,7 +167,7 @@ TEST(GltfLoader, ReadsMaterialsCameraAndPointLights) {
 
 TEST(GltfLoader, RefusesHostileFiles) {
   // A GLB whose JSON chunk claims 4 GB.
-  std::string glb("glTF\2\0\0\0\0\0\0\0\xff\xff\xff\xffJSON{}  ", 28);
+  std::string glb("glTF\2\0\0\0\0\0\0\0\xff\xff\xff\xffJSON{}  ", 24);
   const uint32_t length = uint32_t(glb.size());
   std::memcpy(&glb[8], &length, 4);
   expect_error("huge_chunk.glb", glb, "claims 4294967295 bytes");

@@ -72,7 +72,11 @@ bool read_buffer_file(std::vector<unsigned char>* out, std::string* err, const s
     return false;
   }
 }
-bool buffer_file_exists(const std::string& path, void*) { return is_regular_file(path); }
+// Anything that exists, so read_buffer_file names a directory or device as such.
+bool buffer_file_exists(const std::string& path, void*) {
+  std::error_code error;
+  return std::filesystem::exists(path, error);
+}
 std::string keep_path(const std::string& path, void*) { return path; }
 bool refuse_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
   if (err) *err = "tracelab writes no glTF";

@@ -23,7 +23,7 @@ namespace tracer {
 namespace {
 
 struct FormatScene {
-  const char* name;  // for the test's name
+  const char* name;  // for the test's name ("CornellBoxWater", which CI's sanitizer run skips)
   bool shared;       // in the shared collection, else under scenes/
   const char* file;
 };
@@ -35,9 +35,9 @@ const FormatScene kScenes[] = {
     {"one_triangle", false, "tests/one_triangle.obj"},
     {"sphere", false, "tests/sphere.obj"},
     {"crlf_box", false, "tests/crlf_box.obj"},
-    {"CornellBox_Original", true, "CornellBox-Original.obj"},
-    {"CornellBox_Sphere", true, "CornellBox-Sphere.obj"},
-    {"CornellBox_Water", true, "CornellBox-Water.obj"},
+    {"CornellBoxOriginal", true, "CornellBox-Original.obj"},
+    {"CornellBoxSphere", true, "CornellBox-Sphere.obj"},
+    {"CornellBoxWater", true, "CornellBox-Water.obj"},
     {"suzanne", true, "suzanne.obj"},
     {"spot", true, "spot.obj"},
 };

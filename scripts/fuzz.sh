@@ -4,7 +4,7 @@
 #   scripts/fuzz.sh [SECONDS_EACH]        (default 60)
 # A crash leaves crash-* in build-fuzz/ and exits non-zero; turn it into a
 # named regression test (tests/obj_loader_test.cpp, tests/image_error_test.cpp,
-# tests/exr_image_test.cpp)
+# tests/exr_image_test.cpp, tests/gltf_loader_test.cpp, tests/ply_loader_test.cpp)
 # and add the input to the corpus.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -21,24 +21,33 @@ exr=($(pkg-config --cflags --libs OpenEXR))
 build() {  # name, sources...
   local name="$1"; shift
   echo "fuzz: building $name"
-  "$cxx" "${flags[@]}" "$@" "${common[@]}" -ltinyobjloader -lstb "${exr[@]}" -o "$out/$name"
+  "$cxx" "${flags[@]}" "$@" "${common[@]}" -ltinyobjloader -lstb -ltinygltf -lassimp \
+    "${exr[@]}" -o "$out/$name"
 }
 build obj_loader_fuzzer "$root"/tests/fuzz/obj_loader_fuzzer.cpp \
   "$root"/tracer/scene/obj_loader.cpp "$root"/tracer/scene/polygon_triangulation.cpp \
   "$root"/tracer/scene/scene.cpp
+scene=("$root"/tracer/scene/polygon_triangulation.cpp "$root"/tracer/scene/scene.cpp)
+build gltf_loader_fuzzer "$root"/tests/fuzz/gltf_loader_fuzzer.cpp \
+  "$root"/tracer/scene/gltf_loader.cpp "${scene[@]}" "$root"/tracer/geometry/camera.cpp
+build ply_loader_fuzzer "$root"/tests/fuzz/ply_loader_fuzzer.cpp \
+  "$root"/tracer/scene/ply_loader.cpp "${scene[@]}"
 build image_reader_fuzzer "$root"/tests/fuzz/image_reader_fuzzer.cpp \
   "$root"/tracer/image/image.cpp "$root"/tracer/image/float_image.cpp
 build exr_reader_fuzzer "$root"/tests/fuzz/exr_reader_fuzzer.cpp "$root"/tracer/image/exr_image.cpp
 
 status=0
-for name in obj_loader_fuzzer image_reader_fuzzer exr_reader_fuzzer; do
+for name in obj_loader_fuzzer image_reader_fuzzer exr_reader_fuzzer gltf_loader_fuzzer \
+  ply_loader_fuzzer; do
   corpus="$root/tests/fuzz/corpus/${name%_fuzzer}"
   work="$out/corpus-${name%_fuzzer}"
   mkdir -p "$work"
   echo "fuzz: $name for $seconds s (corpus $corpus)"
   # -rss_limit_mb: an input that makes the reader allocate gigabytes is a bug.
-  if ! (cd "$out" && "./$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-        -max_len=65536 -print_final_stats=1 "$work" "$corpus" 2>&1 | tail -n 12); then
+  # Assimp leaks on its PLY parse errors (tests/assimp_lsan.supp says why).
+  if ! (cd "$out" && LSAN_OPTIONS="suppressions=$root/tests/assimp_lsan.supp" \
+        "./$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+        -print_final_stats=1 "$work" "$corpus" 2>&1 | tail -n 12); then
     status=1
   fi
 done

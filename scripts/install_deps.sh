@@ -13,6 +13,7 @@ packages=(
   libopenexr-dev                                      # EXR images (the reference implementation)
   libtbb-dev libembree-dev                            # optional references: tbb scheduler, embree structure
   libopenmpi-dev openmpi-bin                          # optional: render and bench --sweep across MPI ranks
+  libtinygltf-dev libassimp-dev                       # glTF and PLY scenes (tracer/scene)
 )
 packages+=("$@")  # extra packages a caller needs (e.g. python3-matplotlib)
 

@@ -19,6 +19,9 @@ fi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_btl_vader_single_copy_mechanism=none
 export OMPI_MCA_rmaps_base_oversubscribe=1  # 3 ranks on a 2-core machine
+# Under ASan (CI's sanitizer build) Open MPI's own allocations that live to
+# exit would fail every case as leaks; memory errors are still caught.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 export TRACELAB_CACHE_DIR="$work/cache"

@@ -43,10 +43,16 @@ for name in obj_loader_fuzzer image_reader_fuzzer exr_reader_fuzzer gltf_loader_
   work="$out/corpus-${name%_fuzzer}"
   mkdir -p "$work"
   echo "fuzz: $name for $seconds s (corpus $corpus)"
+  # Debian's stb asks malloc for 2 GB of address space (never touched: the
+  # RSS stays under 400 MB) on some corrupt zlib streams before it fails, e.g.
+  # tests/fuzz/known/stb_png_2gb_malloc.bin (a harness input: its first byte 0 picks PNG); the RSS limit still bounds it.
+  malloc_limit=2048
+  [ "$name" = image_reader_fuzzer ] && malloc_limit=4096
   # -rss_limit_mb: an input that makes the reader allocate gigabytes is a bug.
   # Assimp leaks on its PLY parse errors (tests/assimp_lsan.supp says why).
   if ! (cd "$out" && LSAN_OPTIONS="suppressions=$root/tests/assimp_lsan.supp" \
-        "./$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+        "./$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" \
+        -max_len=65536 \
         -print_final_stats=1 "$work" "$corpus" 2>&1 | tail -n 12); then
     status=1
   fi

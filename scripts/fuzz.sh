@@ -14,7 +14,8 @@ mkdir -p "$out"
 cxx="${FUZZ_CXX:-clang++}"
 flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
        -I"$root")
-common=("$root"/tracer/base/read_file.cpp "$root"/tracer/base/atomic_file.cpp)
+common=("$root"/tracer/base/read_file.cpp "$root"/tracer/base/atomic_file.cpp
+        "$root"/tracer/base/file_extension.cpp)
 
 # shellcheck disable=SC2207  # pkg-config's words are meant to split
 exr=($(pkg-config --cflags --libs OpenEXR))

@@ -59,21 +59,11 @@ std::string two_triangles(const std::vector<float>& positions = {0, 0, 0, 1, 0, 
          base64(buffer) + R"("}])" + extra + "}";
 }
 
-std::string load_error(const std::string& path) {
-  try {
-    tests::load_with_warnings(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << path << " loaded without an error";
-  return "";
-}
-
 void expect_error(const std::string& name, const std::string& bytes, const std::string& what) {
   SCOPED_TRACE(name);
   const tests::TempDir dir;
   const std::string path = dir.write(name, bytes);
-  const std::string message = load_error(path);
+  const std::string message = tests::load_error(path);
   EXPECT_NE(message.find(path), std::string::npos) << "'" << message << "' should name the file";
   EXPECT_NE(message.find(what), std::string::npos) << "'" << message << "' should say: " << what;
 }
@@ -206,7 +196,7 @@ TEST(GltfLoader, RefusesAMissingExternalBufferByName) {
   std::string gltf = two_triangles();
   const size_t uri = gltf.find("data:");
   gltf.replace(uri, gltf.find('"', uri) - uri, "missing.bin");
-  const std::string message = load_error(dir.write("external.gltf", gltf));
+  const std::string message = tests::load_error(dir.write("external.gltf", gltf));
   EXPECT_NE(message.find("missing.bin"), std::string::npos) << message;
 }
 

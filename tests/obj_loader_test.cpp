@@ -18,17 +18,6 @@
 namespace tracer {
 namespace {
 
-// The message load_obj throws for this file; fails the test when it loads.
-std::string load_error(const std::string& path) {
-  try {
-    tests::load_with_warnings(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << path << " loaded without an error";
-  return "";
-}
-
 // Writes a three-vertex OBJ followed by `tail`, returns load_obj's error,
 // which must start with "FILE:LINE: ".
 void expect_error(const std::string& tail, int line, const std::string& what) {
@@ -36,7 +25,7 @@ void expect_error(const std::string& tail, int line, const std::string& what) {
   const tests::TempDir dir;
   const std::string path =
       dir.write("broken.obj", "# broken on purpose\nv 0 0 0\nv 1 0 0\nv 0 1 0\n" + tail);
-  const std::string message = load_error(path);
+  const std::string message = tests::load_error(path);
   EXPECT_EQ(message.rfind(path + ":" + std::to_string(line) + ": ", 0), 0u)
       << "'" << message << "' should start with the file and line";
   EXPECT_NE(message.find(what), std::string::npos) << "'" << message << "' should say: " << what;
@@ -120,7 +109,7 @@ TEST(ObjLoader, FacesOfMoreThan255CornersKeepEveryCorner) {
   star += "f";
   for (int i = 1; i <= 300; ++i) star += " " + std::to_string(i);
   const std::string path = dir.write("star.obj", star + "\n");
-  EXPECT_NE(load_error(path).find(path + ":301: a concave face of 300 vertices"),
+  EXPECT_NE(tests::load_error(path).find(path + ":301: a concave face of 300 vertices"),
             std::string::npos);
 }
 
@@ -153,7 +142,7 @@ TEST(ObjLoader, FileWithNoTriangleIsAnError) {
 TEST(ObjLoader, MissingFile) {
   const tests::TempDir dir;
   const std::string path = dir.file("nothing-here.obj");
-  const std::string message = load_error(path);
+  const std::string message = tests::load_error(path);
   EXPECT_NE(message.find(path), std::string::npos) << message;
   EXPECT_NE(message.find("no such file"), std::string::npos) << message;
 }

@@ -17,21 +17,11 @@ const std::string kHeader =
     "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
     "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
 
-std::string load_error(const std::string& path) {
-  try {
-    tests::load_with_warnings(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << path << " loaded without an error";
-  return "";
-}
-
 void expect_error(const std::string& bytes, const std::string& what) {
   SCOPED_TRACE(bytes.substr(0, 200));
   const tests::TempDir dir;
   const std::string path = dir.write("hostile.ply", bytes);
-  const std::string message = load_error(path);
+  const std::string message = tests::load_error(path);
   EXPECT_NE(message.find(path), std::string::npos) << "'" << message << "' should name the file";
   EXPECT_NE(message.find(what), std::string::npos) << "'" << message << "' should say: " << what;
 }

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tracer/base/error.h"
 #include "tracer/render/renderer.h"
 #include "tracer/scene/scene_reader.h"
 
@@ -32,6 +33,16 @@ LoadedScene load_with_warnings(const std::string& path) {
   Scene scene =
       load_scene_file(path, [&](const std::string& warning) { warnings.push_back(warning); });
   return {std::move(scene), std::move(warnings)};
+}
+
+std::string load_error(const std::string& path) {
+  try {
+    load_with_warnings(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << path << " loaded without an error";
+  return "";
 }
 
 std::shared_ptr<const Scene> load_scene(const std::string& path) {

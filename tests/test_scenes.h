@@ -26,6 +26,8 @@ struct LoadedScene {
 };
 // load_obj with the warnings collected instead of printed.
 LoadedScene load_with_warnings(const std::string& path);
+// The message loading this file throws (InputError); fails the test when it loads.
+std::string load_error(const std::string& path);
 // load_obj for scenes that must load cleanly: a warning fails the test.
 std::shared_ptr<const Scene> load_scene(const std::string& path);
 

@@ -18,6 +18,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/tracelab_layer.cmake)
 
 tracelab_layer(tracer_base tracer/base
   base/atomic_file.cpp
+  base/file_extension.cpp
   base/read_file.cpp
   base/thread_cpu_time.cpp)
 

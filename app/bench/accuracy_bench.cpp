@@ -191,8 +191,7 @@ int run_accuracy_bench(const std::string& scene_path, const tracer::RenderSettin
   for (const AccuracyRow& row : rows) {
     const tracer::RenderSettings& s = row.settings;
     const tracer::ImageError& error = row.error;
-    const tracer::StagePreset* stage = tracer::stage_of(s);
-    const std::string stage_name = stage ? stage->name : s.accel + "+" + s.scheduler;
+    const std::string stage_name = tracer::stage_label(s);
     const char* reference = row.reference_light_samples > 0 ? "area" : "point";
     std::printf("| %s | %s | %d | %.1f | %.1f | %.2f | %s | %.5f | %.2f | %.5f | %.4f | %ld |\n",
                 row.label.c_str(), stage_name.c_str(), row.threads, row.wall.best_ms,

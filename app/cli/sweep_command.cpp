@@ -50,8 +50,7 @@ void measure_job(const SweepJob& job, SweepRow& row) {
   for (int run = 0; run < k; ++run) wall.push_back(renderer.render(settings, image).render_ms);
   const KBest best = k_best(wall);
   row.scene = scene->source;
-  const tracer::StagePreset* stage = tracer::stage_of(settings);
-  row.stage = stage ? stage->name : settings.accel + "+" + settings.scheduler;
+  row.stage = tracer::stage_label(settings);
   row.width = settings.width;
   row.height = settings.height;
   row.threads = warm_up.threads;

@@ -9,8 +9,7 @@
 namespace tracelab {
 
 std::string configuration_label(const tracer::RenderSettings& s) {
-  const tracer::StagePreset* stage = tracer::stage_of(s);
-  const std::string method = stage ? stage->name : s.accel + "+" + s.scheduler;
+  const std::string method = tracer::stage_label(s);
   char lights[32];
   if (s.light_samples > 0)
     std::snprintf(lights, sizeof lights, "%d light samples", s.light_samples);

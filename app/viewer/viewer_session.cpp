@@ -383,9 +383,7 @@ tracer::Image ViewerSession::screenshot_image(const tracer::ToneMapping& tone) c
 std::string ViewerSession::screenshot_name(const std::string& suffix,
                                            const std::string& stamp) const {
   const std::string scene = std::filesystem::path(scene_path_).stem().string();
-  const tracer::StagePreset* stage = tracer::stage_of(configuration_);
-  const std::string method =
-      stage ? stage->name : configuration_.accel + "+" + configuration_.scheduler;
+  const std::string method = tracer::stage_label(configuration_);
   return "tracelab-" + (scene.empty() ? std::string("scene") : scene) + "-" + method + "-" + stamp +
          suffix + ".png";
 }

@@ -1,21 +1,15 @@
 #include "tracer/image/image_format.h"
 
-#include <algorithm>
-#include <cctype>
-
 #include "tracer/base/error.h"
+#include "tracer/base/file_extension.h"
 #include "tracer/image/exr_image.h"
 
 namespace tracer {
 
 ImageFormat image_format_of(const std::string& path) {
-  const size_t dot = path.find_last_of("./");
-  if (dot == std::string::npos || path[dot] != '.') return ImageFormat::png;
-  std::string extension = path.substr(dot + 1);
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  if (extension == "exr") return ImageFormat::exr;
-  if (extension == "pfm") return ImageFormat::pfm;
+  const std::string extension = lowercase_extension(path);
+  if (extension == ".exr") return ImageFormat::exr;
+  if (extension == ".pfm") return ImageFormat::pfm;
   return ImageFormat::png;
 }
 

@@ -122,6 +122,11 @@ const StagePreset* stage_of(const RenderSettings& settings) {
   return nullptr;
 }
 
+std::string stage_label(const RenderSettings& settings) {
+  const StagePreset* stage = stage_of(settings);
+  return stage ? stage->name : settings.accel + "+" + settings.scheduler;
+}
+
 std::string accel_names() { return joined_names(accel_kinds()); }
 std::string scheduler_names() { return joined_names(scheduler_kinds()); }
 std::string stage_names() { return joined_names(stage_presets()); }

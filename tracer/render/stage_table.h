@@ -56,6 +56,9 @@ const SchedulerKind* find_scheduler(const std::string& name);
 const StagePreset* find_stage(const std::string& name);
 // The preset matching the settings' pair, or nullptr for a custom pair.
 const StagePreset* stage_of(const RenderSettings& settings);
+// The preset's name, or "accel+scheduler" for a custom pair: a stage in
+// tables, labels and file names.
+std::string stage_label(const RenderSettings& settings);
 // "a, b, c": for error messages and help text.
 std::string accel_names();
 std::string scheduler_names();

@@ -1,9 +1,7 @@
 #include "tracer/scene/scene_reader.h"
 
-#include <algorithm>
-#include <filesystem>
-
 #include "tracer/base/error.h"
+#include "tracer/base/file_extension.h"
 #include "tracer/base/read_file.h"
 #include "tracer/scene/gltf_loader.h"
 #include "tracer/scene/obj_loader.h"
@@ -12,9 +10,7 @@
 namespace tracer {
 
 Scene load_scene_file(const std::string& path, const WarningSink& warn) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
+  const std::string extension = lowercase_extension(path);
   if (extension == ".obj") return load_obj(path, warn);
   if (extension == ".gltf" || extension == ".glb") return load_gltf(path, warn);
   if (extension == ".ply") return load_ply(path, warn);

@@ -32,7 +32,7 @@ scene=("$root"/tracer/scene/polygon_triangulation.cpp "$root"/tracer/scene/scene
 build gltf_loader_fuzzer "$root"/tests/fuzz/gltf_loader_fuzzer.cpp \
   "$root"/tracer/scene/gltf_loader.cpp "${scene[@]}" "$root"/tracer/geometry/camera.cpp
 build ply_loader_fuzzer "$root"/tests/fuzz/ply_loader_fuzzer.cpp \
-  "$root"/tracer/scene/ply_loader.cpp "${scene[@]}"
+  "$root"/tracer/scene/ply_loader.cpp "$root"/tracer/scene/ply_structure.cpp "${scene[@]}"
 build image_reader_fuzzer "$root"/tests/fuzz/image_reader_fuzzer.cpp \
   "$root"/tracer/image/image.cpp "$root"/tracer/image/float_image.cpp
 build exr_reader_fuzzer "$root"/tests/fuzz/exr_reader_fuzzer.cpp "$root"/tracer/image/exr_image.cpp
@@ -51,11 +51,20 @@ for name in obj_loader_fuzzer image_reader_fuzzer exr_reader_fuzzer gltf_loader_
   [ "$name" = image_reader_fuzzer ] && malloc_limit=4096
   # -rss_limit_mb: an input that makes the reader allocate gigabytes is a bug.
   # Assimp leaks on its PLY parse errors (tests/assimp_lsan.supp says why).
-  if ! (cd "$out" && LSAN_OPTIONS="suppressions=$root/tests/assimp_lsan.supp" \
+  log="$out/${name%_fuzzer}.log"
+  if (cd "$out" && LSAN_OPTIONS="suppressions=$root/tests/assimp_lsan.supp" \
         "./$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" \
-        -max_len=65536 \
-        -print_final_stats=1 "$work" "$corpus" 2>&1 | tail -n 12); then
+        -max_len=65536 -print_final_stats=1 "$work" "$corpus" >"$log" 2>&1); then
+    tail -n 8 "$log"
+  else
     status=1
+    # The report (its first 60 lines: the stack that says where) and the input.
+    grep -n -m1 -A60 -E "ERROR: (AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer|libFuzzer)|runtime error:" \
+      "$log" || tail -n 60 "$log"
+    tail -n 4 "$log"
+    for input in "$out"/crash-* "$out"/oom-* "$out"/timeout-* "$out"/leak-*; do
+      if [ -f "$input" ]; then echo "fuzz: $input, base64:"; head -c 4096 "$input" | base64; fi
+    done
   fi
 done
 exit $status

@@ -937,6 +937,16 @@ std::vector<HostileCase> hostile_cases() {
        2,
        {"s.ply:3:", "1099511627776 vertices"},
        nullptr},
+      {"a PLY face whose list claims 3 billion corners (Assimp sized it first)",
+       write("s.ply",
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+             "property float y\nproperty float z\nelement face 1\n"
+             "property list uint int vertex_indices\nend_header\n"
+             "0 0 0\n1 0 0\n0 1 0\n3111111111 0 1 2\n"),
+       render({"s.ply"}),
+       2,
+       {"s.ply:13:", "a list of 3111111111 values, but the line holds 3 more"},
+       nullptr},
       {"a PLY face index out of range",
        write("s.ply",
              "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"

@@ -86,7 +86,89 @@ TEST(PlyLoader, RefusesHostileFiles) {
   expect_error(unknown, ":2: unknown PLY format");
   std::string words;
   for (int v = 0; v < 5; ++v) words += "abc def ghi\n";
-  expect_error(kHeader + words + "3 0 1 2\n3 0 1 2\n", "unreadable PLY");
+  expect_error(kHeader + words + "3 0 1 2\n3 0 1 2\n", ":10: vertex 0: 'abc' is no float");
+}
+
+// Inputs the fuzzer found on which Assimp allocated gigabytes: it sizes a
+// list by its count before reading an item, reads an ASCII 'uchar' count
+// into 32 bits, and a float whose digits overflow leaves its cursor in place
+// so the next value re-reads them (ply_structure.h).
+TEST(PlyLoader, RefusesListsLongerThanTheirLine) {
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n";
+  expect_error(kHeader + vertices + "3111111111 0 1 2\n3 0 1 2\n",
+               ":15: face 0: '3111111111' is no uchar");
+  std::string int_count = kHeader;
+  int_count.replace(int_count.find("list uchar"), 10, "list uint");
+  expect_error(int_count + vertices + "3 0 1 2\n3111111111 0 1 2\n",
+               ":16: face 1: a list of 3111111111 values, but the line holds 3 more");
+  expect_error(kHeader + vertices + "3 0 1 2\n-3 0 1 2\n", "'-3' is no uchar");
+  // A list inside the vertex element, after a float of 40 digits.
+  const std::string overflow =
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\nproperty float n\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 1 0 " +
+      std::string(40, '1') + " 0\n";
+  expect_error(overflow, ":10: vertex 0: '1111111111111111111111111111111111111111' is no float");
+  std::string binary = kHeader;
+  binary.replace(binary.find("ascii"), 5, "binary_little_endian");
+  binary.replace(binary.find("list uchar"), 10, "list uint");
+  std::string body(5 * 12, '\0');
+  body += std::string("\xff\xff\xff\xf0", 4) + std::string(12, '\0');
+  expect_error(binary + body + body.substr(60), "face 0 has a list of 4043309055 items");
+}
+
+// A second 'ply' and 'format' inside a header made Assimp free memory it
+// never allocated; a name of digits made it allocate 67 GB (both found by
+// the fuzzer): the header must be PLY's grammar.
+TEST(PlyLoader, RefusesHeadersOutsidePlyGrammar) {
+  const std::string start = "ply\nformat binary_little_endian 1.0\n";
+  const std::string vertex =
+      "element vertex 1\nproperty float x\nproperty float y\nproperty float z\n";
+  expect_error(start + vertex + start + vertex + "end_header\n" + std::string(24, '\0'),
+               ":7: 'ply' is no PLY header keyword");
+  expect_error(start + vertex + "format ascii 1.0\nend_header\n", ":7: a second 'format' line");
+  expect_error("ply\n" + vertex + "format ascii 1.0\nend_header\n",
+               ":2: the header needs its 'format' line before 'element'");
+  expect_error("ply\nformat ascii 2.0\n" + vertex + "end_header\n", ":2: a format line is");
+  expect_error(start + "element 4444face 1\nend_header\n",
+               ":3: element name '4444face' is no name");
+  expect_error(start + vertex + "element vertex 1\nend_header\n", ":7: a second element 'vertex'");
+  expect_error(start + vertex + "property float x\nend_header\n", ":7: a second property 'x'");
+  expect_error(start + "\n" + vertex + "end_header\n", ":3: a blank line in the header");
+}
+
+TEST(PlyLoader, RefusesAsciiDataThatAssimpWouldSplitOrSkip) {
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n";
+  const std::string faces = "3 0 1 2\n3 0 1 2\n";
+  expect_error(kHeader + vertices + std::string("0 0\0 0\n", 7) + "1 1 1\n" + faces,
+               ":13: vertex 3: byte 0x00 in an ASCII PLY's data");
+  expect_error(kHeader + vertices + "0 0 0\r1 1 1\n" + faces, "byte 0x0d");
+  expect_error(kHeader + vertices + "\n0 0 0\n1 1 1\n" + faces, ":13: vertex 3: a blank line");
+  expect_error(kHeader + vertices + "0 0\n1 1 1\n" + faces, "the line has 2 values");
+  expect_error(kHeader + vertices + "0 0 0\n1 1 1\n3 0 1 2\n",
+               ":16: the file ends after 1 of the 2 face lines");
+  expect_error(kHeader + vertices + "0 0 0\n1 1 1\n3 0 1 2\n3 0 1 9999999999\n",
+               "'9999999999' is no int");
+  std::string crlf = kHeader;
+  crlf.replace(crlf.find("ascii"), 5, "binary_big_endian");
+  for (size_t at = 0; (at = crlf.find('\n', at)) != std::string::npos; at += 2)
+    crlf.insert(at, "\r");
+  expect_error(crlf + std::string(200, '\0'), "Assimp needs '\\n'");
+}
+
+TEST(PlyLoader, ReadsWhatAssimpReadsWhole) {
+  // Windows line ends, tabs, signs, exponents, "1." and ".5", values past
+  // the last property: all read as Assimp does.
+  const tests::TempDir dir;
+  std::string header = kHeader;
+  for (size_t at = 0; (at = header.find('\n', at)) != std::string::npos; at += 2)
+    header.insert(at, "\r");
+  const auto scene = tests::load_scene(dir.write(
+      "lenient.ply", header + "0 0 0\r\n+1.\t0 0 extra\r\n.5 1e0 -0E+0\r\n0 0 1\r\n1 1 1\r\n"
+                              "3 0 1 2\r\n3 +0 3 4\r\n"));
+  ASSERT_EQ(scene->triangle_count(), 2u);
+  EXPECT_EQ(scene->vertex(0, 1), glm::vec3(1, 0, 0));
+  EXPECT_EQ(scene->vertex(0, 2), glm::vec3(0.5f, 1, 0));
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ tracelab_layer(tracer_scene tracer/scene
   scene/gltf_loader.cpp
   scene/obj_loader.cpp
   scene/ply_loader.cpp
+  scene/ply_structure.cpp
   scene/polygon_triangulation.cpp
   scene/scene.cpp
   scene/scene_reader.cpp)

@@ -6,153 +6,21 @@
 #include <cmath>
 #include <map>
 #include <sstream>
-#include <string_view>
 #include <vector>
 
 #include "tracer/base/error.h"
 #include "tracer/base/read_file.h"
+#include "tracer/scene/ply_structure.h"
 #include "tracer/scene/polygon_triangulation.h"
 #include "tracer/scene/scene_limits.h"
 
 namespace tracer {
 namespace {
 
-// A PLY header is text lines; a longer one is no mesh header.
-constexpr size_t kMaxPlyHeaderBytes = size_t(1) << 20;
-
 std::string number_text(double value) {
   std::ostringstream text;
   text << value;
   return text.str();
-}
-
-size_t ply_type_bytes(std::string_view type) {
-  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
-  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
-      type == "float32")
-    return 4;
-  if (type == "double" || type == "float64") return 8;
-  return 0;
-}
-
-// The header, checked before Assimp reads the file: each element's count
-// times the fewest bytes one element can take (binary: its fixed part; ASCII:
-// one character per property) must fit in what follows the header, so a
-// header claiming 2^40 vertices is refused by name instead of allocated.
-void check_ply_header(const std::string& bytes, const std::string& path) {
-  const auto fail = [&](size_t line, const std::string& what) {
-    throw InputError(path + ":" + std::to_string(line) + ": " + what);
-  };
-  if (bytes.compare(0, 3, "ply") != 0 || bytes.size() < 4 || (bytes[3] != '\n' && bytes[3] != '\r'))
-    throw InputError(path + ": not a PLY file (it does not start with 'ply')");
-  // The header ends at a line that is "end_header" and nothing else (a
-  // comment may contain the word; Assimp then searched past the file).
-  size_t body = std::string::npos;
-  for (size_t at = 0; at < bytes.size() && at < kMaxPlyHeaderBytes;) {
-    size_t next = bytes.find('\n', at);
-    if (next == std::string::npos) next = bytes.size();
-    std::string_view line(bytes.data() + at, next - at);
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.remove_suffix(1);
-    if (line == "end_header") {
-      body = std::min(next + 1, bytes.size());
-      break;
-    }
-    at = next + 1;
-  }
-  if (body == std::string::npos)
-    throw InputError(path + ": no 'end_header' line in the first " +
-                     std::to_string(kMaxPlyHeaderBytes) + " bytes: not a PLY header");
-  const uint64_t body_bytes = bytes.size() - body;
-  std::istringstream lines(bytes.substr(0, body));
-  bool ascii = false, have_format = false, faces_seen = false;
-  struct Element {
-    std::string name;
-    uint64_t count = 0;
-    uint64_t min_bytes = 0;
-    size_t line = 0;
-    bool x = false, y = false, z = false;
-  };
-  std::vector<Element> elements;
-  size_t number = 0;
-  for (std::string text; std::getline(lines, text);) {
-    ++number;
-    if (!text.empty() && text.back() == '\r') text.pop_back();
-    std::istringstream words(text);
-    std::string key;
-    words >> key;
-    if (key.empty() || key == "ply" || key == "comment" || key == "obj_info") continue;
-    if (key != "format" && key != "element" && key != "property" && key != "end_header")
-      fail(number, "'" + key + "' is no PLY header keyword");
-    if (key == "format") {
-      std::string format;
-      words >> format;
-      if (format == "ascii") {
-        ascii = true;
-      } else if (format != "binary_little_endian" && format != "binary_big_endian") {
-        fail(number, "unknown PLY format '" + format + "'");
-      }
-      have_format = true;
-    } else if (key == "element") {
-      Element element;
-      std::string count;
-      words >> element.name >> count;
-      if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos ||
-          count.size() > 19)
-        fail(number,
-             "element '" + element.name + "' has no count a PLY can hold ('" + count + "')");
-      element.count = std::stoull(count);
-      element.line = number;
-      if (element.name == "face") faces_seen = true;
-      if (element.name == "vertex" && faces_seen)
-        fail(number, "vertices are declared after faces (Assimp reads them first)");
-      elements.push_back(element);
-    } else if (key == "end_header") {
-      break;
-    } else if (key == "property") {
-      if (elements.empty()) fail(number, "a property before any element");
-      Element& element = elements.back();
-      std::string type;
-      words >> type;
-      size_t bytes_each = 0;
-      std::string name;
-      if (type == "list") {
-        std::string count_type, item_type;
-        words >> count_type >> item_type >> name;
-        bytes_each = ply_type_bytes(count_type);
-        if (bytes_each == 0 || ply_type_bytes(item_type) == 0)
-          fail(number, "unknown list type '" + count_type + " " + item_type + "'");
-      } else {
-        words >> name;
-        bytes_each = ply_type_bytes(type);
-        if (bytes_each == 0) fail(number, "unknown property type '" + type + "'");
-      }
-      element.min_bytes += ascii ? 1 : bytes_each;
-      element.x = element.x || name == "x";
-      element.y = element.y || name == "y";
-      element.z = element.z || name == "z";
-    }
-  }
-  if (!have_format) throw InputError(path + ": a PLY header needs a 'format' line");
-  uint64_t need = 0;
-  for (const Element& element : elements) {
-    if (element.name == "vertex" && !(element.x && element.y && element.z))
-      fail(element.line, "the vertices have no x, y and z");
-    if (element.name == "vertex" && element.count > kMaxSceneVertices)
-      fail(element.line, std::to_string(element.count) + " vertices; tracelab holds at most " +
-                             std::to_string(kMaxSceneVertices));
-    if (element.name == "face" && element.count > kMaxSceneTriangles)
-      fail(element.line, std::to_string(element.count) + " faces; tracelab holds at most " +
-                             std::to_string(kMaxSceneTriangles));
-    // An element of no properties takes no bytes: count it as one, so its
-    // count is bounded too.
-    const uint64_t each = std::max<uint64_t>(element.min_bytes, 1);
-    if (element.count > body_bytes / each || element.count * each > body_bytes - need)
-      fail(element.line, "the header claims " + std::to_string(element.count) + " " + element.name +
-                             " elements, more than the " + std::to_string(body_bytes) +
-                             " bytes after it can hold");
-    need += element.count * each;
-  }
 }
 
 }  // namespace
@@ -162,7 +30,7 @@ Scene load_ply(const std::string& path, const WarningSink& warn) {
 }
 
 Scene parse_ply(const std::string& bytes, const std::string& path, const WarningSink& warn) {
-  check_ply_header(bytes, path);
+  check_ply_structure(bytes, path);
   // No post-processing flag: Assimp's steps would weld, reorder or split.
   Assimp::Importer importer;
   const aiScene* file = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, "ply");

@@ -14,8 +14,8 @@
 namespace tracer {
 
 // Throws InputError ("FILE: what") for a path that is no regular file, a
-// malformed header, a header that claims more elements than the file can
-// hold (checked before Assimp allocates), an index out of range, NaN or
+// malformed header or body (ply_structure.h: checked before Assimp
+// allocates by what the file claims), an index out of range, NaN or
 // out-of-range coordinates, or no triangles.
 Scene load_ply(const std::string& path, const WarningSink& warn);
 

@@ -133,24 +133,31 @@ bool equals_ignoring_case(std::string_view text, std::string_view lower) {
 // nan/inf/infinity, or digits (at most 19) with an optional '.' and fraction,
 // or '.' and digits; then an optional exponent of at most 19 digits.
 bool is_whole_float(std::string_view word) {
-  if (!word.empty() && (word[0] == '+' || word[0] == '-')) word.remove_prefix(1);
-  if (equals_ignoring_case(word, "nan") || equals_ignoring_case(word, "inf") ||
-      equals_ignoring_case(word, "infinity"))
+  size_t at = 0;
+  const auto digits = [&] {
+    const size_t from = at;
+    while (at < word.size() && word[at] >= '0' && word[at] <= '9') ++at;
+    return at - from;
+  };
+  if (at < word.size() && (word[at] == '+' || word[at] == '-')) ++at;
+  const std::string_view unsigned_word = word.substr(at);
+  if (equals_ignoring_case(unsigned_word, "nan") || equals_ignoring_case(unsigned_word, "inf") ||
+      equals_ignoring_case(unsigned_word, "infinity"))
     return true;
-  const size_t exponent = word.find_first_of("eE");
-  std::string_view mantissa = word.substr(0, exponent);
-  const size_t point = mantissa.find('.');
-  const std::string_view whole = mantissa.substr(0, point);
-  const std::string_view fraction =
-      point == std::string_view::npos ? std::string_view() : mantissa.substr(point + 1);
-  const bool mantissa_ok = whole.empty()
-                               ? all_digits(fraction)
-                               : digits_value(whole) && (fraction.empty() || all_digits(fraction));
-  if (!mantissa_ok) return false;
-  if (exponent == std::string_view::npos) return true;
-  std::string_view power = word.substr(exponent + 1);
-  if (!power.empty() && (power[0] == '+' || power[0] == '-')) power.remove_prefix(1);
-  return digits_value(power).has_value();
+  const size_t whole = digits();
+  size_t fraction = 0;
+  if (at < word.size() && word[at] == '.') {
+    ++at;
+    fraction = digits();
+  }
+  if (whole > kMaxFloatDigits || (whole == 0 && fraction == 0)) return false;
+  if (at < word.size() && (word[at] == 'e' || word[at] == 'E')) {
+    ++at;
+    if (at < word.size() && (word[at] == '+' || word[at] == '-')) ++at;
+    const size_t power = digits();
+    if (power == 0 || power > kMaxFloatDigits) return false;
+  }
+  return at == word.size();
 }
 
 // The integer in `word` if Assimp's strtoul10 / strtol10 read all of it and
@@ -336,14 +343,28 @@ void check_ascii_body(const std::string& bytes, const PlyHeader& header, const s
       if (!line.empty() && line.back() == '\r' && next < bytes.size()) line.remove_suffix(1);
       if (const auto bad = unreadable_byte(line))
         fail(byte_text(*bad) + " in an ASCII PLY's data, which is text lines");
-      const std::vector<std::string_view> words = split_words(line);
-      if (words.empty()) fail("a blank line; each element is one line of values");
-      size_t word = 0;
+      // The line's values, read in place: one pass, no copies.
+      size_t cursor = 0;
+      const auto skip_spaces = [&] {
+        while (cursor < line.size() && (line[cursor] == ' ' || line[cursor] == '\t')) ++cursor;
+      };
+      const auto words_left = [&] {
+        size_t words = 0;
+        for (size_t at = cursor; at < line.size(); ++at)
+          words += line[at] != ' ' && line[at] != '\t' &&
+                   (at == cursor || line[at - 1] == ' ' || line[at - 1] == '\t');
+        return words;
+      };
+      skip_spaces();
+      if (cursor == line.size()) fail("a blank line; each element is one line of values");
       const auto next_word = [&](const PlyType& type, bool* negative) {
-        if (word == words.size())
-          fail("the line has " + std::to_string(words.size()) +
+        skip_spaces();
+        if (cursor == line.size())
+          fail("the line has " + std::to_string(split_words(line).size()) +
                " values; the header's properties need more");
-        const std::string_view text = words[word++];
+        const size_t from = cursor;
+        while (cursor < line.size() && line[cursor] != ' ' && line[cursor] != '\t') ++cursor;
+        const std::string_view text = line.substr(from, cursor - from);
         if (type.is_float) {
           if (!is_whole_float(text)) fail(text_of(text) + " is no " + std::string(type.name));
           return uint64_t(0);
@@ -360,11 +381,13 @@ void check_ascii_body(const std::string& bytes, const PlyHeader& header, const s
           continue;
         }
         const uint64_t items = next_word(property.count, &negative);
-        // Assimp sizes the list by its count before reading an item.
+        // Assimp sizes the list by its count before reading an item: the
+        // count must be no more than the values left could be, each at
+        // least two characters with its separator (then each is read).
         if (negative) fail("a list with a negative count");
-        if (items > words.size() - word)
+        if (items > (line.size() - cursor) / 2)
           fail("a list of " + std::to_string(items) + " values, but the line holds " +
-               std::to_string(words.size() - word) + " more");
+               std::to_string(words_left()) + " more");
         for (uint64_t item = 0; item < items; ++item) next_word(property.item, &negative);
       }
       // Values past the last property are ignored, as Assimp does.

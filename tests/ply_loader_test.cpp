@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "tests/test_scenes.h"
 #include "tracer/base/error.h"
@@ -135,6 +136,44 @@ TEST(PlyLoader, RefusesHeadersOutsidePlyGrammar) {
   expect_error(start + vertex + "element vertex 1\nend_header\n", ":7: a second element 'vertex'");
   expect_error(start + vertex + "property float x\nend_header\n", ":7: a second property 'x'");
   expect_error(start + "\n" + vertex + "end_header\n", ":3: a blank line in the header");
+}
+
+// Assimp gets the 'vertex' and 'face' elements only: an element it did not
+// know ("Vertex") made it read a face's count from the first vertex's bytes
+// (25 GB, found by the fuzzer); other elements are ignored with a warning.
+TEST(PlyLoader, ReadsVerticesAndFacesAndIgnoresOtherElements) {
+  const std::string vertices =
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string faces = "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::string material = "element material 2\nproperty uchar red\n";
+  for (const std::string format : {"ascii", "binary_little_endian"}) {
+    SCOPED_TRACE(format);
+    const bool ascii = format == "ascii";
+    const std::string v = ascii ? std::string("0 0 0\n1 0 0\n0 1 0\n")
+                                : std::string(
+                                      "\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80?\0\0\0\0\0\0\0\0"
+                                      "\0\0\0\0\0\0\x80?\0\0\0\0",
+                                      36);
+    const std::string m = ascii ? "7\n8\n" : "\x07\x08";
+    const std::string f =
+        ascii ? std::string("3 0 1 2\n") : std::string("\x03\0\0\0\0\x01\0\0\0\x02\0\0\0", 13);
+    std::vector<std::string> warnings;
+    const Scene scene =
+        parse_ply("ply\nformat " + format + " 1.0\n" + vertices + material + faces +
+                      "end_header\n" + v + m + f,
+                  "extra.ply", [&](const std::string& w) { warnings.push_back(w); });
+    ASSERT_EQ(scene.triangle_count(), 1u);
+    EXPECT_EQ(scene.vertex(0, 1), glm::vec3(1, 0, 0));
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("ignored the elements 'material'"), std::string::npos)
+        << warnings[0];
+  }
+  std::string capital =
+      "ply\nformat binary_little_endian 1.0\n" + vertices + faces + "end_header\n";
+  capital.replace(capital.find("vertex 3"), 6, "Vertex");
+  expect_error(capital + std::string("\0\0\x80\xbf", 4) + std::string(32, '\0') +
+                   std::string("\x03\0\0\0\0\x01\0\0\0\x02\0\0\0", 13),
+               "no 'vertex' element");
 }
 
 TEST(PlyLoader, RefusesAsciiDataThatAssimpWouldSplitOrSkip) {

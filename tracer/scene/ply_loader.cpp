@@ -30,10 +30,10 @@ Scene load_ply(const std::string& path, const WarningSink& warn) {
 }
 
 Scene parse_ply(const std::string& bytes, const std::string& path, const WarningSink& warn) {
-  check_ply_structure(bytes, path);
+  const std::string screened = screened_ply(bytes, path, warn);
   // No post-processing flag: Assimp's steps would weld, reorder or split.
   Assimp::Importer importer;
-  const aiScene* file = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, "ply");
+  const aiScene* file = importer.ReadFileFromMemory(screened.data(), screened.size(), 0, "ply");
   if (!file) throw InputError(path + ": unreadable PLY (" + importer.GetErrorString() + ")");
   if (file->mNumMeshes > 1)
     warn(path + ": Assimp split the faces into " + std::to_string(file->mNumMeshes) +

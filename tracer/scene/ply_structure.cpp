@@ -59,6 +59,7 @@ struct PlyElement {
   uint64_t count = 0;
   size_t line = 0;
   std::vector<PlyProperty> properties;
+  size_t data_begin = 0, data_end = 0;  // its bytes in the file, found by the walk
 };
 
 struct PlyHeader {
@@ -323,10 +324,11 @@ PlyHeader read_ply_header(const std::string& bytes, const std::string& path) {
   return header;
 }
 
-void check_ascii_body(const std::string& bytes, const PlyHeader& header, const std::string& path) {
+void check_ascii_body(const std::string& bytes, PlyHeader& header, const std::string& path) {
   size_t at = header.body;
   size_t number = header.body_line;
-  for (const PlyElement& element : header.elements) {
+  for (PlyElement& element : header.elements) {
+    element.data_begin = std::min(at, bytes.size());
     for (uint64_t index = 0; index < element.count; ++index, ++number) {
       const auto fail = [&](const std::string& what) {
         throw InputError(path + ":" + std::to_string(number) + ": " + element.name + " " +
@@ -392,6 +394,7 @@ void check_ascii_body(const std::string& bytes, const PlyHeader& header, const s
       }
       // Values past the last property are ignored, as Assimp does.
     }
+    element.data_end = std::min(at, bytes.size());
   }
 }
 
@@ -409,10 +412,11 @@ uint64_t binary_integer(const std::string& bytes, size_t at, const PlyType& type
   return value;
 }
 
-void check_binary_body(const std::string& bytes, const PlyHeader& header, const std::string& path) {
+void check_binary_body(const std::string& bytes, PlyHeader& header, const std::string& path) {
   const bool big_endian = header.format == PlyFormat::binary_big_endian;
   size_t at = header.body;
-  for (const PlyElement& element : header.elements) {
+  for (PlyElement& element : header.elements) {
+    element.data_begin = at;
     const bool has_list = std::any_of(element.properties.begin(), element.properties.end(),
                                       [](const PlyProperty& p) { return p.list; });
     const auto ends = [&](uint64_t index) {
@@ -426,6 +430,7 @@ void check_binary_body(const std::string& bytes, const PlyHeader& header, const 
       // read_ply_header bounded count * each by the body's size.
       if (element.count * each > bytes.size() - at) ends((bytes.size() - at) / each);
       at += size_t(element.count * each);
+      element.data_end = at;
       continue;
     }
     for (uint64_t index = 0; index < element.count; ++index) {
@@ -449,17 +454,53 @@ void check_binary_body(const std::string& bytes, const PlyHeader& header, const 
         at += size_t(items * property.item.bytes);
       }
     }
+    element.data_end = at;
   }
+}
+
+// The file as Assimp gets it: the header rewritten from what was read, and
+// the data of the 'vertex' and 'face' elements only.
+std::string vertices_and_faces(const std::string& bytes, const PlyHeader& header) {
+  static constexpr std::string_view kFormats[] = {"ascii", "binary_little_endian",
+                                                  "binary_big_endian"};
+  std::string out = "ply\nformat " + std::string(kFormats[int(header.format)]) + " 1.0\n";
+  for (const PlyElement& element : header.elements) {
+    if (element.name != "vertex" && element.name != "face") continue;
+    out += "element " + element.name + " " + std::to_string(element.count) + "\n";
+    for (const PlyProperty& property : element.properties)
+      out += "property " +
+             (property.list ? "list " + std::string(property.count.name) + " " : std::string()) +
+             std::string(property.item.name) + " " + property.name + "\n";
+  }
+  out += "end_header\n";
+  for (const PlyElement& element : header.elements) {
+    if (element.name != "vertex" && element.name != "face") continue;
+    out.append(bytes, element.data_begin, element.data_end - element.data_begin);
+    // An ASCII file's last line may have had no line end.
+    if (header.format == PlyFormat::ascii && !out.empty() && out.back() != '\n') out += '\n';
+  }
+  return out;
 }
 
 }  // namespace
 
-void check_ply_structure(const std::string& bytes, const std::string& path) {
-  const PlyHeader header = read_ply_header(bytes, path);
+std::string screened_ply(const std::string& bytes, const std::string& path,
+                         const WarningSink& warn) {
+  PlyHeader header = read_ply_header(bytes, path);
   if (header.format == PlyFormat::ascii)
     check_ascii_body(bytes, header, path);
   else
     check_binary_body(bytes, header, path);
+  std::string ignored;
+  for (const PlyElement& element : header.elements)
+    if (element.name != "vertex" && element.name != "face")
+      ignored += (ignored.empty() ? "'" : ", '") + element.name + "'";
+  if (!ignored.empty())
+    warn(path + ": ignored the elements " + ignored + " (tracelab reads 'vertex' and 'face')");
+  if (std::none_of(header.elements.begin(), header.elements.end(),
+                   [](const PlyElement& e) { return e.name == "vertex"; }))
+    throw InputError(path + ": no 'vertex' element");
+  return vertices_and_faces(bytes, header);
 }
 
 }  // namespace tracer

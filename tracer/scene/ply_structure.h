@@ -13,13 +13,20 @@
 //    than the values left on its line; text only (Assimp's line reader skips
 //    to the next '\n' from a NUL, form feed or lone '\r');
 //  - a binary body: each list's items within the bytes left.
-// Then Assimp's allocations are bounded by the file's size.
+// Then Assimp's allocations are bounded by the file's size. Assimp gets only
+// the 'vertex' and 'face' elements, under a header rewritten from what was
+// read: another element ("Vertex", as the fuzzer found, made Assimp read the
+// face's count from the first vertex's bytes) is ignored with a warning.
 #include <string>
+
+#include "tracer/scene/warning_sink.h"
 
 namespace tracer {
 
-// Throws InputError naming the file and the line (ASCII, header) or the byte
-// offset (binary) of the first thing that is wrong.
-void check_ply_structure(const std::string& bytes, const std::string& path);
+// The file as Assimp is to read it. Throws InputError naming the file and
+// the line (ASCII, header) or the byte offset (binary) of the first thing
+// that is wrong, or when there is no 'vertex' element.
+std::string screened_ply(const std::string& bytes, const std::string& path,
+                         const WarningSink& warn);
 
 }  // namespace tracer

@@ -15,6 +15,7 @@
 
 #include "tracer/base/error.h"
 #include "tracer/base/read_file.h"
+#include "tracer/base/split_words.h"
 #include "tracer/scene/polygon_triangulation.h"
 
 namespace tracer {
@@ -22,18 +23,6 @@ namespace {
 
 [[noreturn]] void fail(const std::string& path, size_t line, const std::string& what) {
   throw InputError(path + ":" + std::to_string(line) + ": " + what);
-}
-
-std::vector<std::string_view> split_words(std::string_view text) {
-  std::vector<std::string_view> words;
-  size_t i = 0;
-  while (i < text.size()) {
-    while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
-    const size_t start = i;
-    while (i < text.size() && text[i] != ' ' && text[i] != '\t') ++i;
-    if (i > start) words.push_back(text.substr(start, i - start));
-  }
-  return words;
 }
 
 // [+-] digits [. digits] [(e|E) [+-] digits], at least one digit before the

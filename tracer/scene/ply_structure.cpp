@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tracer/base/error.h"
+#include "tracer/base/split_words.h"
 #include "tracer/scene/scene_limits.h"
 
 namespace tracer {
@@ -68,19 +69,6 @@ struct PlyHeader {
   size_t body = 0;       // offset of the first byte after the header
   size_t body_line = 0;  // line number of the body's first line (ASCII)
 };
-
-std::vector<std::string_view> split_words(std::string_view line) {
-  std::vector<std::string_view> words;
-  size_t at = 0;
-  while (at < line.size()) {
-    while (at < line.size() && (line[at] == ' ' || line[at] == '\t')) ++at;
-    size_t end = at;
-    while (end < line.size() && line[end] != ' ' && line[end] != '\t') ++end;
-    if (end > at) words.push_back(line.substr(at, end - at));
-    at = end;
-  }
-  return words;
-}
 
 // Assimp's line reader ends a line at '\n', '\r', NUL or form feed, then
 // skips to the next '\n': only printable text, tabs and "\r\n" keep its
@@ -350,13 +338,6 @@ void check_ascii_body(const std::string& bytes, PlyHeader& header, const std::st
       const auto skip_spaces = [&] {
         while (cursor < line.size() && (line[cursor] == ' ' || line[cursor] == '\t')) ++cursor;
       };
-      const auto words_left = [&] {
-        size_t words = 0;
-        for (size_t at = cursor; at < line.size(); ++at)
-          words += line[at] != ' ' && line[at] != '\t' &&
-                   (at == cursor || line[at - 1] == ' ' || line[at - 1] == '\t');
-        return words;
-      };
       skip_spaces();
       if (cursor == line.size()) fail("a blank line; each element is one line of values");
       const auto next_word = [&](const PlyType& type, bool* negative) {
@@ -389,7 +370,7 @@ void check_ascii_body(const std::string& bytes, PlyHeader& header, const std::st
         if (negative) fail("a list with a negative count");
         if (items > (line.size() - cursor) / 2)
           fail("a list of " + std::to_string(items) + " values, but the line holds " +
-               std::to_string(words_left()) + " more");
+               std::to_string(split_words(line.substr(cursor)).size()) + " more");
         for (uint64_t item = 0; item < items; ++item) next_word(property.item, &negative);
       }
       // Values past the last property are ignored, as Assimp does.
@@ -458,14 +439,19 @@ void check_binary_body(const std::string& bytes, PlyHeader& header, const std::s
   }
 }
 
+// The elements tracelab reads; Assimp is given only these.
+bool is_read(const PlyElement& element) {
+  return element.name == "vertex" || element.name == "face";
+}
+
 // The file as Assimp gets it: the header rewritten from what was read, and
-// the data of the 'vertex' and 'face' elements only.
+// the data of the elements is_read() only.
 std::string vertices_and_faces(const std::string& bytes, const PlyHeader& header) {
   static constexpr std::string_view kFormats[] = {"ascii", "binary_little_endian",
                                                   "binary_big_endian"};
   std::string out = "ply\nformat " + std::string(kFormats[int(header.format)]) + " 1.0\n";
   for (const PlyElement& element : header.elements) {
-    if (element.name != "vertex" && element.name != "face") continue;
+    if (!is_read(element)) continue;
     out += "element " + element.name + " " + std::to_string(element.count) + "\n";
     for (const PlyProperty& property : element.properties)
       out += "property " +
@@ -474,7 +460,7 @@ std::string vertices_and_faces(const std::string& bytes, const PlyHeader& header
   }
   out += "end_header\n";
   for (const PlyElement& element : header.elements) {
-    if (element.name != "vertex" && element.name != "face") continue;
+    if (!is_read(element)) continue;
     out.append(bytes, element.data_begin, element.data_end - element.data_begin);
     // An ASCII file's last line may have had no line end.
     if (header.format == PlyFormat::ascii && !out.empty() && out.back() != '\n') out += '\n';
@@ -493,8 +479,7 @@ std::string screened_ply(const std::string& bytes, const std::string& path,
     check_binary_body(bytes, header, path);
   std::string ignored;
   for (const PlyElement& element : header.elements)
-    if (element.name != "vertex" && element.name != "face")
-      ignored += (ignored.empty() ? "'" : ", '") + element.name + "'";
+    if (!is_read(element)) ignored += (ignored.empty() ? "'" : ", '") + element.name + "'";
   if (!ignored.empty())
     warn(path + ": ignored the elements " + ignored + " (tracelab reads 'vertex' and 'face')");
   if (std::none_of(header.elements.begin(), header.elements.end(),

@@ -43,6 +43,7 @@ add_executable(tracelab_tests
   sampling_test.cpp
   scene_formats_test.cpp
   settings_test.cpp
+  shading_lanes_test.cpp
   stage_parity_test.cpp
   triangle_box_overlap_test.cpp
   triangle_intersect8_test.cpp

@@ -81,6 +81,7 @@ tracelab_layer(tracer_render tracer/render
   render/ray_tree_retrace.cpp
   render/render_settings.cpp
   render/renderer.cpp
+  render/shading_lanes.cpp
   render/stage_table.cpp
   render/whitted_shader.cpp)
 target_link_libraries(tracer_render PUBLIC tracer_accel tracer_image)

@@ -6,8 +6,11 @@
 #include <glm/geometric.hpp>
 #include <optional>
 
+#include "tracer/geometry/ray_packet_lanes.h"
 #include "tracer/geometry/unit_vector.h"
+#include "tracer/geometry/vec3_lanes.h"
 #include "tracer/render/ray_tree.h"
+#include "tracer/render/shading_lanes.h"
 
 namespace tracer {
 
@@ -119,86 +122,121 @@ void WhittedShader::shade_primary_packet(const RayPacket& packet, const Hit* hit
 
 void WhittedShader::shade_packet(const RayPacket& packet, const Hit* hits, int depth,
                                  glm::vec3* colours, Path& path) const {
-  Surface surfaces[RayPacket::kSize];
-  glm::vec3 direct[RayPacket::kSize];  // direct_light() of each lit lane
-  uint32_t found = 0;                  // lanes with a hit
-  uint32_t lit = 0;                    // of those, the diffuse ones
-  for (int i = 0; i < packet.count; ++i) {
-    if (!hits[i].found()) continue;
-    found |= 1u << i;
-    surfaces[i] = surface(packet.rays[i], hits[i]);
-    if (surfaces[i].material->diffuse == glm::vec3(0.0f)) continue;
-    lit |= 1u << i;
-    direct[i] = glm::vec3(settings_.ambient);
+  // shade() lane by lane, its arithmetic in lanes (shading_lanes.h).
+  const SurfaceLanes s =
+      surface_lanes(scene_, packet, hits, settings_.ray_offset, settings_.offset);
+  glm::vec3 diffuse[RayPacket::kSize]{}, emission[RayPacket::kSize]{};
+  uint32_t lit = 0;  // the hits of a diffuse colour
+  for (uint32_t mask = s.found; mask != 0; mask &= mask - 1) {
+    const int i = __builtin_ctz(mask);
+    emission[i] = s.material[i]->emission;
+    diffuse[i] = s.material[i]->diffuse;
+    if (diffuse[i] != glm::vec3(0.0f)) lit |= 1u << i;
   }
-  // direct_light() lane by lane, its shadow rays to each light as a packet.
+  // direct_light() of the lit lanes, their shadow rays to each light as a packet.
+  Vec3Lanes direct = Vec3Lanes::broadcast(glm::vec3(settings_.ambient));
+  const __m256 zero = _mm256_setzero_ps();
   for (const PointLight& light : settings_.lights) {
     if (lit == 0) break;
-    RayPacket shadows;
-    int lane_of[RayPacket::kSize];
-    float cosine_of[RayPacket::kSize];
-    for (uint32_t mask = lit; mask != 0; mask &= mask - 1) {
-      const int i = __builtin_ctz(mask);
-      const Surface& s = surfaces[i];
-      const std::optional<LightRay> ray = light_ray(light, s.point, s.normal, s.above);
-      if (!ray) continue;
-      ++path.rays.shadow;
-      if (!traceable(ray->shadow)) continue;  // never reaches its light, as in reaches_light()
-      lane_of[shadows.count] = i;
-      cosine_of[shadows.count] = ray->cosine;
-      shadows.rays[shadows.count++] = ray->shadow;
+    // light_ray(), lane by lane.
+    const Vec3Lanes position = Vec3Lanes::broadcast(light.position);
+    const Vec3Lanes to_light = position - s.point;
+    const __m256 distance = _mm256_sqrt_ps(dot(to_light, to_light));
+    const __m256 cosine = dot(s.normal, to_light / distance);
+    const uint32_t cast =
+        lit & uint32_t(_mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(distance, zero, _CMP_GT_OQ),
+                                                        _mm256_cmp_ps(cosine, zero, _CMP_GT_OQ))));
+    if (cast == 0) continue;
+    path.rays.shadow += uint64_t(__builtin_popcount(cast));
+    const Vec3Lanes to_light_from_origin = position - s.above;
+    // A ray that is not finite never reaches its light, as in reaches_light().
+    const uint32_t traced = cast & uint32_t(_mm256_movemask_ps(_mm256_and_ps(
+                                       finite_lanes(s.above), finite_lanes(to_light_from_origin))));
+    uint32_t reached = 0;
+    if (traced != 0) {
+      glm::vec3 origins[RayPacket::kSize], directions[RayPacket::kSize];
+      s.above.store(origins);
+      to_light_from_origin.store(directions);
+      RayPacket shadows;
+      int lane_of[RayPacket::kSize];
+      for (uint32_t mask = traced; mask != 0; mask &= mask - 1) {
+        const int i = __builtin_ctz(mask);
+        Ray& shadow = shadows.rays[shadows.count];
+        shadow.origin = origins[i];
+        shadow.direction = directions[i];
+        shadow.t_min = 0.0f;
+        shadow.t_max = 1.0f;  // the unnormalised direction reaches the light at t = 1
+        lane_of[shadows.count++] = i;
+      }
+      const uint32_t occluded = accel_.occluded_packet(shadows, path.traversal);
+      for (int j = 0; j < shadows.count; ++j)
+        if (!(occluded >> j & 1u)) reached |= 1u << lane_of[j];
     }
-    if (shadows.count == 0) continue;
-    const uint32_t occluded = accel_.occluded_packet(shadows, path.traversal);
-    for (int j = 0; j < shadows.count; ++j)
-      if (!(occluded >> j & 1u)) direct[lane_of[j]] += light.intensity * cosine_of[j];
+    const __m256 gain = _mm256_mul_ps(_mm256_set1_ps(light.intensity), cosine);
+    direct = select(direct,
+                    {_mm256_add_ps(direct.x, gain), _mm256_add_ps(direct.y, gain),
+                     _mm256_add_ps(direct.z, gain)},
+                    lane_mask(reached));
   }
-  for (int i = 0; i < packet.count; ++i) {
-    colours[i] = glm::vec3(0.0f);
-    if (!(found >> i & 1u)) continue;
-    colours[i] = surfaces[i].material->emission;
-    if (lit >> i & 1u) colours[i] += surfaces[i].material->diffuse * direct[i];
-  }
+  const Vec3Lanes emitted = Vec3Lanes::from(emission);
+  const Vec3Lanes colour =
+      select(emitted, emitted + Vec3Lanes::from(diffuse) * direct, lane_mask(lit));
+  glm::vec3 shaded[RayPacket::kSize];
+  colour.store(shaded);
+  for (int i = 0; i < packet.count; ++i)
+    colours[i] = s.found >> i & 1u ? shaded[i] : glm::vec3(0.0f);
   if (!secondary_rays_ || depth >= settings_.bounces) return;
 
   // add_bounces() lane by lane: the lanes' reflected rays as one packet, their
   // refracted rays as another, traced and shaded a bounce deeper together.
-  BounceKind kind[RayPacket::kSize];
-  float fresnel[RayPacket::kSize];
-  RayPacket reflected, refracted;
-  int reflected_index[RayPacket::kSize], refracted_index[RayPacket::kSize];
-  for (int i = 0; i < packet.count; ++i) {
-    kind[i] = BounceKind::none;
-    if (!(found >> i & 1u)) continue;
-    const Bounces b = bounces_of(packet.rays[i], surfaces[i]);
-    kind[i] = b.kind;
-    fresnel[i] = b.fresnel;
-    if (b.kind == BounceKind::none) continue;
-    reflected_index[i] = reflected.count;
-    reflected.rays[reflected.count++] = b.reflected;
-    if (b.kind != BounceKind::fresnel) continue;
-    refracted_index[i] = refracted.count;
-    refracted.rays[refracted.count++] = b.refracted;
-  }
+  const BounceLanes b = bounce_lanes(s);
+  if (b.reflects == 0) return;
   glm::vec3 reflected_colour[RayPacket::kSize], refracted_colour[RayPacket::kSize];
-  if (reflected.count > 0) trace_packet(reflected, depth + 1, reflected_colour, path);
-  if (refracted.count > 0) trace_packet(refracted, depth + 1, refracted_colour, path);
-  for (int i = 0; i < packet.count; ++i) {
-    switch (kind[i]) {
-      case BounceKind::none:
-        break;
-      case BounceKind::mirror:
-        colours[i] =
-            colours[i] + surfaces[i].material->specular * reflected_colour[reflected_index[i]];
-        break;
-      case BounceKind::total_reflection:
-        colours[i] = colours[i] + reflected_colour[reflected_index[i]];
-        break;
-      case BounceKind::fresnel:
-        colours[i] = colours[i] + fresnel[i] * reflected_colour[reflected_index[i]] +
-                     (1.0f - fresnel[i]) * refracted_colour[refracted_index[i]];
-        break;
+  int reflected_index[RayPacket::kSize], refracted_index[RayPacket::kSize];
+  {
+    glm::vec3 origins[RayPacket::kSize], directions[RayPacket::kSize];
+    s.above.store(origins);
+    b.reflected.store(directions);
+    RayPacket reflected;
+    for (uint32_t mask = b.reflects; mask != 0; mask &= mask - 1) {
+      const int i = __builtin_ctz(mask);
+      Ray& ray = reflected.rays[reflected.count];
+      ray.origin = origins[i];
+      ray.direction = directions[i];
+      ray.t_min = 0.0f;
+      ray.t_max = kInfinity;
+      reflected_index[i] = reflected.count++;
     }
+    trace_packet(reflected, depth + 1, reflected_colour, path);
+  }
+  if (b.refracts != 0) {
+    glm::vec3 origins[RayPacket::kSize], directions[RayPacket::kSize];
+    s.below.store(origins);
+    b.refracted.store(directions);
+    RayPacket refracted;
+    for (uint32_t mask = b.refracts; mask != 0; mask &= mask - 1) {
+      const int i = __builtin_ctz(mask);
+      Ray& ray = refracted.rays[refracted.count];
+      ray.origin = origins[i];
+      ray.direction = directions[i];
+      ray.t_min = 0.0f;
+      ray.t_max = kInfinity;
+      refracted_index[i] = refracted.count++;
+    }
+    trace_packet(refracted, depth + 1, refracted_colour, path);
+  }
+  alignas(32) float fresnel[RayPacket::kSize];
+  _mm256_store_ps(fresnel, b.fresnel);
+  for (uint32_t mask = b.reflects; mask != 0; mask &= mask - 1) {
+    const int i = __builtin_ctz(mask);
+    const glm::vec3& reflection = reflected_colour[reflected_index[i]];
+    if (b.refracts >> i & 1u)
+      colours[i] = colours[i] + fresnel[i] * reflection +
+                   (1.0f - fresnel[i]) * refracted_colour[refracted_index[i]];
+    else if (b.total >> i & 1u)
+      colours[i] = colours[i] + reflection;
+    else  // a mirror
+      colours[i] = colours[i] + s.material[i]->specular * reflection;
   }
 }
 

@@ -90,11 +90,13 @@ class WhittedShader {
     glm::vec3 below;      // refraction rays
     bool front;           // the ray enters the surface (glass)
   };
+  // One hit's; surface_lanes() (shading_lanes.h) is the same for a packet's.
   Surface surface(const Ray& ray, const Hit& hit) const;
   glm::vec3 shade(const Ray& ray, const Hit& hit, int depth, Path& path) const;
   // shade() for each lane of a packet whose closest hits are known (black
-  // where there is none), the lanes' shadow rays to each light and their
-  // reflected and refracted rays each traced as one packet.
+  // where there is none), its arithmetic in AVX lanes (shading_lanes.h), the
+  // lanes' shadow rays to each light and their reflected and refracted rays
+  // each traced as one packet.
   void shade_packet(const RayPacket& packet, const Hit* hits, int depth, glm::vec3* colours,
                     Path& path) const;
   // trace() for each lane of a packet of secondary rays.
@@ -105,8 +107,9 @@ class WhittedShader {
   static constexpr int kMinSecondaryPacket = 3;
   // colour (emission and direct light) plus the mirror's or glass's bounces.
   // The rays a mirror or glass hit casts and how they weigh (none for a
-  // diffuse surface): the one place of that arithmetic, for add_bounces()
-  // and shade_packet() alike, so the two stay bit for bit the same.
+  // diffuse surface). shade_packet() does the same arithmetic in lanes
+  // (bounce_lanes, shading_lanes.h), held to this bit for bit by
+  // tests/shading_lanes_test.cpp.
   enum class BounceKind : uint8_t { none, mirror, total_reflection, fresnel };
   struct Bounces {
     BounceKind kind = BounceKind::none;

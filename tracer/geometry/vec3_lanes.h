@@ -5,6 +5,7 @@
 // glm's compute_dot, a vector over a scalar is a division per coordinate. The
 // build has -ffp-contract=off, so nothing is fused, and lane i of a result is
 // the glm expression on lane i's values bit for bit.
+#include <cstring>
 #include <glm/vec3.hpp>
 
 #include "tracer/geometry/avx2.h"
@@ -22,6 +23,26 @@ struct Vec3Lanes {
     return {_mm256_setr_ps(v[0].x, v[1].x, v[2].x, v[3].x, v[4].x, v[5].x, v[6].x, v[7].x),
             _mm256_setr_ps(v[0].y, v[1].y, v[2].y, v[3].y, v[4].y, v[5].y, v[6].y, v[7].y),
             _mm256_setr_ps(v[0].z, v[1].z, v[2].z, v[3].z, v[4].z, v[5].z, v[6].z, v[7].z)};
+  }
+  // Lane i from *v[i]: each vector's three floats in two loads (x and y as
+  // one 8-byte load, z inserted), then the 8 rows transposed into the lanes.
+  static Vec3Lanes gather(const glm::vec3* const (&v)[8]) {
+    __m128 row[8];
+    for (int i = 0; i < 8; ++i) {
+      double xy;
+      std::memcpy(&xy, &v[i]->x, sizeof xy);
+      row[i] = _mm_insert_ps(_mm_castpd_ps(_mm_set_sd(xy)), _mm_set_ss(v[i]->z), 0x20);
+    }
+    // Lanes 0-3 from rows 0-3 in the low half, 4-7 in the high half.
+    __m256 quad[4];
+    for (int i = 0; i < 4; ++i)
+      quad[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(row[i]), row[i + 4], 1);
+    const __m256 xy01 = _mm256_unpacklo_ps(quad[0], quad[1]);  // x0 x1 y0 y1
+    const __m256 z01 = _mm256_unpackhi_ps(quad[0], quad[1]);   // z0 z1 0 0
+    const __m256 xy23 = _mm256_unpacklo_ps(quad[2], quad[3]);
+    const __m256 z23 = _mm256_unpackhi_ps(quad[2], quad[3]);
+    return {_mm256_shuffle_ps(xy01, xy23, 0x44), _mm256_shuffle_ps(xy01, xy23, 0xEE),
+            _mm256_shuffle_ps(z01, z23, 0x44)};
   }
   void store(glm::vec3 (&out)[8]) const {
     alignas(32) float xs[8], ys[8], zs[8];

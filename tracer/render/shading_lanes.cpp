@@ -23,32 +23,37 @@ SurfaceLanes surface_lanes(const Scene& scene, const RayPacket& packet, const Hi
                            float ray_offset, OffsetMethod offset) {
   SurfaceLanes s;
   // The hits' corners, normals and barycentrics, lane by lane; a lane without
-  // a hit keeps zeros.
-  glm::vec3 direction[8]{}, p0[8]{}, p1[8]{}, p2[8]{}, n0[8]{}, n1[8]{}, n2[8]{};
-  alignas(32) float u[8]{}, v[8]{};
+  // a hit reads zeros.
+  static const glm::vec3 kZero(0.0f);
+  const glm::vec3 *direction[8], *p0[8], *p1[8], *p2[8], *n0[8], *n1[8], *n2[8];
+  alignas(32) float u[8], v[8];
   uint32_t smooth = 0;  // lanes whose triangle has vertex normals
-  for (int i = 0; i < packet.count; ++i) {
-    direction[i] = packet.rays[i].direction;
-    if (!hits[i].found()) continue;
+  for (int i = 0; i < RayPacket::kSize; ++i) {
+    const bool found = i < packet.count && hits[i].found();
+    direction[i] = i < packet.count ? &packet.rays[i].direction : &kZero;
+    p0[i] = p1[i] = p2[i] = n0[i] = n1[i] = n2[i] = &kZero;
+    u[i] = v[i] = 0.0f;
+    s.material[i] = nullptr;
+    if (!found) continue;
     s.found |= 1u << i;
     const TriangleIndices& tri = scene.triangles[hits[i].triangle];
     s.material[i] = &scene.materials[tri.material];
-    p0[i] = scene.positions[tri.vertex[0]];
-    p1[i] = scene.positions[tri.vertex[1]];
-    p2[i] = scene.positions[tri.vertex[2]];
+    p0[i] = &scene.positions[tri.vertex[0]];
+    p1[i] = &scene.positions[tri.vertex[1]];
+    p2[i] = &scene.positions[tri.vertex[2]];
     u[i] = hits[i].u;
     v[i] = hits[i].v;
     if (tri.normal[0] == kNoNormal) continue;
     smooth |= 1u << i;
-    n0[i] = scene.normals[tri.normal[0]];
-    n1[i] = scene.normals[tri.normal[1]];
-    n2[i] = scene.normals[tri.normal[2]];
+    n0[i] = &scene.normals[tri.normal[0]];
+    n1[i] = &scene.normals[tri.normal[1]];
+    n2[i] = &scene.normals[tri.normal[2]];
   }
   const __m256 u_lanes = _mm256_load_ps(u), v_lanes = _mm256_load_ps(v);
-  s.direction = Vec3Lanes::from(direction);
-  const Vec3Lanes corner = Vec3Lanes::from(p0);
-  const Vec3Lanes e1 = Vec3Lanes::from(p1) - corner;
-  const Vec3Lanes e2 = Vec3Lanes::from(p2) - corner;
+  s.direction = Vec3Lanes::gather(direction);
+  const Vec3Lanes corner = Vec3Lanes::gather(p0);
+  const Vec3Lanes e1 = Vec3Lanes::gather(p1) - corner;
+  const Vec3Lanes e2 = Vec3Lanes::gather(p2) - corner;
   // The hit point from barycentrics: more accurate than origin + t * direction.
   s.point = corner + u_lanes * e1 + v_lanes * e2;
 
@@ -63,7 +68,7 @@ SurfaceLanes surface_lanes(const Scene& scene, const RayPacket& packet, const Hi
     const int i = __builtin_ctz(out);
     glm::vec3 cs[8];
     c.store(cs);
-    set_lane(s.geometric, i, unit_vector(cs[i], -direction[i]));
+    set_lane(s.geometric, i, unit_vector(cs[i], -*direction[i]));
   }
   s.front = _mm256_cmp_ps(dot(s.geometric, s.direction), _mm256_setzero_ps(), _CMP_LT_OQ);
   s.geometric = select(-s.geometric, s.geometric, s.front);  // two-sided: face the viewer
@@ -73,8 +78,8 @@ SurfaceLanes surface_lanes(const Scene& scene, const RayPacket& packet, const Hi
   s.normal = s.geometric;
   if (smooth != 0) {
     const __m256 w = _mm256_sub_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), u_lanes), v_lanes);
-    const Vec3Lanes sum =
-        w * Vec3Lanes::from(n0) + u_lanes * Vec3Lanes::from(n1) + v_lanes * Vec3Lanes::from(n2);
+    const Vec3Lanes sum = w * Vec3Lanes::gather(n0) + u_lanes * Vec3Lanes::gather(n1) +
+                          v_lanes * Vec3Lanes::gather(n2);
     const __m256 length = _mm256_sqrt_ps(dot(sum, sum));
     Vec3Lanes n = sum / length;
     n = select(n, -n, _mm256_cmp_ps(dot(n, s.geometric), _mm256_setzero_ps(), _CMP_LT_OQ));

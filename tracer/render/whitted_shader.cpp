@@ -125,13 +125,15 @@ void WhittedShader::shade_packet(const RayPacket& packet, const Hit* hits, int d
   // shade() lane by lane, its arithmetic in lanes (shading_lanes.h).
   const SurfaceLanes s =
       surface_lanes(scene_, packet, hits, settings_.ray_offset, settings_.offset);
-  glm::vec3 diffuse[RayPacket::kSize]{}, emission[RayPacket::kSize]{};
+  static const glm::vec3 kBlack(0.0f);
+  const glm::vec3 *diffuse[RayPacket::kSize], *emission[RayPacket::kSize];
   uint32_t lit = 0;  // the hits of a diffuse colour
-  for (uint32_t mask = s.found; mask != 0; mask &= mask - 1) {
-    const int i = __builtin_ctz(mask);
-    emission[i] = s.material[i]->emission;
-    diffuse[i] = s.material[i]->diffuse;
-    if (diffuse[i] != glm::vec3(0.0f)) lit |= 1u << i;
+  for (int i = 0; i < RayPacket::kSize; ++i) {
+    diffuse[i] = emission[i] = &kBlack;
+    if (!(s.found >> i & 1u)) continue;
+    emission[i] = &s.material[i]->emission;
+    diffuse[i] = &s.material[i]->diffuse;
+    if (*diffuse[i] != glm::vec3(0.0f)) lit |= 1u << i;
   }
   // direct_light() of the lit lanes, their shadow rays to each light as a packet.
   Vec3Lanes direct = Vec3Lanes::broadcast(glm::vec3(settings_.ambient));
@@ -178,9 +180,9 @@ void WhittedShader::shade_packet(const RayPacket& packet, const Hit* hits, int d
                      _mm256_add_ps(direct.z, gain)},
                     lane_mask(reached));
   }
-  const Vec3Lanes emitted = Vec3Lanes::from(emission);
+  const Vec3Lanes emitted = Vec3Lanes::gather(emission);
   const Vec3Lanes colour =
-      select(emitted, emitted + Vec3Lanes::from(diffuse) * direct, lane_mask(lit));
+      select(emitted, emitted + Vec3Lanes::gather(diffuse) * direct, lane_mask(lit));
   glm::vec3 shaded[RayPacket::kSize];
   colour.store(shaded);
   for (int i = 0; i < packet.count; ++i)

@@ -25,6 +25,7 @@ add_executable(tracelab_tests
   atomic_file_test.cpp
   automatic_view_test.cpp
   box_lanes_test.cpp
+  camera_packet_test.cpp
   display_encoding_test.cpp
   distinct_triangles_test.cpp
   exr_image_test.cpp

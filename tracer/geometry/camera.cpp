@@ -9,7 +9,9 @@
 
 #include "tracer/base/error.h"
 #include "tracer/geometry/coordinate_range.h"
+#include "tracer/geometry/ray_packet_lanes.h"
 #include "tracer/geometry/unit_vector.h"
+#include "tracer/geometry/vec3_lanes.h"
 
 namespace tracer {
 
@@ -71,6 +73,31 @@ Camera::Camera(const CameraSettings& s, int width, int height)
 
 Ray Camera::primary_ray(int x, int y) const {
   return primary_ray_through(float(x) + 0.5f, float(y) + 0.5f);
+}
+
+void Camera::primary_packet(int x0, int y0, int columns, int rows, RayPacket& packet) const {
+  alignas(32) float px[8], py[8];
+  uint32_t lanes = 0;
+  for (int lane = 0; lane < 8; ++lane) {  // spare lanes trace pixel (x0, y0); they are not stored
+    const bool used = lane < columns * rows;
+    px[lane] = float(x0 + (used ? lane % columns : 0)) + 0.5f;
+    py[lane] = float(y0 + (used ? lane / columns : 0)) + 0.5f;
+    if (used) lanes |= 1u << lane;
+  }
+  // primary_ray_through()'s operations, in its order.
+  const __m256 one = _mm256_set1_ps(1.0f), two = _mm256_set1_ps(2.0f);
+  const __m256 sx = _mm256_sub_ps(
+      _mm256_mul_ps(_mm256_mul_ps(two, _mm256_load_ps(px)), _mm256_set1_ps(inv_width_)), one);
+  const __m256 sy = _mm256_sub_ps(
+      one, _mm256_mul_ps(_mm256_mul_ps(two, _mm256_load_ps(py)), _mm256_set1_ps(inv_height_)));
+  const Vec3Lanes v = Vec3Lanes::broadcast(forward_) + sx * Vec3Lanes::broadcast(right_) +
+                      sy * Vec3Lanes::broadcast(up_);
+  const Vec3Lanes d = _mm256_div_ps(one, _mm256_sqrt_ps(dot(v, v))) * v;  // glm::normalize
+  const __m256 columns_of_rays[8] = {
+      _mm256_set1_ps(eye_.x), _mm256_set1_ps(eye_.y),   _mm256_set1_ps(eye_.z), d.x, d.y, d.z,
+      _mm256_setzero_ps(),    _mm256_set1_ps(kInfinity)};
+  packet.count = 0;
+  append_packet_rays(columns_of_rays, lanes, packet);
 }
 
 Ray Camera::primary_ray_through(float px, float py) const {

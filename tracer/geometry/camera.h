@@ -5,6 +5,7 @@
 
 #include "tracer/geometry/aabb.h"
 #include "tracer/geometry/ray.h"
+#include "tracer/geometry/ray_packet.h"
 
 namespace tracer {
 
@@ -36,6 +37,10 @@ class Camera {
   Camera(const CameraSettings& settings, int width, int height);
   // Through the centre of pixel (x, y), y = 0 the top row.
   Ray primary_ray(int x, int y) const;
+  // primary_ray() of a block of columns x rows pixels (at most 8) from
+  // (x0, y0), row by row into packet.rays, the same rays bit for bit in AVX
+  // lanes, each written as one row (append_packet_rays).
+  void primary_packet(int x0, int y0, int columns, int rows, RayPacket& packet) const;
   // Through the point (px, py) of the image, in pixels from its top-left
   // corner: primary_ray(x, y) is primary_ray_through(x + 0.5, y + 0.5).
   Ray primary_ray_through(float px, float py) const;

@@ -21,20 +21,21 @@ struct PacketLanes8 {
   uint32_t valid = 0;       // bit per ray in use
 };
 
-inline PacketLanes8 load_packet_lanes(const RayPacket& packet) {
-  static_assert(sizeof(Ray) == 8 * sizeof(float), "a Ray is one row of 8 floats");
-  static_assert(
-      offsetof(Ray, direction) == 3 * sizeof(float) && offsetof(Ray, t_min) == 6 * sizeof(float),
-      "the transpose below names the Ray's columns");
-  const int n = packet.count < RayPacket::kSize ? packet.count : RayPacket::kSize;
-  __m256 row[8];
-  for (int lane = 0; lane < 8; ++lane)  // spare lanes repeat ray 0; they are masked off
-    row[lane] = _mm256_loadu_ps(&packet.rays[lane < n ? lane : 0].origin.x);
-  // 8x8 transpose: unpack pairs, shuffle quads, swap 128-bit halves.
+// A Ray is one row of 8 floats, its columns origin, direction, t_min, t_max:
+// what the transposes below read and write.
+static_assert(sizeof(Ray) == 8 * sizeof(float), "a Ray is one row of 8 floats");
+static_assert(offsetof(Ray, direction) == 3 * sizeof(float) &&
+                  offsetof(Ray, t_min) == 6 * sizeof(float) &&
+                  offsetof(Ray, t_max) == 7 * sizeof(float),
+              "the transposes name the Ray's columns");
+
+// An 8x8 matrix of floats transposed in registers: unpack pairs, shuffle
+// quads, swap 128-bit halves. Rays (rows of 8 floats) to lanes and back.
+inline void transpose8x8(const __m256 (&in)[8], __m256 (&out)[8]) {
   __m256 pair[8], quad[8];
   for (int i = 0; i < 4; ++i) {
-    pair[2 * i] = _mm256_unpacklo_ps(row[2 * i], row[2 * i + 1]);
-    pair[2 * i + 1] = _mm256_unpackhi_ps(row[2 * i], row[2 * i + 1]);
+    pair[2 * i] = _mm256_unpacklo_ps(in[2 * i], in[2 * i + 1]);
+    pair[2 * i + 1] = _mm256_unpackhi_ps(in[2 * i], in[2 * i + 1]);
   }
   for (int half = 0; half < 2; ++half) {
     const int p = 4 * half;
@@ -43,11 +44,30 @@ inline PacketLanes8 load_packet_lanes(const RayPacket& packet) {
     quad[p + 2] = _mm256_shuffle_ps(pair[p + 1], pair[p + 3], 0x44);
     quad[p + 3] = _mm256_shuffle_ps(pair[p + 1], pair[p + 3], 0xEE);
   }
-  __m256 column[8];
   for (int i = 0; i < 4; ++i) {
-    column[i] = _mm256_permute2f128_ps(quad[i], quad[i + 4], 0x20);
-    column[i + 4] = _mm256_permute2f128_ps(quad[i], quad[i + 4], 0x31);
+    out[i] = _mm256_permute2f128_ps(quad[i], quad[i + 4], 0x20);
+    out[i + 4] = _mm256_permute2f128_ps(quad[i], quad[i + 4], 0x31);
   }
+}
+
+// Appends to `packet` the rays in the lanes of `lanes` (bit per lane, in lane
+// order), each written as one 32-byte row: origin, direction, t_min, t_max in
+// columns[0..7]. One row store per ray, where a Ray filled float by float
+// would stall the row load of load_packet_lanes() (store forwarding).
+inline void append_packet_rays(const __m256 (&columns)[8], uint32_t lanes, RayPacket& packet) {
+  __m256 row[8];
+  transpose8x8(columns, row);
+  for (; lanes != 0; lanes &= lanes - 1)
+    _mm256_storeu_ps(&packet.rays[packet.count++].origin.x, row[__builtin_ctz(lanes)]);
+}
+
+inline PacketLanes8 load_packet_lanes(const RayPacket& packet) {
+  const int n = packet.count < RayPacket::kSize ? packet.count : RayPacket::kSize;
+  __m256 row[8];
+  for (int lane = 0; lane < 8; ++lane)  // spare lanes repeat ray 0; they are masked off
+    row[lane] = _mm256_loadu_ps(&packet.rays[lane < n ? lane : 0].origin.x);
+  __m256 column[8];
+  transpose8x8(row, column);
   PacketLanes8 lanes;
   const __m256 one = _mm256_set1_ps(1.0f);
   for (int axis = 0; axis < 3; ++axis) {

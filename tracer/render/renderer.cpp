@@ -50,9 +50,7 @@ void shade_primary_band(const WhittedShader& shader, const Accel& accel, const C
   for (int x0 = rect.x0; x0 < rect.x1; x0 += 4) {
     const int columns = std::min(4, rect.x1 - x0);
     RayPacket packet;
-    for (int row = 0; row < rows; ++row)
-      for (int column = 0; column < columns; ++column)
-        packet.rays[packet.count++] = camera.primary_ray(x0 + column, y + row);
+    camera.primary_packet(x0, y, columns, rows, packet);
     Hit hits[RayPacket::kSize];
     accel.closest_hit_packet(packet, hits, traversal);
     glm::vec3 colours[RayPacket::kSize];

@@ -38,12 +38,12 @@ SurfaceLanes surface_lanes(const Scene& scene, const RayPacket& packet, const Hi
 // WhittedShader::bounces_of() in lanes: the rays a mirror or glass hit casts
 // and how they weigh. Lanes of a diffuse material cast none.
 struct BounceLanes {
-  uint32_t reflects = 0;  // mirror, total internal reflection or Fresnel glass
-  uint32_t refracts = 0;  // Fresnel glass: also a refracted ray
-  uint32_t total = 0;     // total internal reflection: the reflection unweighted
-  Vec3Lanes reflected;    // directions; reflected rays start at above
-  Vec3Lanes refracted;    // refracted rays start at below
-  __m256 fresnel;         // the reflected ray's weight where refracts
+  uint32_t reflects = 0;                 // mirror, total internal reflection or Fresnel glass
+  uint32_t refracts = 0;                 // Fresnel glass: also a refracted ray
+  uint32_t total = 0;                    // total internal reflection: the reflection unweighted
+  Vec3Lanes reflected;                   // directions; reflected rays start at above
+  Vec3Lanes refracted;                   // refracted rays start at below
+  __m256 fresnel = _mm256_setzero_ps();  // the reflected ray's weight where refracts
 };
 BounceLanes bounce_lanes(const SurfaceLanes& surface);
 

@@ -156,23 +156,20 @@ void WhittedShader::shade_packet(const RayPacket& packet, const Hit* hits, int d
                                        finite_lanes(s.above), finite_lanes(to_light_from_origin))));
     uint32_t reached = 0;
     if (traced != 0) {
-      glm::vec3 origins[RayPacket::kSize], directions[RayPacket::kSize];
-      s.above.store(origins);
-      to_light_from_origin.store(directions);
+      const __m256 columns[8] = {s.above.x,
+                                 s.above.y,
+                                 s.above.z,
+                                 to_light_from_origin.x,
+                                 to_light_from_origin.y,
+                                 to_light_from_origin.z,
+                                 zero,
+                                 _mm256_set1_ps(1.0f)};  // the light is at t = 1
       RayPacket shadows;
-      int lane_of[RayPacket::kSize];
-      for (uint32_t mask = traced; mask != 0; mask &= mask - 1) {
-        const int i = __builtin_ctz(mask);
-        Ray& shadow = shadows.rays[shadows.count];
-        shadow.origin = origins[i];
-        shadow.direction = directions[i];
-        shadow.t_min = 0.0f;
-        shadow.t_max = 1.0f;  // the unnormalised direction reaches the light at t = 1
-        lane_of[shadows.count++] = i;
-      }
+      append_packet_rays(columns, traced, shadows);
       const uint32_t occluded = accel_.occluded_packet(shadows, path.traversal);
-      for (int j = 0; j < shadows.count; ++j)
-        if (!(occluded >> j & 1u)) reached |= 1u << lane_of[j];
+      int j = 0;
+      for (uint32_t mask = traced; mask != 0; mask &= mask - 1, ++j)
+        if (!(occluded >> j & 1u)) reached |= 1u << __builtin_ctz(mask);
     }
     const __m256 gain = _mm256_mul_ps(_mm256_set1_ps(light.intensity), cosine);
     direct = select(direct,
@@ -195,38 +192,26 @@ void WhittedShader::shade_packet(const RayPacket& packet, const Hit* hits, int d
   if (b.reflects == 0) return;
   glm::vec3 reflected_colour[RayPacket::kSize], refracted_colour[RayPacket::kSize];
   int reflected_index[RayPacket::kSize], refracted_index[RayPacket::kSize];
+  const __m256 infinity = _mm256_set1_ps(kInfinity);
   {
-    glm::vec3 origins[RayPacket::kSize], directions[RayPacket::kSize];
-    s.above.store(origins);
-    b.reflected.store(directions);
+    const __m256 columns[8] = {s.above.x,     s.above.y,     s.above.z, b.reflected.x,
+                               b.reflected.y, b.reflected.z, zero,      infinity};
     RayPacket reflected;
-    for (uint32_t mask = b.reflects; mask != 0; mask &= mask - 1) {
-      const int i = __builtin_ctz(mask);
-      Ray& ray = reflected.rays[reflected.count];
-      ray.origin = origins[i];
-      ray.direction = directions[i];
-      ray.t_min = 0.0f;
-      ray.t_max = kInfinity;
-      reflected_index[i] = reflected.count++;
-    }
+    append_packet_rays(columns, b.reflects, reflected);
     trace_packet(reflected, depth + 1, reflected_colour, path);
   }
   if (b.refracts != 0) {
-    glm::vec3 origins[RayPacket::kSize], directions[RayPacket::kSize];
-    s.below.store(origins);
-    b.refracted.store(directions);
+    const __m256 columns[8] = {s.below.x,     s.below.y,     s.below.z, b.refracted.x,
+                               b.refracted.y, b.refracted.z, zero,      infinity};
     RayPacket refracted;
-    for (uint32_t mask = b.refracts; mask != 0; mask &= mask - 1) {
-      const int i = __builtin_ctz(mask);
-      Ray& ray = refracted.rays[refracted.count];
-      ray.origin = origins[i];
-      ray.direction = directions[i];
-      ray.t_min = 0.0f;
-      ray.t_max = kInfinity;
-      refracted_index[i] = refracted.count++;
-    }
+    append_packet_rays(columns, b.refracts, refracted);
     trace_packet(refracted, depth + 1, refracted_colour, path);
   }
+  // Each lane's rays are at its rank among the lanes that cast them.
+  for (uint32_t mask = b.reflects, k = 0; mask != 0; mask &= mask - 1, ++k)
+    reflected_index[__builtin_ctz(mask)] = int(k);
+  for (uint32_t mask = b.refracts, k = 0; mask != 0; mask &= mask - 1, ++k)
+    refracted_index[__builtin_ctz(mask)] = int(k);
   alignas(32) float fresnel[RayPacket::kSize];
   _mm256_store_ps(fresnel, b.fresnel);
   for (uint32_t mask = b.reflects; mask != 0; mask &= mask - 1) {

@@ -76,20 +76,29 @@ Ray Camera::primary_ray(int x, int y) const {
 }
 
 void Camera::primary_packet(int x0, int y0, int columns, int rows, RayPacket& packet) const {
-  alignas(32) float px[8], py[8];
-  uint32_t lanes = 0;
-  for (int lane = 0; lane < 8; ++lane) {  // spare lanes trace pixel (x0, y0); they are not stored
-    const bool used = lane < columns * rows;
-    px[lane] = float(x0 + (used ? lane % columns : 0)) + 0.5f;
-    py[lane] = float(y0 + (used ? lane / columns : 0)) + 0.5f;
-    if (used) lanes |= 1u << lane;
-  }
+  // Each lane's pixel, built in registers (a vector loaded from floats just
+  // stored one by one would wait on the stores). Spare lanes trace pixel
+  // (x0, y0); they are not stored.
+  const int used = columns * rows;
+  const auto column_of = [&](int lane) { return lane < used ? lane % columns : 0; };
+  const auto row_of = [&](int lane) { return lane < used ? lane / columns : 0; };
+  const __m256i column = _mm256_setr_epi32(column_of(0), column_of(1), column_of(2), column_of(3),
+                                           column_of(4), column_of(5), column_of(6), column_of(7));
+  const __m256i row = _mm256_setr_epi32(row_of(0), row_of(1), row_of(2), row_of(3), row_of(4),
+                                        row_of(5), row_of(6), row_of(7));
+  const uint32_t lanes = used >= 8 ? 0xffu : (1u << used) - 1u;
+  // float(x) + 0.5f as primary_ray() gives it: the int converts exactly.
+  const __m256 half = _mm256_set1_ps(0.5f);
+  const __m256 px =
+      _mm256_add_ps(_mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(x0), column)), half);
+  const __m256 py =
+      _mm256_add_ps(_mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(y0), row)), half);
   // primary_ray_through()'s operations, in its order.
   const __m256 one = _mm256_set1_ps(1.0f), two = _mm256_set1_ps(2.0f);
-  const __m256 sx = _mm256_sub_ps(
-      _mm256_mul_ps(_mm256_mul_ps(two, _mm256_load_ps(px)), _mm256_set1_ps(inv_width_)), one);
-  const __m256 sy = _mm256_sub_ps(
-      one, _mm256_mul_ps(_mm256_mul_ps(two, _mm256_load_ps(py)), _mm256_set1_ps(inv_height_)));
+  const __m256 sx =
+      _mm256_sub_ps(_mm256_mul_ps(_mm256_mul_ps(two, px), _mm256_set1_ps(inv_width_)), one);
+  const __m256 sy =
+      _mm256_sub_ps(one, _mm256_mul_ps(_mm256_mul_ps(two, py), _mm256_set1_ps(inv_height_)));
   const Vec3Lanes v = Vec3Lanes::broadcast(forward_) + sx * Vec3Lanes::broadcast(right_) +
                       sy * Vec3Lanes::broadcast(up_);
   const Vec3Lanes d = _mm256_div_ps(one, _mm256_sqrt_ps(dot(v, v))) * v;  // glm::normalize

@@ -230,25 +230,38 @@ void WhittedShader::shade_packet(const RayPacket& packet, const Hit* hits, int d
 void WhittedShader::trace_packet(const RayPacket& packet, int depth, glm::vec3* colours,
                                  Path& path) const {
   path.rays.secondary += uint64_t(packet.count);
-  RayPacket traced;  // the packet's traceable rays; the others are black, as in trace()
+  uint32_t traceable_lanes = 0;
+  for (int i = 0; i < packet.count; ++i)
+    if (traceable(packet.rays[i])) traceable_lanes |= 1u << i;
+  if (traceable_lanes == (1u << packet.count) - 1u) {  // the usual case: all of them
+    trace_traceable_packet(packet, depth, colours, path);
+    return;
+  }
+  // The packet's traceable rays; the others are black, as in trace().
+  RayPacket traced;
   int lane_of[RayPacket::kSize];
   for (int i = 0; i < packet.count; ++i) {
     colours[i] = glm::vec3(0.0f);
-    if (!traceable(packet.rays[i])) continue;
+    if (!(traceable_lanes >> i & 1u)) continue;
     lane_of[traced.count] = i;
     traced.rays[traced.count++] = packet.rays[i];
   }
   if (traced.count == 0) return;
-  Hit hits[RayPacket::kSize];
-  if (traced.count >= kMinSecondaryPacket) {
-    accel_.closest_hit_packet(traced, hits, path.traversal);
-  } else {
-    for (int j = 0; j < traced.count; ++j)
-      hits[j] = accel_.closest_hit(traced.rays[j], path.traversal);
-  }
   glm::vec3 shaded[RayPacket::kSize];
-  shade_packet(traced, hits, depth, shaded, path);
+  trace_traceable_packet(traced, depth, shaded, path);
   for (int j = 0; j < traced.count; ++j) colours[lane_of[j]] = shaded[j];
+}
+
+void WhittedShader::trace_traceable_packet(const RayPacket& packet, int depth, glm::vec3* colours,
+                                           Path& path) const {
+  Hit hits[RayPacket::kSize];
+  if (packet.count >= kMinSecondaryPacket) {
+    accel_.closest_hit_packet(packet, hits, path.traversal);
+  } else {
+    for (int j = 0; j < packet.count; ++j)
+      hits[j] = accel_.closest_hit(packet.rays[j], path.traversal);
+  }
+  shade_packet(packet, hits, depth, colours, path);
 }
 
 glm::vec3 WhittedShader::trace(const Ray& ray, int depth, RayKind kind, Path& path) const {

@@ -101,6 +101,9 @@ class WhittedShader {
                     Path& path) const;
   // trace() for each lane of a packet of secondary rays.
   void trace_packet(const RayPacket& packet, int depth, glm::vec3* colours, Path& path) const;
+  // trace_packet() once every ray is known to be traceable, without the counts.
+  void trace_traceable_packet(const RayPacket& packet, int depth, glm::vec3* colours,
+                              Path& path) const;
   // Fewer secondary rays than this go one by one: on one or two rays the
   // packet kernel's set-up outweighs what it shares (CornellBox-Water's
   // wide frame, callgrind: 1.9% fewer instructions than packets of any size).

@@ -451,7 +451,9 @@ FrameBreakdown run_frame_breakdown_table(std::shared_ptr<const tracer::Scene> sc
       "recorded calls of that kind replayed with the frame's grouping, each rectangle row's calls "
       "on that row. Accumulation and encoding: encode_channel of each channel into the RGBA "
       "image%s; shading is the remainder: the frame minus the other phases, so it also carries "
-      "what running them together costs (caches warm differently when a phase runs alone).\n\n",
+      "what running them together costs or saves (caches warm differently when a phase runs "
+      "alone); a remainder near zero or below says the phases alone cost more than inside "
+      "the frame, whose own split a sampling profiler gives (docs/design/bench.md).\n\n",
       options.keep_linear ? " and the float image store" : " (the frame keeps no float image)");
   std::printf("Grouping (read off the recording):\n");
   for (const FrameBreakdownColumn& c : result.columns) {

@@ -429,9 +429,62 @@ TEST(ViewerSession, ReadsTheReferenceTheCliCachedForThisView) {
            reader.accuracy_points().points()[0].error.has_value();
   });
   EXPECT_EQ(reader.reference().samples_per_pixel(), kReferenceSpp);
+  const auto& points = reader.accuracy_points().points();
+  ASSERT_FALSE(points.empty());
+  ASSERT_TRUE(points[0].error.has_value());
   const tracer::ImageError want = tracer::measure_error(
       tracer::to_display(reader.last_complete()->image), tracer::to_display(grey));
-  EXPECT_EQ(reader.accuracy_points().points()[0].error->rmse, want.rmse);
+  EXPECT_EQ(points[0].error->rmse, want.rmse);
+}
+
+// A view that comes back with its reference already read from the CLI's
+// cache (ViewReference keeps it) measures its frames against it, and goes on
+// doing so once its new frame is in. The same path (a new view that arrives
+// with samples) once left ReadsTheReferenceTheCliCachedForThisView waiting
+// forever under load: the cache was read before ViewReference::update()
+// returned, the points' reference was cleared for the new view, and a
+// cached reference never changes version again (1 run in 30 to 60 failed
+// beside ctest's MPI tests; 0 in 1052 since).
+TEST(ViewerSession, AViewThatComesBackMeasuresAgainstItsCachedReference) {
+  const PrivateCache cache;
+  const std::string file = tests::scene_path("default.obj");
+  const auto scene = tests::load_scene(file);
+  ViewerSession writer(tiny_view(16, 12), true);
+  writer.accumulate = false;
+  writer.set_scene(scene, file);
+  double now = 0.0;
+  update_until(writer, now, [&] { return writer.current_frame_complete(); });
+  tracer::FloatImage grey(16, 12);
+  for (glm::vec3& c : grey.rgb) c = glm::vec3(0.25f);
+  const std::string path = reference_path(file, reference_settings(writer.request(), *scene));
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  tracer::write_exr(grey, path);
+
+  ViewerSession session(tiny_view(16, 12), true);
+  session.accumulate = false;
+  session.set_scene(scene, file);
+  const auto measured = [&] {
+    return session.reference().cached() && session.current_frame_complete() &&
+           !session.accuracy_points().points().empty() &&
+           session.accuracy_points().points()[0].error.has_value();
+  };
+  update_until(session, now, measured);
+  session.settings.width = 17;  // a transient view, then back
+  update_until(session, now, [&] { return session.current_frame_complete(); });
+  session.settings.width = 16;
+  update_until(session, now, measured);
+  // And it stays measured once the view's new frame is in and nothing changes.
+  for (int i = 0; i < 300; ++i) {
+    session.update(0, 0, now += 0.01);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(session.current_frame_complete());
+  const auto& points = session.accuracy_points().points();
+  ASSERT_FALSE(points.empty());
+  ASSERT_TRUE(points[0].error.has_value());
+  const tracer::ImageError want = tracer::measure_error(
+      tracer::to_display(session.last_complete()->image), tracer::to_display(grey));
+  EXPECT_EQ(points[0].error->rmse, want.rmse);
 }
 
 // References are cached as EXR, read back bit for bit; a PFM an older

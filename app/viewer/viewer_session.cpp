@@ -353,16 +353,20 @@ void ViewerSession::update_reference(double now, Update& u) {
     reference_.pause();
     return;
   }
-  if (reference_.update(scene_, scene_path_, configuration_)) {
+  const bool new_view = reference_.update(scene_, scene_path_, configuration_);
+  if (new_view) {
     points_.set_reference(reference_.view(), {}, 0, false);  // the old view's points go
-    reference_version_ = reference_.version();
     measured_reference_spp_ = 0;
   }
   // Its turn: no frame renders and no accumulation pass is due (see
   // accumulation_waits_for_reference).
   if (!frame_in_flight() && !(accumulation_pass_wanted() && !reference_behind()))
     reference_.render_next_pass();
-  if (reference_.version() == reference_version_) return;
+  // A new view may come with samples already: a view that came back keeps
+  // its passes, and the CLI's cache may have been read before update()
+  // returned (under load it was, and the points then waited forever for a
+  // version that a cached reference never changes again).
+  if (!new_view && reference_.version() == reference_version_) return;
   reference_version_ = reference_.version();
   u.accuracy_changed = true;
   // Measuring every point costs a few ms each on this thread: again only

@@ -14,8 +14,10 @@ seconds="${1:-60}"
 out="$root/build-fuzz"
 mkdir -p "$out"
 cxx="${FUZZ_CXX:-clang++}"
-flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-       -I"$root")
+# -march as CMake's TRACELAB_ARCH default: the tracer's SIMD headers need AVX2
+# and FMA (tracer/geometry/avx2.h), and the camera is built from them.
+flags=(-std=c++20 -O1 -g -march=x86-64-v3 -fsanitize=fuzzer,address,undefined
+       -fno-sanitize-recover=all -I"$root")
 common=("$root"/tracer/base/read_file.cpp "$root"/tracer/base/atomic_file.cpp
         "$root"/tracer/base/file_extension.cpp)
 

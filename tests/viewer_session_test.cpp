@@ -406,21 +406,30 @@ TEST(ViewerSession, ResultsKeepEachViewAcrossCameraMoves) {
 }
 
 // A reference the CLI cached for exactly this view is read, not rendered.
+// A grey 16x12 image in the CLI's reference cache for the view a 16x12
+// session opens on `file` (rendered once to learn its request), as
+// `tracelab render --reference` would leave it; now advances with that session.
+tracer::FloatImage cache_grey_reference(const std::string& file,
+                                        const std::shared_ptr<const tracer::Scene>& scene,
+                                        double& now) {
+  ViewerSession writer(tiny_view(16, 12), true);
+  writer.accumulate = false;
+  writer.set_scene(scene, file);
+  update_until(writer, now, [&] { return writer.current_frame_complete(); });
+  tracer::FloatImage grey(16, 12);
+  for (glm::vec3& c : grey.rgb) c = glm::vec3(0.25f);
+  const std::string path = reference_path(file, reference_settings(writer.request(), *scene));
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  tracer::write_exr(grey, path);
+  return grey;
+}
+
 TEST(ViewerSession, ReadsTheReferenceTheCliCachedForThisView) {
   const PrivateCache cache;
   const std::string file = tests::scene_path("default.obj");
   const auto scene = tests::load_scene(file);
-  ViewerSession session(tiny_view(16, 12), true);
-  session.accumulate = false;
-  session.set_scene(scene, file);
   double now = 0.0;
-  update_until(session, now, [&] { return session.current_frame_complete(); });
-  const tracer::RenderSettings reference = reference_settings(session.request(), *scene);
-  tracer::FloatImage grey(16, 12);
-  for (glm::vec3& c : grey.rgb) c = glm::vec3(0.25f);
-  const std::string path = reference_path(file, reference);
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  tracer::write_exr(grey, path);
+  const tracer::FloatImage grey = cache_grey_reference(file, scene, now);
   ViewerSession reader(tiny_view(16, 12), true);
   reader.accumulate = false;
   reader.set_scene(scene, file);
@@ -449,16 +458,8 @@ TEST(ViewerSession, AViewThatComesBackMeasuresAgainstItsCachedReference) {
   const PrivateCache cache;
   const std::string file = tests::scene_path("default.obj");
   const auto scene = tests::load_scene(file);
-  ViewerSession writer(tiny_view(16, 12), true);
-  writer.accumulate = false;
-  writer.set_scene(scene, file);
   double now = 0.0;
-  update_until(writer, now, [&] { return writer.current_frame_complete(); });
-  tracer::FloatImage grey(16, 12);
-  for (glm::vec3& c : grey.rgb) c = glm::vec3(0.25f);
-  const std::string path = reference_path(file, reference_settings(writer.request(), *scene));
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  tracer::write_exr(grey, path);
+  const tracer::FloatImage grey = cache_grey_reference(file, scene, now);
 
   ViewerSession session(tiny_view(16, 12), true);
   session.accumulate = false;

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "tracer/base/error.h"
+#include "tracer/base/number_text.h"
 #include "tracer/base/read_file.h"
 #include "tracer/scene/scene_limits.h"
 
@@ -28,12 +29,6 @@ constexpr int kTriangles = 4, kTriangleStrip = 5, kTriangleFan = 6;  // glTF pri
 const std::set<std::string> kReadExtensions = {
     "KHR_materials_transmission", "KHR_materials_ior", "KHR_materials_specular",
     "KHR_materials_emissive_strength", "KHR_lights_punctual"};
-
-std::string number_text(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
 
 // One warning per ignored feature, however many primitives use it.
 class FeatureWarnings {

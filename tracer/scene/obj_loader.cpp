@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "tracer/base/error.h"
+#include "tracer/base/number_text.h"
 #include "tracer/base/read_file.h"
 #include "tracer/base/split_words.h"
 #include "tracer/scene/polygon_triangulation.h"
@@ -316,12 +317,6 @@ class CheckedMaterialReader : public tinyobj::MaterialReader {
   std::vector<MtlSource> sources_;
   std::map<std::string, size_t> source_of_;
 };
-
-std::string number_text(float value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
 
 // MTL values tracelab cannot shade physically are clamped to what it can,
 // each with one warning naming FILE:LINE and the value: a NaN pixel is never

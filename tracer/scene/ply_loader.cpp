@@ -5,25 +5,16 @@
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <map>
-#include <sstream>
 #include <vector>
 
 #include "tracer/base/error.h"
+#include "tracer/base/number_text.h"
 #include "tracer/base/read_file.h"
 #include "tracer/scene/ply_structure.h"
 #include "tracer/scene/polygon_triangulation.h"
 #include "tracer/scene/scene_limits.h"
 
 namespace tracer {
-namespace {
-
-std::string number_text(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
-}  // namespace
 
 Scene load_ply(const std::string& path, const WarningSink& warn) {
   return parse_ply(read_regular_file(path, "scene", kMaxSceneFileBytes), path, warn);

@@ -405,7 +405,6 @@ TEST(ViewerSession, ResultsKeepEachViewAcrossCameraMoves) {
   }
 }
 
-// A reference the CLI cached for exactly this view is read, not rendered.
 // A grey 16x12 image in the CLI's reference cache for the view a 16x12
 // session opens on `file` (rendered once to learn its request), as
 // `tracelab render --reference` would leave it; now advances with that session.
@@ -424,6 +423,25 @@ tracer::FloatImage cache_grey_reference(const std::string& file,
   return grey;
 }
 
+// The session's reference is the CLI's cached one and its first accuracy
+// point has been measured against it.
+bool measured_against_cached_reference(const ViewerSession& session) {
+  return session.reference().cached() && !session.accuracy_points().points().empty() &&
+         session.accuracy_points().points()[0].error.has_value();
+}
+
+// The first point's error is the last complete frame's against `reference`.
+void expect_first_point_error_against(const ViewerSession& session,
+                                      const tracer::FloatImage& reference) {
+  const auto& points = session.accuracy_points().points();
+  ASSERT_FALSE(points.empty());
+  ASSERT_TRUE(points[0].error.has_value());
+  const tracer::ImageError want = tracer::measure_error(
+      tracer::to_display(session.last_complete()->image), tracer::to_display(reference));
+  EXPECT_EQ(points[0].error->rmse, want.rmse);
+}
+
+// A reference the CLI cached for exactly this view is read, not rendered.
 TEST(ViewerSession, ReadsTheReferenceTheCliCachedForThisView) {
   const PrivateCache cache;
   const std::string file = tests::scene_path("default.obj");
@@ -433,17 +451,9 @@ TEST(ViewerSession, ReadsTheReferenceTheCliCachedForThisView) {
   ViewerSession reader(tiny_view(16, 12), true);
   reader.accumulate = false;
   reader.set_scene(scene, file);
-  update_until(reader, now, [&] {
-    return reader.reference().cached() && !reader.accuracy_points().points().empty() &&
-           reader.accuracy_points().points()[0].error.has_value();
-  });
+  update_until(reader, now, [&] { return measured_against_cached_reference(reader); });
   EXPECT_EQ(reader.reference().samples_per_pixel(), kReferenceSpp);
-  const auto& points = reader.accuracy_points().points();
-  ASSERT_FALSE(points.empty());
-  ASSERT_TRUE(points[0].error.has_value());
-  const tracer::ImageError want = tracer::measure_error(
-      tracer::to_display(reader.last_complete()->image), tracer::to_display(grey));
-  EXPECT_EQ(points[0].error->rmse, want.rmse);
+  expect_first_point_error_against(reader, grey);
 }
 
 // A view that comes back with its reference already read from the CLI's
@@ -465,9 +475,7 @@ TEST(ViewerSession, AViewThatComesBackMeasuresAgainstItsCachedReference) {
   session.accumulate = false;
   session.set_scene(scene, file);
   const auto measured = [&] {
-    return session.reference().cached() && session.current_frame_complete() &&
-           !session.accuracy_points().points().empty() &&
-           session.accuracy_points().points()[0].error.has_value();
+    return session.current_frame_complete() && measured_against_cached_reference(session);
   };
   update_until(session, now, measured);
   session.settings.width = 17;  // a transient view, then back
@@ -480,12 +488,7 @@ TEST(ViewerSession, AViewThatComesBackMeasuresAgainstItsCachedReference) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   ASSERT_TRUE(session.current_frame_complete());
-  const auto& points = session.accuracy_points().points();
-  ASSERT_FALSE(points.empty());
-  ASSERT_TRUE(points[0].error.has_value());
-  const tracer::ImageError want = tracer::measure_error(
-      tracer::to_display(session.last_complete()->image), tracer::to_display(grey));
-  EXPECT_EQ(points[0].error->rmse, want.rmse);
+  expect_first_point_error_against(session, grey);
 }
 
 // References are cached as EXR, read back bit for bit; a PFM an older
